@@ -1,0 +1,43 @@
+"""Exception classes of symgeom.
+
+Every error symgeom raises on bad input derives from :class:`SymgeomError`, so that a caller can
+catch them all, and each names the offending object and the reason.
+"""
+
+from __future__ import annotations
+
+
+class SymgeomError(Exception):
+    """Base class of every symgeom error."""
+
+
+class ChartError(SymgeomError, ValueError):
+    """A parametrization is malformed: wrong number of components, coordinates that do not appear,
+    or a degenerate tangent plane (t_1 x t_2 identically zero)."""
+
+
+class SingularPointError(SymgeomError, ValueError):
+    """A geometric quantity was evaluated where the chart is singular (e.g. the pole of a sphere)."""
+
+
+class IndexError_(SymgeomError, ValueError):
+    """Tensor indices were combined in a way that is not allowed (e.g. contracting two upper indices)."""
+
+
+IndexPositionError = IndexError_
+
+
+class JetError(SymgeomError, ValueError):
+    """A jet symbol or total derivative was used inconsistently."""
+
+
+class EnergyError(SymgeomError, ValueError):
+    """An energy density depends on symbols that are not declared."""
+
+
+class SpecError(SymgeomError, ValueError):
+    """A code-generation spec is invalid (undeclared free symbols, duplicate names, ...)."""
+
+
+class FrameError(SymgeomError, ValueError):
+    """A director field is not orthonormal or right-handed."""

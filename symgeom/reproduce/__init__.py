@@ -1,0 +1,1 @@
+"""``symgeom reproduce``: every quantitative result of the review (see cli)."""

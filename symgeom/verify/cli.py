@@ -1,0 +1,52 @@
+"""``symgeom verify [--json] [--chart NAME] [--identity NAME]``."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+
+def add_arguments(p):
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.add_argument("--chart", action="append", help="only this chart (repeatable)")
+    p.add_argument("--identity", action="append", help="only this identity (repeatable)")
+    p.add_argument("--list", action="store_true", help="list identities and charts without running")
+
+
+def main(args) -> int:
+    from .registry import collect, run
+
+    if args.list:
+        for ident in collect():
+            print(f"{ident.name:28s} [{ident.label}] on {', '.join(ident.charts)}: {ident.description}")
+        return 0
+    known = {c for i in collect() for c in i.charts}
+    known_ids = {i.name for i in collect()}
+    for c in args.chart or []:
+        if c not in known:
+            print(f"symgeom verify: unknown chart {c!r}; known: {', '.join(sorted(known))}", file=sys.stderr)
+            return 2
+    for i in args.identity or []:
+        if i not in known_ids:
+            print(f"symgeom verify: unknown identity {i!r}; known: {', '.join(sorted(known_ids))}", file=sys.stderr)
+            return 2
+    t0 = time.perf_counter()
+    results = run(identities=args.identity, charts=args.chart)
+    total = time.perf_counter() - t0
+    bad = [r for r in results if r.status not in ("proved", "passed")]
+    if args.json:
+        print(json.dumps({"results": [r.as_dict() for r in results], "total_seconds": round(total, 3)}, indent=1))
+    else:
+        w = max([len(r.identity) for r in results] + [8])
+        cw = max([len(r.chart) for r in results] + [5])
+        print(f"{'identity':{w}s}  {'chart':{cw}s}  {'status':8s}  {'seconds':>7s}  method")
+        for r in results:
+            extra = f"  ({r.detail})" if r.detail else ""
+            print(f"{r.identity:{w}s}  {r.chart:{cw}s}  {r.status:8s}  {r.seconds:7.2f}  {r.method}{extra}")
+        counts = {}
+        for r in results:
+            counts[r.status] = counts.get(r.status, 0) + 1
+        summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
+        print(f"\n{len(results)} checks: {summary}; total {total:.1f} s")
+    return 1 if bad else 0

@@ -107,6 +107,48 @@ def rationalize(expr, _cache=None):
     return expr.xreplace(reps), subs
 
 
+def trig_symbols(expr, _cache=None):
+    """Replace sin/cos of each argument by symbols (S, C) with the relation S**2 + C**2 = 1.
+
+    Hyperbolic functions and exp are written through ``E = exp(x)`` (no relation needed).
+    Returns ``(expr2, cache)``; ``cache["pairs"]`` lists the (S, C) pairs whose relation
+    :func:`exact_zero` applies.
+    """
+    expr = sp.sympify(expr)
+    cache = _cache if _cache is not None else {"sc": {}, "e": {}, "pairs": [], "subs": {}}
+    if not expr.has(*_TRIG, *_HYP, sp.exp):
+        return expr, cache
+    expr = sp.expand_trig(expr)
+    reps = {}
+
+    def sc(arg):
+        if arg not in cache["sc"]:
+            S_, C_ = sp.Dummy(f"S_{arg}"), sp.Dummy(f"C_{arg}")
+            cache["sc"][arg] = (S_, C_)
+            cache["pairs"].append((S_, C_))
+            cache["subs"][S_] = sp.sin(arg)
+            cache["subs"][C_] = sp.cos(arg)
+        return cache["sc"][arg]
+
+    def esym(arg):
+        if arg not in cache["e"]:
+            cache["e"][arg] = sp.Dummy(f"E_{arg}", positive=True)
+            cache["subs"][cache["e"][arg]] = sp.exp(arg)
+        return cache["e"][arg]
+
+    for f in sorted(expr.atoms(*_TRIG), key=sp.default_sort_key):
+        S_, C_ = sc(f.args[0])
+        reps[f] = {sp.sin: S_, sp.cos: C_, sp.tan: S_ / C_, sp.cot: C_ / S_, sp.sec: 1 / C_, sp.csc: 1 / S_}[f.func]
+    for f in sorted(expr.atoms(*_HYP), key=sp.default_sort_key):
+        E = esym(f.args[0])
+        s_, c_ = (E - 1 / E) / 2, (E + 1 / E) / 2
+        reps[f] = {sp.sinh: s_, sp.cosh: c_, sp.tanh: s_ / c_, sp.coth: c_ / s_, sp.sech: 1 / c_,
+                   sp.csch: 1 / s_}[f.func]
+    for f in sorted(expr.atoms(sp.exp), key=sp.default_sort_key):
+        reps[f] = esym(f.args[0])
+    return expr.xreplace(reps), cache
+
+
 def _poly_reduce(num, roots):
     """Reduce a polynomial numerator modulo w_i**2 - G_i; return the list of coefficients in w."""
     num = sp.expand(num)
@@ -313,8 +355,8 @@ def exact_zero(expr) -> bool | None:
     from sympy.polys.domains import QQ
 
     expr = sp.sympify(expr)
-    cache = {"t": {}, "e": {}, "subs": {}}
-    expr, _ = rationalize(expr, cache)
+    cache = {"sc": {}, "e": {}, "pairs": [], "subs": {}}
+    expr, _ = trig_symbols(expr, cache)
     inv = inverses_in(expr)
     roots = roots_in(expr)
     for w in roots:
@@ -322,16 +364,19 @@ def exact_zero(expr) -> bool | None:
             return None
     defs = {}
     for u in inv:
-        d, _ = rationalize(u.of, cache)
+        d, _ = trig_symbols(u.of, cache)
         defs[u] = d
     for w in roots:
-        d, _ = rationalize(w.square, cache)
+        d, _ = trig_symbols(w.square, cache)
         defs[w] = d
     if not _atoms_ok(expr) or not all(_atoms_ok(d) for d in defs.values()):
         return None
     gens = set(expr.free_symbols)
     for d in defs.values():
         gens |= d.free_symbols
+    pairs = [(S_, C_) for S_, C_ in cache["pairs"] if S_ in gens or C_ in gens]
+    for S_, C_ in pairs:
+        gens |= {S_, C_}
     gens = sorted(gens, key=sp.default_sort_key)
     if not gens:
         return sp.nsimplify(expr) == 0
@@ -361,6 +406,16 @@ def exact_zero(expr) -> bool | None:
         num = R.zero
         for e, g in groups.items():
             num += g * P ** (e // 2) * Q ** (M - e // 2) * gw ** (e % 2)
+    for S_, C_ in pairs:  # reduce modulo C**2 = 1 - S**2 (a Groebner normal form)
+        if num == 0:
+            return True
+        idx = gens.index(C_)
+        one_minus = R.one - R.gens[gens.index(S_)] ** 2
+        gc = R.gens[idx]
+        groups = _split_by(num, idx)
+        num = R.zero
+        for e, g in groups.items():
+            num += g * one_minus ** (e // 2) * gc ** (e % 2)
     return num == 0
 
 

@@ -150,12 +150,12 @@ def normal_curvature(name):
     x2 = Ds(x1)
     K, g = S.second_form, S.metric
     out = [dot(S.normal, x2) - sum(K[a, b] * dpath[a] * dpath[b] for a in range(2) for b in range(2))]
-    H, Kg = S.mean_curvature, S.gaussian_curvature
-    from ..algebra import clear_inverses, reduce_roots
-    disc = RootSymbol("kdisc", sp.cancel(reduce_roots(clear_inverses(H**2 - Kg))))
-    for kap in (H - disc, H + disc):
-        M = K - kap * g
-        out.append(M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0])
+    # principal curvatures: det(K_ab - kappa g_ab) = g (kappa^2 - 2 H kappa + K) for every kappa, so the
+    # extreme normal curvatures are the roots H -/+ sqrt(H^2 - K) of the characteristic polynomial of K^a_b
+    kap = sp.Symbol("kappa_n")
+    M = K - kap * g
+    out.append(M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
+               - S.det_metric * (kap**2 - 2 * S.mean_curvature * kap + S.gaussian_curvature))
     return out
 
 

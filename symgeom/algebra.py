@@ -31,7 +31,7 @@ import sympy as sp
 
 from .jets import InverseSymbol, RootSymbol
 
-__all__ = ["ZeroTest", "rationalize", "reduce_roots", "normal", "prove_zero", "precheck", "roots_in",
+__all__ = ["ZeroTest", "compact", "nonzero_somewhere", "expand_poly", "exact_zero", "rationalize", "reduce_roots", "normal", "prove_zero", "precheck", "roots_in",
            "inverses_in", "clear_inverses"]
 
 _TRIG = (sp.sin, sp.cos, sp.tan, sp.cot, sp.sec, sp.csc)
@@ -214,6 +214,35 @@ def reduce_roots(expr):
     return num / den
 
 
+def compact(expr):
+    """A compact human-readable form: ginv cleared, roots reduced, ``cancel``, ``factor``.
+
+    >>> import sympy as sp
+    >>> x = sp.Symbol('x')
+    >>> compact((x**2 - 1) / (x - 1))
+    x + 1
+    """
+    return sp.factor(sp.cancel(reduce_roots(clear_inverses(expr))))
+
+
+def nonzero_somewhere(expr, *, seed: int = 1) -> bool:
+    """True if ``expr`` is nonzero at a random rational point (a proof that it is not identically zero)."""
+    expr = clear_inverses(sp.sympify(expr))
+    roots = roots_in(expr)
+    expr = expr.xreplace({w: sp.sqrt(w.square) for w in roots})
+    rng = random.Random(seed)
+    syms = sorted(expr.free_symbols, key=sp.default_sort_key)
+    for _ in range(3):
+        pt = {s: sp.Rational(rng.randint(1, 89), rng.randint(1, 11)) for s in syms}
+        try:
+            v = sp.N(expr.xreplace(pt), 30)
+        except (ZeroDivisionError, ValueError):
+            continue
+        if v.is_number and v.is_finite and abs(v) > 1e-20:
+            return True
+    return False
+
+
 def normal(expr):
     """A normal form for display: roots reduced, then each root coefficient ``cancel``-ed."""
     expr = reduce_roots(expr)
@@ -322,6 +351,50 @@ def precheck(expr, *, points: int = 3, seed: int = 0, dps: int = 60, tol=None) -
     return True
 
 
+def _symbolize(expr):
+    """Replace every non-polynomial atom (function applications, non-integer powers) by a Dummy."""
+    reps = {}
+
+    def walk(e):
+        if e.is_Atom:
+            return
+        if isinstance(e, (sp.Add, sp.Mul)):
+            for a in e.args:
+                walk(a)
+            return
+        if isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp >= 0:
+            walk(e.base)
+            return
+        if e not in reps:
+            reps[e] = sp.Dummy("a")
+    walk(expr)
+    return expr.xreplace(reps) if reps else expr, {v: k for k, v in reps.items()}
+
+
+def expand_poly(expr):
+    """``sympy.expand`` through the sparse polynomial ring: same result, several times faster.
+
+    Non-polynomial atoms (sin(x), 1/x, sqrt(x)) are kept as opaque generators.
+    """
+    from sympy.polys.domains import QQ
+    from sympy.polys.rings import ring
+
+    expr = sp.sympify(expr)
+    if expr.is_Atom:
+        return expr
+    e2, back = _symbolize(expr)
+    gens = sorted(e2.free_symbols, key=sp.default_sort_key)
+    if not gens:
+        return sp.expand(expr)
+    try:
+        R = ring(gens, QQ)[0]
+        p = R.from_expr(e2)
+    except Exception:
+        return sp.expand(expr)
+    out = p.as_expr()
+    return out.xreplace(back) if back else out
+
+
 def _atoms_ok(expr) -> bool:
     """True when every non-number atom of ``expr`` is a Symbol (so the ring test is complete)."""
     for a in sp.preorder_traversal(expr):
@@ -382,8 +455,10 @@ def exact_zero(expr) -> bool | None:
         return sp.nsimplify(expr) == 0
     K = field(gens, QQ)[0]
     R = K.ring
-    f = K.from_expr(expr)
-    num = f.numer
+    try:  # no denominators (the usual case in polynomial mode): stay in the ring, no gcds
+        num = R.from_expr(expr)
+    except Exception:
+        num = K.from_expr(expr).numer
     fd = {s: K.from_expr(d) for s, d in defs.items()}
     for u in inv:  # u = 1/G = Q/P
         if num == 0:

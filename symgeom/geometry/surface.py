@@ -35,7 +35,7 @@ from typing import Iterable, Sequence
 
 import sympy as sp
 
-from ..algebra import clear_inverses, prove_zero, reduce_roots
+from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots
 from ..errors import ChartError, SingularPointError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of, total_diff
 from ..tensor import Tensor
@@ -111,7 +111,8 @@ class Surface:
             if all(e == 0 for e in self.d(r, a)):
                 raise ChartError(f"chart {name!r}: coordinate {c} does not appear in the position vector")
         N = cross(self.tangents[0], self.tangents[1])
-        if all(sp.expand(e) == 0 for e in N) or prove_zero(dot(N, N), pre=True).proved:
+        NN = dot(N, N)
+        if all(sp.expand(e) == 0 for e in N) or (not nonzero_somewhere(NN) and prove_zero(NN).proved):
             raise ChartError(f"chart {name!r}: degenerate parametrization, t_1 x t_2 vanishes identically")
         object.__setattr__(self, "_sqrt_g_hint", None if sqrt_g is None else sp.sympify(sqrt_g))
 
@@ -146,7 +147,7 @@ class Surface:
             return sp.ImmutableMatrix(expr.applyfunc(self.simp))
         expr = sp.sympify(expr)
         if self.polynomial_mode:
-            return sp.expand(expr)
+            return expand_poly(expr)
         return self._simp_base(expr)
 
     def _simp_base(self, expr):

@@ -222,7 +222,7 @@ def compact(expr):
     >>> compact((x**2 - 1) / (x - 1))
     x + 1
     """
-    return sp.factor(sp.cancel(reduce_roots(clear_inverses(expr))))
+    return sp.factor(reduce_roots(clear_inverses(expr)))
 
 
 def nonzero_somewhere(expr, *, seed: int = 1) -> bool:

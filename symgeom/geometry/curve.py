@@ -84,6 +84,8 @@ def closed_root(name: str, square, reuse=()):
     for part, power in ((num, 1), (den, -1)):
         coeff, factors = sp.factor_list(part)
         o, i = sp.S.One, sp.sympify(coeff)
+        if i.is_Rational and i > 0 and sp.sqrt(i).is_Rational:
+            o, i = sp.sqrt(i), sp.S.One
         for f, m in factors:
             o *= f ** (m // 2)
             i *= f ** (m % 2)

@@ -57,7 +57,7 @@ from .surface import cross, dot
 __all__ = ["DirectorFrame", "euler_frame", "euler_strains", "rotation_z", "frenet_frame", "bishop_frame",
            "rotated_about_d3", "ReconstructionOptions", "Reconstruction", "reconstruct",
            "constant_strain_solution", "precessing_strain_solution", "helix_parameters", "Transport",
-           "bishop_transport"]
+           "bishop_transport", "circlehelix_paths"]
 
 
 def _vec(v):
@@ -99,12 +99,12 @@ class DirectorFrame:
     >>> s = sp.Symbol('s', real=True)
     >>> c, k = sp.cos(s), sp.sin(s)
     >>> F = DirectorFrame([c, k, 0], [-k, c, 0], [0, 0, 1], s)   # twisting straight rod
-    >>> F.strains
-    (0, 0, 1)
+    >>> [sp.trigsimp(o) for o in F.strains]
+    [0, 0, 1]
     >>> DirectorFrame([1, 0, 0], [1, 1, 0], [0, 0, 1], s)
     Traceback (most recent call last):
     ...
-    symgeom.errors.FrameError: frame 'frame': the directors are not orthonormal and right-handed (d_1.d_2 = 1)
+    symgeom.errors.FrameError: frame 'frame': the directors are not orthonormal and right-handed (d_2.d_2 - 1 = 1, not 0)
     """
 
     _LABELS = ("d_1.d_1 - 1", "d_2.d_2 - 1", "d_3.d_3 - 1", "d_1.d_2", "d_2.d_3", "d_3.d_1",
@@ -125,7 +125,7 @@ class DirectorFrame:
                 if not prove_zero(res).proved:
                     val = sp.simplify(res) if sp.count_ops(res) < 40 else "nonzero"
                     raise FrameError(f"frame {name!r}: the directors are not orthonormal and right-handed "
-                                     f"({lab.replace(' - 1', '')} = {val if '- 1' not in lab else val + 1})")
+                                     f"({lab} = {val}, not 0)")
 
     def __setattr__(self, key, value):
         raise AttributeError(f"DirectorFrame is immutable (cannot set {key!r})")
@@ -342,7 +342,7 @@ class ReconstructionOptions:
 
     method: str = "magnus4"
     step: float | None = None
-    step_factor: float = 0.004
+    step_factor: float = 0.002
     rtol: float = 1e-12
     atol: float = 1e-13
 
@@ -639,3 +639,31 @@ def bishop_transport(tangent, dtangent, s_span, d1_0, *,
     T = np.asarray(tangent(s), dtype=float).reshape(-1, 3)
     err = float(np.abs(M[:, :, 2] - T).max())
     return Transport(s, np.transpose(M, (0, 2, 1)), err)
+
+
+def circlehelix_paths(R: float = 1.0, *, scale: float | None = None, turns: float = 1.0,
+                      corrected: bool = False) -> dict:
+    """Centerlines and d_1-tip paths of the two rods of the review's Fig. circlehelix.
+
+    ``'circle'``: Omega_circle = (1/R)(cos(s/R) d_1 + sin(s/R) d_2 + d_3) as printed (under
+    eq. Omstrain a helix of radius R/5, pitch 4 pi R/5, not closed), or with ``corrected=True``
+    (1/R)(cos(s/R) d_1 - sin(s/R) d_2 + d_3), the closed circle of radius R;
+    ``'helix'``: Omega_helix = (1/R)(d_2 + d_3), radius R/2, pitch pi R.  Both are integrated over
+    ``turns`` x 2 pi R of arclength.  Returns ``{name: {'s', 'r', 'tip'}}`` with NumPy arrays
+    (``tip = r + scale d_1``, ``scale`` default R/4).
+
+    >>> p = circlehelix_paths(1.0, corrected=True)
+    >>> bool(abs(p['circle']['r'][-1]).max() < 1e-10), p['helix']['tip'].shape[1]
+    (True, 3)
+    """
+    import numpy as np
+    s = sp.Symbol("s", real=True)
+    scale = R / 4 if scale is None else scale
+    sign = -1 if corrected else 1
+    L = 2 * np.pi * R * turns
+    out = {}
+    for name, om in (("circle", [sp.cos(s / R) / R, sign * sp.sin(s / R) / R, 1 / R]),
+                     ("helix", [0, 1 / R, 1 / R])):
+        rec = reconstruct(om, L, parameter=s)
+        out[name] = {"s": rec.s, "r": rec.r, "tip": rec.tip_path(scale)}
+    return out

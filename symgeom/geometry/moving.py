@@ -67,12 +67,9 @@ class SurfaceVelocity:
     --------
     >>> from symgeom.geometry import charts
     >>> S = charts.sphere()
-    >>> R = S.position.free_symbols - set(S.coords)
     >>> V = SurfaceVelocity(S, (0, 0), 1)   # uniform inflation, V = n
-    >>> V.strain_rate     # S_ab = -K_ab V_n = g_ab / R (H = -1/R with the outward normal)
-    Matrix([
-    [R, 0],
-    [0, R*sin(theta)**2]])
+    >>> list(V.strain_rate)   # S_ab = -K_ab V_n = g_ab / R (outward normal, K_ab = -g_ab / R)
+    [R, 0, 0, R*sin(theta)**2]
     """
 
     def __init__(self, surface: Surface, tangential, normal, *, name: str | None = None):
@@ -102,8 +99,8 @@ class SurfaceVelocity:
         if v.shape != (3, 1):
             raise VelocityError(f"chart {surface.name!r}: a velocity vector has 3 components, got {list(vector)}")
         gi, t = surface.inverse_metric, surface.tangents
-        tang = [surface.simp(sum(gi[a, b] * dot(v, t[b]) for b in range(2))) for a in range(2)]
-        obj = cls(surface, tang, surface.simp(dot(v, surface.normal)), name=name)
+        tang = [sp.expand(sum(gi[a, b] * dot(v, t[b]) for b in range(2))) for a in range(2)]
+        obj = cls(surface, tang, sp.expand(dot(v, surface.normal)), name=name)
         object.__setattr__(obj, "_vector", v)
         return obj
 
@@ -153,7 +150,8 @@ class SurfaceVelocity:
         S = self.surface
         DV = self.covariant.covariant_derivative()  # DV[a, b] = nabla_a V_b
         K = S.second_form
-        return sp.ImmutableMatrix(2, 2, lambda a, b: S.simp((DV[a, b] + DV[b, a] - 2 * K[a, b] * self.normal) / 2))
+        tidy = S.simp if S.polynomial_mode else sp.cancel  # cheap: no trigsimp (compare with prove_zero)
+        return sp.ImmutableMatrix(2, 2, lambda a, b: tidy((DV[a, b] + DV[b, a] - 2 * K[a, b] * self.normal) / 2))
 
     @cached_property
     def strain_rate_tensor(self) -> Tensor:

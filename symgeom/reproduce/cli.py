@@ -1,22 +1,64 @@
-"""``symgeom reproduce``.
+"""``symgeom reproduce [--json] [--figures DIR] [--only PREFIX]``: every quantitative result of the
+review, computed by symgeom's chain, next to the value the review states.
 
-Until the reproduce layer (issue: linearization and the worked problems) lands, this runs the
-identity catalogue (``symgeom verify``), as the README says.
+Prints a table (id, quantity, review value, computed, rel_diff, status, seconds) and exits 0;
+``--json`` prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes
+the pearling and buckling growth-rate figures (needs matplotlib: the ``plot`` extra).
 """
 
 from __future__ import annotations
 
+import json
+import sys
+import time
+
+from .rows import all_rows, evaluate
+
 
 def add_arguments(p):
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--figures", metavar="DIR", help="write the growth-rate figures into DIR (needs matplotlib)")
+    p.add_argument("--only", metavar="PREFIX", help="only rows whose id starts with PREFIX")
+
+
+def _fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, str):
+        return v
+    return f"{v:.10g}"
+
+
+def table(results) -> str:
+    cols = ["id", "quantity", "review", "computed", "rel_diff", "status", "seconds"]
+    rows = [[r["id"], r["quantity"], _fmt(r["review_value"]), _fmt(r["computed"]),
+             "-" if r["rel_diff"] is None else f"{r['rel_diff']:.2e}", r["status"], f"{r['seconds']:.2f}"]
+            for r in results]
+    w = [max(len(c), *(len(x[i]) for x in rows)) if rows else len(c) for i, c in enumerate(cols)]
+    line = lambda xs: "  ".join(x.ljust(w[i]) for i, x in enumerate(xs)).rstrip()
+    out = [line(cols), line(["-" * n for n in w])] + [line(x) for x in rows]
+    notes = [f"  {r['id']}: {r['note']}" for r in results if r["note"] and r["status"] in ("differs", "error", "new")]
+    if notes:
+        out += ["", "notes:"] + notes
+    return "\n".join(out)
 
 
 def main(args) -> int:
-    from ..verify import cli as vcli
-
-    class A:
-        json = args.json
-        chart = None
-        identity = None
-        list = False
-    return vcli.main(A)
+    t0 = time.perf_counter()
+    ctx: dict = {}
+    rows = [r for r in all_rows() if not getattr(args, "only", None) or r.id.startswith(args.only)]
+    results = [evaluate(r, ctx) for r in rows]
+    fig_msg = None
+    if getattr(args, "figures", None):
+        from .figures import write_figures
+        fig_msg = write_figures(args.figures)
+    total = time.perf_counter() - t0
+    if args.json:
+        print(json.dumps({"results": results, "total_seconds": total}, indent=1, default=str))
+    else:
+        print(table(results))
+        print(f"\n{len(results)} results in {total:.1f} s: "
+              + ", ".join(f"{s} {sum(r['status'] == s for r in results)}" for s in ("agrees", "differs", "new", "error")))
+    if fig_msg:
+        print(fig_msg, file=sys.stderr)
+    return 0

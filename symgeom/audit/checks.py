@@ -1,0 +1,363 @@
+"""Check kinds of the equation ledger.
+
+Every check takes the printed equation *as data*: a tuple of *forms*, each a relation
+``(lhs, rhs)`` of SymPy source strings hand-transcribed from the entry's LaTeX quote (see
+:mod:`symgeom.audit.entries`).  :func:`parse_form` turns a form into SymPy; a check function
+``fn(forms, params) -> Outcome`` decides whether the relation holds.  Because the equation is
+input, a *mutant* (a sign flipped, a term doubled or dropped, a term multiplied by a length,
+a number scaled by ten -- :func:`mutants`) must make the check fail; the test-suite asserts this
+for every verified entry.
+
+Kinds
+-----
+``dimensions``
+    every form is dimensionally homogeneous in the entry's context (:mod:`symgeom.units`);
+``scaling``
+    the printed estimate ``target ~ estimate`` follows from a scaling balance (``params['balance']``,
+    derivatives already replaced by 1/scale) up to a pure number, and is homogeneous;
+``numeric``
+    a quoted number: the form's left side evaluated with ``params['values']`` (SI quantities) agrees
+    with the right side to within ``params['factor']`` (default 3, an order-of-magnitude claim);
+``exact``
+    a named function of :mod:`symgeom.audit.exact_checks` returning residuals that must be exact
+    zeros (:func:`symgeom.algebra.prove_zero`) or a :class:`~symgeom.verify.registry.Numeric`;
+``registry``
+    a named identity of ``symgeom verify`` (another layer's derivation; the equation is not
+    re-transcribed here).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import sympy as sp
+
+from ..errors import SymgeomError
+from ..units import DimensionError, check_homogeneous, default_registry, dim
+
+__all__ = ["AuditError", "Outcome", "parse_form", "namespace", "run_check", "mutants", "KINDS"]
+
+
+class AuditError(SymgeomError, ValueError):
+    """A ledger entry or check is malformed (unknown check, unparsable form, ...)."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """Result of one check: ``passed`` (bool), ``detail`` (text), ``method``; ``available`` is False
+    when the check belongs to a layer that does not exist yet."""
+
+    passed: bool
+    detail: str = ""
+    method: str = ""
+    available: bool = True
+
+
+# ------------------------------------------------------------------ parsing
+_POSITIVE = ("a", "L", "R", "A", "C", "Y", "eta", "mu", "kappa", "k", "k_BT", "l_mol", "q", "ell", "rho",
+             "zeta_perp", "zeta_par", "zeta_r", "omega_0", "gamma", "phi_0", "v", "lam", "l_SD", "u", "h0")
+_FUNCS = {
+    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "I": sp.I, "pi": sp.pi,
+    "Rational": sp.Rational, "Integral": sp.Integral, "Derivative": sp.Derivative, "oo": sp.oo,
+    "besseli": sp.besseli, "besselk": sp.besselk, "Abs": sp.Abs,
+}
+
+
+@lru_cache(maxsize=None)
+def namespace(extra: tuple = ()) -> dict:
+    """Local names for :func:`parse_form`: review symbols (positive where physical), functions.
+
+    Names that are SymPy functions or Python keywords in plain parsing (``gamma``, ``beta``,
+    ``zeta``, ``lambda``) are symbols here; ``lam`` is the review's lambda.
+    """
+    ns = dict(_FUNCS)
+    for n in set(default_registry("scales").mapping) | set(default_registry("rod").mapping) | set(
+            default_registry("membrane").mapping) | {"beta", "zeta", "gamma", "lam", "pbar", "x", "y", "z", "s", "t"}:
+        ns[n] = sp.Symbol(n, positive=True) if n in _POSITIVE else sp.Symbol(n, real=True)
+    for n in extra:
+        ns[n] = sp.Symbol(n, real=True)
+    return ns
+
+
+def parse_form(form, extra: tuple = ()):
+    """``(lhs, rhs)`` strings -> a pair of SymPy expressions (``lhs`` may be ``"0"``)."""
+    from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
+    ns = namespace(tuple(extra))
+    try:
+        return tuple(parse_expr(s, local_dict=dict(ns), transformations=standard_transformations, evaluate=True)
+                     if isinstance(s, str) else sp.sympify(s) for s in form)
+    except Exception as e:  # noqa: BLE001 - report which form failed
+        raise AuditError(f"cannot parse form {form!r}: {e}") from e
+
+
+def sym(name: str) -> sp.Symbol:
+    """The ledger's symbol called ``name`` (same assumptions as in parsed forms)."""
+    return namespace().get(name) or sp.Symbol(name, real=True)
+
+
+import itertools  # noqa: E402
+import re  # noqa: E402
+
+
+def expand_template(form, index=()):
+    """Expand ``{a}`` placeholders over 1, 2 for each index letter, and ``SUM_d[...]`` sums."""
+    def sums(s):
+        for _ in range(6):
+            m = re.search(r"SUM_([a-z])\[", s)
+            if not m:
+                return s
+            i, depth = m.end(), 1
+            while depth:
+                depth += {"[": 1, "]": -1}.get(s[i], 0)
+                i += 1
+            body = s[m.end():i - 1]
+            d = m.group(1)
+            s = s[:m.start()] + "(" + " + ".join("(" + body.replace("{" + d + "}", str(k)) + ")" for k in (1, 2)) + ")" + s[i:]
+        return s
+
+    out = []
+    for vals in itertools.product((1, 2), repeat=len(index)):
+        f = []
+        for side in form:
+            s = side
+            for letter, v in zip(index, vals):
+                s = s.replace("{" + letter + "}", str(v))
+            f.append(sums(s))
+        out.append(tuple(f))
+    return out
+
+
+
+# ------------------------------------------------------------------ mutations
+def _mutate_side(expr, families, ell):
+    terms = list(sp.Add.make_args(expr))
+    out = []
+    for k, t in enumerate(terms[:3]):
+        if "sign" in families:
+            out.append(("flip sign of term %d" % k, expr - 2 * t))
+        if "scale" in families:
+            out.append(("scale term %d by 2" % k, expr + t))
+        if "drop" in families and len(terms) > 1:
+            out.append(("drop term %d" % k, expr - t))
+        if "dimension" in families:
+            out.append(("multiply term %d by a length" % k, expr - t + t * ell))
+        if "power" in families and t.free_symbols:
+            out.append(("square term %d" % k, expr - t + t ** 2))
+        if "magnitude" in families:
+            out.append(("scale term %d by 10" % k, expr - t + 10 * t))
+    return out
+
+
+MUTATION_FAMILIES = {
+    "dimensions": ("dimension",),
+    "scaling": ("dimension", "power"),
+    "numeric": ("magnitude",),
+    "exact": ("sign", "scale", "drop"),
+}
+
+
+def mutants(forms, kind: str, which: tuple | None = None):
+    """Altered copies of ``forms`` (parsed pairs), each with a description.
+
+    The right side of each form (or of the forms listed in ``which``) is altered by the families of
+    ``kind``: exact checks -- flip a sign, scale a term by 2, drop a term; dimension and scaling
+    checks -- multiply a term by a length (and square it), since numerical factors are outside a
+    scaling law; numeric claims -- scale by 10 (they are order-of-magnitude claims).
+    """
+    fam = MUTATION_FAMILIES[kind]
+    ell = sym("ell_mut")
+    out = []
+    idx = range(len(forms)) if which is None else which
+    for i in idx:
+        lhs, rhs = forms[i]
+        if lhs == 0 and rhs == 0:
+            continue  # a component that is trivially 0 = 0 (e.g. a = b of an antisymmetric identity)
+        side = rhs if rhs != 0 else lhs
+        for desc, new in _mutate_side(side, fam, ell):
+            if sp.expand(new - side) == 0:
+                continue
+            f = list(forms)
+            f[i] = (lhs, new) if rhs != 0 else (new, rhs)
+            out.append((f"form {i}: {desc}", tuple(f)))
+    return out
+
+
+# ------------------------------------------------------------------ kinds
+def check_dimensions(forms, params) -> Outcome:
+    reg = default_registry(params.get("context", "scales")).with_(**params.get("dims", {}))
+    msgs = []
+    for lhs, rhs in forms:
+        h = check_homogeneous((lhs, rhs), reg)
+        if not h.ok:
+            return Outcome(False, h.message, "dimensions")
+        msgs.append(h.dimension.name)
+    return Outcome(True, "homogeneous: " + ", ".join(msgs), "dimensions")
+
+
+def check_scaling(forms, params) -> Outcome:
+    """Each ``forms[i] = (target, estimate)`` must follow, up to a pure number, from
+
+    * ``params['balance']``: a scaling balance ``(lhs, rhs)`` or a list of them (derivatives already
+      replaced by 1/scale), solved for the target and the symbols in ``params['eliminate']``; or
+    * ``params['subs']``: relations ``(symbol, value)`` substituted into both sides (for ratios
+      and specialisations of earlier estimates), after which target/estimate is a pure number;
+
+    ``params['given']``: relations substituted everywhere first (e.g. A ~ Y a^4).  The forms must
+    also be dimensionally homogeneous.
+    """
+    d = check_dimensions(forms, params)
+    if not d.passed:
+        return d
+    given = [parse_form(g) for g in params.get("given", ())]
+
+    def sub(e):
+        for gl, gr in given:
+            e = e.subs(gl, gr)
+        return e
+
+    details = []
+    for target, estimate in forms:
+        estimate = sub(estimate)
+        if "balance" in params:
+            bal = params["balance"]
+            bal = [bal] if isinstance(bal[0], str) else bal
+            eqs = [sp.Eq(sub(l), sub(r)) for l, r in (parse_form(b) for b in bal)]
+            unknowns = [target] + [sym(n) for n in params.get("eliminate", ())]
+            sols = sp.solve(eqs, unknowns, dict=True)
+            cands = [sub(s_[target]) for s_ in sols if target in s_]
+        else:
+            e = sub(target)
+            for l, r in (parse_form(x) for x in params["subs"]):
+                e = e.subs(l, r)
+            cands = [sub(e)]
+        ok = False
+        for s_ in cands:
+            ratio = sp.simplify(estimate / s_)
+            if ratio.free_symbols == set() and ratio != 0 and ratio.is_finite:
+                ok = True
+                details.append(f"{sp.sstr(target)} ~ {sp.sstr(s_)} (ratio {ratio})")
+                break
+        if not ok:
+            shown = sp.sstr(cands[0]) if cands else "no solution"
+            return Outcome(False, f"derivation gives {sp.sstr(target)} ~ {shown}, printed {sp.sstr(estimate)}",
+                           "scaling")
+    return Outcome(True, "; ".join(details) + f"; {d.detail}", "scaling")
+
+
+def _si_value(expr):
+    """Float value of a quantity expression in SI base units, and its unit part."""
+    import sympy.physics.units as u
+
+    e = u.convert_to(expr, [u.kilogram, u.meter, u.second, u.kelvin])
+    num, units = sp.S(1), sp.S(1)
+    for f in sp.Mul.make_args(e):
+        if f.free_symbols or f.atoms(u.Quantity):
+            units *= f
+        else:
+            num *= f
+    return float(num), units
+
+
+_UNIT_NAMES = ("meter", "second", "pascal", "joule", "newton", "kilogram", "kelvin", "micrometer", "nanometer",
+               "millimeter")
+
+
+def check_numeric(forms, params) -> Outcome:
+    """``forms[i] = (expr, claimed)``: expr with ``params['values']`` substituted (strings in
+    :mod:`sympy.physics.units` syntax) must agree with ``claimed`` within ``params['factor']``;
+    ``params['compare']`` may be ``'less'``/``'greater'`` for inequality claims."""
+    import sympy.physics.units as u
+
+    uns = {k: getattr(u, k) for k in dir(u) if not k.startswith("_")}
+    vals = {sym(k): sp.sympify(v, locals=uns) if isinstance(v, str) else v for k, v in params.get("values", {}).items()}
+    factor = params.get("factor", 3.0)
+    details = []
+
+    def quantities(e):
+        reps = {s: uns[s.name] for s in e.free_symbols if s.name in _UNIT_NAMES}
+        return e.xreplace(reps).xreplace(vals)
+
+    reg = default_registry(params.get("context", "scales"))
+    for lhs, rhs in forms:
+        lv, lu = _si_value(quantities(lhs))
+        rv, ru = _si_value(quantities(rhs))
+        if dim(lu, reg) != dim(ru, reg):
+            return Outcome(False, f"units differ: {lu} vs {ru}", "numeric")
+        cmp = params.get("compare", "approx")
+        if cmp == "less":
+            ok = lv < rv
+        elif cmp == "greater":
+            ok = lv > rv
+        else:
+            ok = rv != 0 and lv / rv <= factor and rv / lv <= factor if lv * rv > 0 else False
+        details.append(f"{lv:.3g} vs {rv:.3g} {'' if lu == 1 else lu}".strip())
+        if not ok:
+            return Outcome(False, "; ".join(details) + f" (claim: {cmp}, factor {factor})", "numeric")
+    return Outcome(True, "; ".join(details), "numeric")
+
+
+EXACT_MODULES = ("symgeom.audit.exact_checks", "symgeom.audit.rod_checks", "symgeom.audit.surface_checks",
+                 "symgeom.audit.membrane_checks")
+
+
+def check_exact(forms, params) -> Outcome:
+    from ..algebra import prove_zero
+    from ..verify.registry import Numeric
+    import importlib
+
+    name = params["fn"].replace("-", "_")
+    fn = None
+    for m in EXACT_MODULES:
+        fn = getattr(importlib.import_module(m), name, None)
+        if fn is not None:
+            break
+    if fn is None:
+        raise AuditError(f"no exact check {params['fn']!r} in {EXACT_MODULES}")
+    out = fn(forms, params)
+    if isinstance(out, Numeric):
+        return Outcome(out.ok, f"error {out.error:.3g} (tol {out.tol:.1g}); {out.method}", "numeric: " + out.method)
+    methods = set()
+    for k, r in enumerate(out):
+        z = prove_zero(r)
+        methods.add(z.method)
+        if not z.proved:
+            shown = r if not isinstance(r, sp.MatrixBase) else [c for c in r if c != 0][:1]
+            return Outcome(False, f"residual #{k} is not zero ({z.status}): {sp.sstr(shown)[:160]}", z.method)
+    return Outcome(True, f"{len(out)} residual(s) proved zero", "; ".join(sorted(methods)))
+
+
+def check_registry(forms, params) -> Outcome:
+    from ..verify import registry
+
+    name = params["identity"]
+    idents = {i.name for i in registry.collect()}
+    if name not in idents:
+        return Outcome(False, f"check not yet available: {name}", "registry", available=False)
+    res = registry.run(identities=[name])
+    bad = [r for r in res if r.status not in ("proved", "passed")]
+    if bad:
+        return Outcome(False, "; ".join(f"{r.chart}: {r.status} {r.detail}" for r in bad), "registry")
+    return Outcome(True, f"symgeom verify {name}: " + ", ".join(f"{r.chart} {r.status}" for r in res), "registry")
+
+
+KINDS = {
+    "dimensions": check_dimensions,
+    "scaling": check_scaling,
+    "numeric": check_numeric,
+    "exact": check_exact,
+    "registry": check_registry,
+}
+
+
+def run_check(kind: str, forms, params) -> Outcome:
+    """Run check ``kind`` on parsed ``forms``; exceptions become failed outcomes with the reason."""
+    if kind not in KINDS:
+        raise AuditError(f"unknown check kind {kind!r}; choose from {sorted(KINDS)}")
+    try:
+        return KINDS[kind](forms, params)
+    except (AuditError, DimensionError) as e:
+        return Outcome(False, f"{type(e).__name__}: {e}", kind)
+    except Exception as e:  # noqa: BLE001 - a check that raises is reported, never hidden
+        return Outcome(False, f"{type(e).__name__}: {e}", kind)

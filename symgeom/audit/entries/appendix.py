@@ -1,0 +1,3 @@
+"""Curation (filled below)."""
+
+CURATED = []

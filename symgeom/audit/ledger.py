@@ -1,0 +1,246 @@
+"""The equation ledger: raw entries (``entries.json``) + the hand-curated layer, and the runner.
+
+:func:`load` merges the extracted entries (exact LaTeX quotes, labels, sections) with the
+curations of :mod:`symgeom.audit.entries` (kind, check, transcribed SymPy forms, notes,
+corrections); :func:`run` checks every entry and returns :class:`Row` values; :func:`summary`
+counts statuses and computes coverage = (verified + discrepancy) / checkable, where *checkable*
+excludes definitions, quoted results and entries that are not checkable for a stated intrinsic
+reason -- entries waiting for another layer's check ("check not yet available") or not yet
+curated count as checkable and unchecked.
+
+Status rules
+------------
+* a check passes on the printed forms -> ``verified``;
+* it fails, and passes on the curated ``corrected`` forms -> ``discrepancy``;
+* the check belongs to a layer that does not exist yet -> ``not-checkable`` with reason
+  "check not yet available: <name>";
+* ``definition`` / ``quoted`` / ``not-checkable`` fixed by the curation (a definition with forms
+  still gets a dimension check; if it is inhomogeneous it becomes a ``discrepancy``).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from functools import lru_cache
+
+from .checks import AuditError, Outcome, expand_template, parse_form, run_check
+from .extract import DATA_FILE
+
+__all__ = ["Curation", "Row", "load", "run", "run_entry", "summary", "STATUSES", "PENDING_PREFIXES"]
+
+STATUSES = ("verified", "discrepancy", "definition", "quoted", "not-checkable")
+PENDING_PREFIXES = ("check not yet available", "not yet curated")
+
+
+@dataclass(frozen=True)
+class Curation:
+    """The hand-curated layer of one entry.
+
+    ``forms``: tuple of ``(lhs, rhs)`` SymPy strings transcribing the quote; ``check``: a kind of
+    :mod:`symgeom.audit.checks` (or None); ``params``: its parameters (a tuple of pairs, frozen);
+    ``status``: a fixed status (definition / quoted / not-checkable) or None to let the check decide;
+    ``corrected`` (LaTeX) and ``corrected_forms`` for discrepancies; ``expect``: a substring the
+    quote must contain (guards against re-extraction drift).
+    """
+
+    id: str
+    kind: str
+    check: str | None = None
+    forms: tuple = ()
+    params: tuple = ()
+    status: str | None = None
+    note: str = ""
+    corrected: str | None = None
+    corrected_forms: tuple = ()
+    reason: str = ""
+    expect: str = ""
+    context: str = "scales"
+    check_name: str = ""
+
+    @property
+    def param_dict(self) -> dict:
+        return dict(self.params)
+
+
+@dataclass(frozen=True)
+class Row:
+    id: str
+    label: str | None
+    section: str
+    section_title: str
+    source: str
+    line: int
+    quote: str
+    kind: str
+    check: str
+    status: str
+    dimensions: str
+    note: str
+    corrected: str | None
+    detail: str = ""
+    curated: bool = True
+    seconds: float = 0.0
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["seconds"] = round(self.seconds, 4)
+        return d
+
+
+@lru_cache(maxsize=1)
+def raw_entries() -> tuple:
+    data = json.loads(DATA_FILE.read_text())
+    return tuple(data["entries"])
+
+
+@lru_cache(maxsize=1)
+def curations() -> dict:
+    from .entries import ALL
+
+    out = {}
+    for c in ALL:
+        if c.id in out:
+            raise AuditError(f"entry {c.id} curated twice")
+        out[c.id] = c
+    return out
+
+
+def load() -> list:
+    """(raw entry, curation or None) pairs in source order; checks that curations match quotes."""
+    cur = curations()
+    raws = raw_entries()
+    ids = {e["id"] for e in raws}
+    missing = sorted(set(cur) - ids)
+    if missing:
+        raise AuditError(f"curations for unknown entries: {missing}")
+    out = []
+    for e in raws:
+        c = cur.get(e["id"])
+        if c is not None and c.expect and c.expect not in e["quote"]:
+            raise AuditError(f"{e['id']}: curated text {c.expect!r} not in quote {e['quote'][:80]!r}")
+        out.append((e, c))
+    return out
+
+
+def _check_label(c: Curation) -> str:
+    if c.check is None:
+        return ""
+    p = c.param_dict
+    name = p.get("fn") or p.get("identity") or c.check_name
+    return f"{c.check}:{name}" if name else c.check
+
+
+def forms_of(c: Curation, corrected: bool = False) -> tuple:
+    """Parsed forms (templates ``{a}``/``SUM_d[...]`` expanded over ``params['index']`` first)."""
+    src = c.corrected_forms if corrected else c.forms
+    p = dict(c.params)
+    extra = tuple(p.get("symbols", ()))
+    index = tuple(p.get("index", ()))
+    if index or any("SUM_" in s for f in src for s in f if isinstance(s, str)):
+        src = [g for f in src for g in expand_template(f, index)]
+    return tuple(parse_form(f, extra) for f in src)
+
+
+def evaluate(c: Curation, forms, corrected: bool = False) -> Outcome:
+    """Run the curation's check on (possibly mutated) parsed forms."""
+    params = dict(c.param_dict)
+    params.setdefault("context", c.context)
+    if corrected:
+        for k in list(params):
+            if k.startswith("corrected_"):
+                params[k[len("corrected_"):]] = params[k]
+    return run_check(c.check, forms, params)
+
+
+def _dims(c: Curation, forms) -> str:
+    if not forms or c.param_dict.get("no_dims"):
+        return ""
+    o = run_check("dimensions", forms, {"context": c.context, "dims": c.param_dict.get("dims", {})})
+    if not o.passed and any(m in o.detail for m in ("no dimension declared", "cannot determine", "argument",
+                                                     "exponent")):
+        return ""  # the transcription uses placeholders without declared dimensions
+    return o.detail
+
+
+def run_entry(e: dict, c: Curation | None) -> Row:
+    t0 = time.perf_counter()
+    base = dict(id=e["id"], label=e["label"], section=e["section"], section_title=e["section_title"],
+                source=e["source"], line=e["line"], quote=e["quote"])
+    if c is None:
+        if e["source"] in ("text",):
+            return Row(**base, kind="definition", check="", status="definition", dimensions="",
+                       note="auto-classified (not individually reviewed): notation, condition or definition "
+                            "in the running text", corrected=None, curated=False)
+        return Row(**base, kind="", check="", status="not-checkable", dimensions="", note="not yet curated",
+                   corrected=None, curated=False)
+    forms = forms_of(c)
+    dims = _dims(c, forms) if c.check != "dimensions" else ""
+    label = _check_label(c)
+    if c.check is None:
+        status = c.status or "not-checkable"
+        note = c.note if status != "not-checkable" else (c.reason + (f"; {c.note}" if c.note else ""))
+        if status == "definition" and dims and not dims.startswith("homogeneous") and c.corrected_forms:
+            cd = _dims(c, forms_of(c, True))
+            if cd.startswith("homogeneous"):
+                return Row(**base, kind=c.kind, check="dimensions", status="discrepancy", dimensions=dims,
+                           note=c.note, corrected=c.corrected, detail=f"printed: {dims}; corrected: {cd}",
+                           seconds=time.perf_counter() - t0)
+        return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
+                   corrected=c.corrected, seconds=time.perf_counter() - t0)
+    out = evaluate(c, forms)
+    if out.passed:
+        status, detail = "verified", out.detail
+    elif not out.available:
+        status, detail = "not-checkable", out.detail
+    elif c.corrected_forms:
+        fixed = evaluate(c, forms_of(c, True), corrected=True)
+        status = "discrepancy"
+        detail = f"printed form fails: {out.detail} | corrected form " + (
+            f"passes: {fixed.detail}" if fixed.passed else f"ALSO FAILS: {fixed.detail}")
+    else:
+        status, detail = "discrepancy", f"printed form fails: {out.detail} (no corrected form curated)"
+    if c.check == "dimensions":
+        dims = out.detail
+    note = c.note if status != "not-checkable" else (out.detail + (f"; {c.note}" if c.note else ""))
+    return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
+               corrected=c.corrected if status == "discrepancy" else None, detail=detail,
+               seconds=time.perf_counter() - t0)
+
+
+def run(section: str | None = None) -> list:
+    """Check every entry (optionally only sections starting with ``section``, e.g. "IV" or "II A")."""
+    rows = []
+    for e, c in load():
+        if section and not (e["section"] == section or e["section"].startswith(section + " ")):
+            continue
+        rows.append(run_entry(e, c))
+    return rows
+
+
+def is_pending(row: Row) -> bool:
+    return row.status == "not-checkable" and any(p in row.note for p in PENDING_PREFIXES)
+
+
+def summary(rows) -> dict:
+    counts = {s: 0 for s in STATUSES}
+    for r in rows:
+        counts[r.status] += 1
+    pending = sum(1 for r in rows if is_pending(r))
+    done = counts["verified"] + counts["discrepancy"]
+    checkable = done + pending
+    by_source = {}
+    for r in rows:
+        by_source[r.source] = by_source.get(r.source, 0) + 1
+    return {
+        "entries": len(rows),
+        "by_source": by_source,
+        "counts": counts,
+        "checkable": checkable,
+        "pending": pending,
+        "coverage": round(done / checkable, 4) if checkable else None,
+        "curated": sum(1 for r in rows if r.curated),
+        "auto_classified": sum(1 for r in rows if not r.curated and r.status == "definition"),
+        "not_curated": sum(1 for r in rows if not r.curated and r.status == "not-checkable"),
+    }

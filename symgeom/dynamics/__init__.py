@@ -1,0 +1,1 @@
+"""Nonlinear dynamics: generated solvers for membranes (and filaments), checked against linear theory."""

@@ -1,0 +1,224 @@
+"""A nearly-flat periodic membrane relaxing in a viscous fluid (generated Monge kernel).
+
+The membrane is the graph z = h(x, y, t) over a doubly periodic box L_x x L_y.  The elastic
+normal force per area is the exact nonlinear
+
+.. math:: f_n = \\hat n\\cdot(\\mathbf f_\\mathrm{bend} + \\mathbf f_\\mathrm{film})
+          = -2\\kappa(\\nabla^2 H + 2H^3 - 2HK) + 2\\gamma H
+
+(eqs. fmembrane, fsoap), evaluated by the generated module ``generated/membrane_monge.py`` from
+spectral derivatives of h.  The solvent is treated with the **flat-membrane Stokes mobility**:
+each Fourier mode of the normal force moves the membrane at
+
+.. math:: \\partial_t \\hat h(\\mathbf q) = \\hat f_n(\\mathbf q) / (4\\eta |\\mathbf q|)
+
+(Sec. IV E, the ripple of the review), i.e. the Stokes flow is solved about the flat plane and the
+in-plane motion of the membrane is neglected.  This is exact to linear order in h and an
+approximation at large slope (hydrodynamic coupling to the curved shape is not resolved).  The
+force f_n is per unit membrane area; with purely normal elastic forces its z-component per
+projected area is f_n n_z sqrt(g) = f_n, so the same field drives dh/dt.
+
+Time stepping: exponential time differencing (ETDRK2, Cox & Matthews 2002) with the exact linear
+rate -(kappa q^3 + gamma q)/(4 eta) integrated exactly, so the stiff bending term sets no time-step
+limit and a small mode relaxes at exactly the linear rate.  The mean height (q = 0) is fixed.
+
+Examples
+--------
+>>> import numpy as np
+>>> m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=0.0, lx=2*np.pi, ly=2*np.pi, nx=16, ny=16))
+>>> float(m.linear_rate(1.0))
+-0.25
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import SymgeomError
+
+__all__ = ["MongeParams", "MongeMembrane", "MongeResult", "DynamicsError"]
+
+
+class DynamicsError(SymgeomError, RuntimeError):
+    """A dynamical run cannot continue (non-finite state, blow-up, inconsistent data)."""
+
+
+@dataclass(frozen=True)
+class MongeParams:
+    """Parameters of the periodic Monge membrane (SI or any consistent units).
+
+    kappa : bending modulus (energy); gamma : tension (energy/area); eta : solvent viscosity;
+    lx, ly : box size; nx, ny : grid points (even).
+    """
+
+    kappa: float
+    eta: float
+    gamma: float = 0.0
+    lx: float = 2 * np.pi
+    ly: float = 2 * np.pi
+    nx: int = 32
+    ny: int = 32
+
+    def __post_init__(self):
+        for name in ("kappa", "eta", "lx", "ly"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v <= 0:
+                raise SymgeomError(f"MongeParams.{name} must be positive and finite, got {v!r}")
+        if not np.isfinite(self.gamma) or self.gamma < 0:
+            raise SymgeomError(f"MongeParams.gamma must be >= 0 (a tension), got {self.gamma!r}")
+        for name in ("nx", "ny"):
+            v = getattr(self, name)
+            if int(v) != v or v < 4 or v % 2:
+                raise SymgeomError(f"MongeParams.{name} must be an even integer >= 4, got {v!r}")
+
+
+@dataclass(frozen=True)
+class MongeResult:
+    """Output of :meth:`MongeMembrane.solve`: times, heights (nt, ny, nx) and energies."""
+
+    t: np.ndarray
+    h: np.ndarray
+    energy: np.ndarray
+    params: MongeParams
+    steps: int = 0
+    info: dict = field(default_factory=dict)
+
+
+def _kernel():
+    from ..codegen import load
+    return load("membrane_monge")
+
+
+class MongeMembrane:
+    """Spectral Monge-patch membrane on a periodic box (see the module docstring)."""
+
+    def __init__(self, params: MongeParams):
+        self.params = params
+        p = params
+        kx = 2 * np.pi * np.fft.fftfreq(p.nx, d=p.lx / p.nx)
+        ky = 2 * np.pi * np.fft.fftfreq(p.ny, d=p.ly / p.ny)
+        self.kx, self.ky = np.meshgrid(kx, ky)  # shape (ny, nx)
+        self.q = np.hypot(self.kx, self.ky)
+        self.x = np.arange(p.nx) * p.lx / p.nx
+        self.y = np.arange(p.ny) * p.ly / p.ny
+        # 2/3-rule dealiasing of the nonlinear remainder
+        self._mask = (np.abs(self.kx) < (2 / 3) * np.abs(kx).max()) & (np.abs(self.ky) < (2 / 3) * np.abs(ky).max())
+        self._mob = np.zeros_like(self.q)
+        nz = self.q > 0
+        self._mob[nz] = 1.0 / (4 * p.eta * self.q[nz])
+        self._kern = _kernel()
+
+    # ------------------------------------------------------------------ physics
+    def linear_rate(self, q):
+        """-(kappa q^3 + gamma q)/(4 eta): the small-amplitude relaxation rate of mode q."""
+        p = self.params
+        q = np.asarray(q, dtype=float)
+        return -(p.kappa * q**3 + p.gamma * q) / (4 * p.eta)
+
+    def jets(self, h: np.ndarray) -> dict:
+        """Spectral derivatives h_x ... h_yyyy of a periodic height field."""
+        H = np.fft.fft2(h)
+        ikx, iky = 1j * self.kx, 1j * self.ky
+        out = {}
+        for nxd in range(5):
+            for nyd in range(5 - nxd):
+                if nxd + nyd == 0:
+                    continue
+                name = "h_" + "x" * nxd + "y" * nyd
+                out[name] = np.real(np.fft.ifft2(H * ikx**nxd * iky**nyd))
+        return out
+
+    def forces(self, h: np.ndarray):
+        """(n.f_bend, n.f_film, H, K, sqrt g) on the grid, from the generated kernel."""
+        j = self.jets(h)
+        args = {k: j[k] for k in ("h_x", "h_y", "h_xx", "h_xy", "h_yy", "h_xxx", "h_xxy", "h_xyy", "h_yyy",
+                                  "h_xxxx", "h_xxxy", "h_xxyy", "h_xyyy", "h_yyyy")}
+        return self._kern.membrane_forces(**args, kappa=self.params.kappa, gamma=self.params.gamma)
+
+    def normal_force(self, h: np.ndarray) -> np.ndarray:
+        f = self.forces(h)
+        return f.bending_force_normal + f.tension_force_normal
+
+    def velocity(self, h: np.ndarray) -> np.ndarray:
+        """dh/dt = F^{-1}[ f_n(q) / (4 eta |q|) ] (flat-membrane Stokes mobility)."""
+        return np.real(np.fft.ifft2(np.fft.fft2(self.normal_force(h)) * self._mob))
+
+    def energy(self, h: np.ndarray) -> float:
+        """E = int [ (kappa/2)(2H)^2 + gamma ] dS over the box (eqs. helf-can, soap film)."""
+        f = self.forces(h)
+        p = self.params
+        dens = (p.kappa / 2 * (2 * f.mean_curvature) ** 2 + p.gamma) * f.sqrt_g
+        return float(dens.mean() * p.lx * p.ly)
+
+    # ------------------------------------------------------------------ time stepping
+    def solve(self, h0: np.ndarray, t_end: float, dt: float, *, save_every: int = 1,
+              max_growth: float = 1e3) -> MongeResult:
+        """Integrate with ETDRK2 from h0 to t_end with step dt.
+
+        Raises :class:`DynamicsError` on non-finite states or blow-up (|h| growing by more than
+        ``max_growth``), reporting the time and keeping the last good state in ``err.state``.
+        """
+        p = self.params
+        h = np.array(h0, dtype=float)
+        if h.shape != (p.ny, p.nx):
+            raise DynamicsError(f"h0 has shape {h.shape}, expected (ny, nx) = {(p.ny, p.nx)}")
+        if not np.all(np.isfinite(h)):
+            raise DynamicsError("h0 contains non-finite values")
+        if not (dt > 0 and np.isfinite(dt)) or not (t_end >= 0):
+            raise DynamicsError(f"need dt > 0 and t_end >= 0, got dt={dt!r}, t_end={t_end!r}")
+        nsteps = int(np.ceil(t_end / dt - 1e-12))
+        dt = t_end / nsteps if nsteps else dt
+        L = self.linear_rate(self.q)
+        E = np.exp(L * dt)
+        z = L * dt
+        # phi1 = (e^z - 1)/z, phi2 = (e^z - 1 - z)/z^2, with series near z = 0
+        small = np.abs(z) < 1e-4
+        zs = np.where(small, 1.0, z)
+        phi1 = np.where(small, 1 + z / 2 + z**2 / 6, np.expm1(zs) / zs)
+        phi2 = np.where(small, 0.5 + z / 6 + z**2 / 24, (np.expm1(zs) - zs) / zs**2)
+
+        def nonlinear(hhat):
+            hh = np.real(np.fft.ifft2(hhat))
+            Nh = np.fft.fft2(self.velocity(hh)) - L * hhat
+            return Nh * self._mask
+
+        hhat = np.fft.fft2(h)
+        ts, hs, es = [0.0], [h.copy()], [self.energy(h)]
+        scale0 = max(np.abs(h).max(), 1e-300)
+        for n in range(1, nsteps + 1):
+            N0 = nonlinear(hhat)
+            a = E * hhat + dt * phi1 * N0
+            N1 = nonlinear(a)
+            new = a + dt * phi2 * (N1 - N0)
+            hn = np.real(np.fft.ifft2(new))
+            if not np.all(np.isfinite(hn)) or np.abs(hn).max() > max_growth * scale0:
+                err = DynamicsError(f"the Monge run blew up at t = {n * dt:.6g} (step {n}); "
+                                    f"last good state at t = {(n - 1) * dt:.6g} kept in err.state")
+                err.state = np.real(np.fft.ifft2(hhat))
+                raise err
+            hhat = new
+            if n % save_every == 0 or n == nsteps:
+                ts.append(n * dt)
+                hs.append(hn)
+                es.append(self.energy(hn))
+        return MongeResult(np.array(ts), np.array(hs), np.array(es), p, nsteps)
+
+    def mode_rate(self, mx: int = 1, my: int = 0, amplitude: float = 1e-6, t_end: float | None = None,
+                  steps: int = 20) -> tuple[float, float]:
+        """Measured relaxation rate of the Fourier mode (mx, my) vs the linear rate.
+
+        Returns ``(measured, linear)``; measured = log(hhat(t)/hhat(0))/t from the nonlinear run.
+        """
+        p = self.params
+        X, Y = np.meshgrid(self.x, self.y)
+        qx, qy = 2 * np.pi * mx / p.lx, 2 * np.pi * my / p.ly
+        q = np.hypot(qx, qy)
+        lin = float(self.linear_rate(q))
+        T = t_end if t_end is not None else 1.0 / abs(lin)
+        h0 = amplitude * np.cos(qx * X + qy * Y)
+        res = self.solve(h0, T, T / steps, save_every=steps)
+        c0 = np.sum(res.h[0] * h0)
+        c1 = np.sum(res.h[-1] * h0)
+        return float(np.log(c1 / c0) / res.t[-1]), lin

@@ -1,0 +1,785 @@
+"""Guven's stress tensor and the force per area of a membrane with any energy density (Sec. IV B).
+
+For an energy E = int E(g_ab, K_ab; fields) dS the auxiliary-variable method of Guven (2004)
+gives the stress (force per length across a curve with conormal p is F^a p_a)
+
+.. math:: \\mathbf{F}^\\alpha = (T^{\\alpha\\beta} + \\mathcal{E}^{\\alpha\\gamma} K_\\gamma^{\\ \\beta})\\,
+          \\mathbf{t}_\\beta - (\\nabla_\\beta \\mathcal{E}^{\\alpha\\beta})\\,\\hat{\\mathbf{n}},
+
+with T^ab = g^ab E + 2 dE/dg_ab (eq. Tab) and E^ab = dE/dK_ab, and the force per area exerted on
+the membrane by its internal stresses, f = nabla_a F^a = -delta E / delta r (per unit area).
+
+Conventions are symgeom's (docs/conventions.md): n = t_1 x t_2 / |...| (outward on the sphere,
+cylinder and surface of revolution), K_ab = n . d_a d_b r, H = K^a_a / 2 (H = -1/R on a sphere).
+With them the review's printed signs hold: f_bend = -2 kappa (nabla^2 H + 2H^3 - 2HK) n
+(eq. fmembrane), f_film = 2 gamma H n + (d_a gamma) g^ab t_b (eq. fsoap).
+
+Examples
+--------
+>>> from symgeom.geometry import charts
+>>> from symgeom.mechanics.energies import helfrich
+>>> import sympy as sp
+>>> S = charts.cylinder()
+>>> sp.factor(normal_force(S, helfrich(kappabar=0)))
+kappa/(2*a**3)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import sympy as sp
+
+from ..algebra import prove_zero
+from ..errors import ChartError, EnergyError
+from ..geometry.surface import Surface, dot
+from ..jets import unknown
+from ..tensor import Tensor
+from .energies import CURVATURE, DET_G, METRIC, Energy, tether_energy
+
+__all__ = [
+    "MembraneMechanics", "MembraneForce", "ExprFrame", "JetRingFrame", "frame", "mechanics", "stress", "force", "normal_force", "force_across",
+    "review_bending_stress", "review_bending_force", "review_soap_stress", "review_soap_force",
+    "review_stretching_force", "ou_yang_helfrich_force", "upper_curvature", "split_force",
+    "TetherResult", "tether",
+]
+
+
+def _surface(surface) -> Surface:
+    if isinstance(surface, str):
+        from ..geometry import charts
+        return charts.get(surface)
+    if not isinstance(surface, Surface):
+        raise ChartError(f"expected a Surface or a chart name, got {type(surface).__name__}; a membrane chart "
+                         f"needs tangents and a normal")
+    return surface
+
+
+def _vsum(vectors):
+    out = sp.zeros(3, 1)
+    for v in vectors:
+        out += v
+    return sp.ImmutableMatrix(out)
+
+
+def upper_curvature(S: Surface) -> sp.ImmutableMatrix:
+    """K^ab = g^ac K_cd g^db."""
+    gi = S.inverse_metric
+    return sp.ImmutableMatrix((gi * S.second_form * gi).applyfunc(S.simp))
+
+
+@dataclass(frozen=True)
+class MembraneForce:
+    """A force per area f split as f = f^a t_a + f_n n.
+
+    Attributes
+    ----------
+    vector : 3x1 ImmutableMatrix
+        Cartesian components of f.
+    normal : expression
+        f_n = n . f.
+    tangential : tuple of 2 expressions
+        Contravariant components f^a = g^ab (t_b . f).
+    """
+
+    vector: sp.ImmutableMatrix
+    normal: object
+    tangential: tuple
+
+
+def split_force(S: Surface, f) -> MembraneForce:
+    """Split a 3-vector force per area into normal and contravariant tangential parts."""
+    f = sp.ImmutableMatrix(f)
+    t, n, gi = S.tangents, S.normal, S.inverse_metric
+    ft = [S.simp(dot(t[b], f)) for b in range(2)]
+    tang = tuple(S.simp(gi[a, 0] * ft[0] + gi[a, 1] * ft[1]) for a in range(2))
+    return MembraneForce(f, S.simp(dot(n, f)), tang)
+
+
+# ------------------------------------------------------------------ scalar frames: exact arithmetic backends
+class ExprFrame:
+    """Scalar geometry of a chart as sympy expressions (used on explicit charts).
+
+    The frame protocol: ``g, gi, K, Kmix`` (2x2 nested lists: g_ab, g^ab, K_ab, K^a_b),
+    ``Gam[c][a][b]`` = Gamma^c_ab, ``H``, ``KG``, ``d(p, a)``, ``simp(p)``, ``lift(expr)``,
+    ``expr(p)``, ``residual(p)`` (an expression that is identically zero iff p is) and
+    ``inv_det`` (1/g).
+    """
+
+    def __init__(self, S: Surface):
+        self.S = S
+        self.g = [[S.metric[a, b] for b in range(2)] for a in range(2)]
+        self.gi = [[S.inverse_metric[a, b] for b in range(2)] for a in range(2)]
+        self.K = [[S.second_form[a, b] for b in range(2)] for a in range(2)]
+        self.Kmix = [[S.shape_operator[a, b] for b in range(2)] for a in range(2)]
+        self.Gam = S.christoffel
+        self.H = S.mean_curvature
+        self.KG = S.gaussian_curvature
+        self.inv_det = S.inv_det_metric
+
+    def d(self, p, a):
+        return self.S.d(p, a)
+
+    def simp(self, p):
+        return self.S.simp(p)
+
+    def lift(self, expr):
+        return self.S.simp(sp.sympify(expr))
+
+    def expr(self, p):
+        """For display: a component that is provably zero is returned as 0."""
+        p = sp.sympify(p)
+        if p != 0 and sp.count_ops(p) < 400 and prove_zero(p).proved:
+            return sp.S.Zero
+        return p
+
+    def residual(self, p):
+        return p
+
+    def lap(self, f):
+        """nabla^2 f = g^ab (d_a d_b f - Gamma^c_ab d_c f)."""
+        df = [self.d(f, c) for c in range(2)]
+        out = 0
+        for a in range(2):
+            for b in range(2):
+                if self.gi[a][b] == 0:
+                    continue
+                out += self.gi[a][b] * (self.d(df[b], a) - sum(self.Gam[c][a][b] * df[c] for c in range(2)))
+        return self.simp(out)
+
+
+class JetRingFrame(ExprFrame):
+    """Scalar geometry of a polynomial-mode chart in the sparse ring QQ[jets, sqrtg, ginv, ...].
+
+    Every quantity is a :class:`sympy.polys.rings.PolyElement`; the total derivative is a ring
+    operation, D(sqrtg) = sqrtg ginv Dg / 2 and D(ginv) = -ginv^2 Dg (g = det g_ab) stay
+    polynomial, and after each step sqrtg^2 is reduced to its square (and sin^2 to 1 - cos^2).
+    :meth:`residual` clears ginv by multiplying through by g^m (nonzero) and returns the reduced
+    numerator as an expression: it is the zero polynomial exactly when the quantity vanishes
+    identically (sqrtg is not a polynomial, so the sqrtg^0 and sqrtg^1 parts vanish separately).
+
+    Parameters
+    ----------
+    S : Surface in polynomial mode
+    exprs : iterable of expressions
+        Further expressions (field values) whose jets and symbols must be generators.
+    max_order : int
+        Highest derivative order of every unknown function kept as a generator.
+    """
+
+    def __init__(self, S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+        from sympy.polys.domains import QQ as _QQ
+        from sympy.polys.rings import ring
+        from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of
+        import itertools
+
+        if not S.polynomial_mode:
+            raise ChartError(f"chart {S.name!r}: the jet ring needs a chart in polynomial mode (no closed-form sqrt g)")
+        self.S = S
+        base = [S.metric, S.second_form, sp.ImmutableMatrix(
+            [S.christoffel[c][a][b] for c in range(2) for a in range(2) for b in range(2)])]
+        exprs = [sp.sympify(e) for e in exprs]
+        funcs = {}
+        for e in base + exprs + [S.position]:
+            for j in jets_of(e):
+                funcs.setdefault((j.function, j.coords), j.assumptions0)
+        gens, self._jet_ix = [], {}
+        for (fn, coords), assum in sorted(funcs.items(), key=lambda kv: kv[0][0]):
+            for orders in itertools.product(range(max_order + 1), repeat=len(coords)):
+                if sum(orders) <= max_order:
+                    j = JetSymbol(fn, coords, orders, **assum)
+                    self._jet_ix[j] = len(gens)
+                    gens.append(j)
+        self._w = S.sqrt_g.free_symbols
+        self.w = next(s for s in sp.sympify(S.sqrt_g).free_symbols if isinstance(s, RootSymbol))
+        self.u = S.inv_det_metric
+        trig, self._back = {}, {}
+        others = set()
+        for e in base + exprs + [self.w.square, self.u.of, S.position]:
+            for f in e.atoms(sp.sin, sp.cos):
+                if f not in trig:
+                    trig[f] = sp.Dummy(("s_" if f.func == sp.sin else "c_") + str(f.args[0]))
+            others |= {s for s in e.free_symbols if not isinstance(s, (JetSymbol, RootSymbol, InverseSymbol))}
+        params = tuple(params)
+        others |= set(symbols)
+        others -= set(params)
+        QQ = _QQ.frac_field(*params) if params else _QQ
+        self._trig = trig
+        for f, dmy in trig.items():
+            self._back[dmy] = f
+        rest = sorted(others, key=sp.default_sort_key)
+        gens += rest + [self.w, self.u] + list(trig.values())
+        self.gens = tuple(gens)
+        self.R = ring(self.gens, QQ)[0]
+        R = self.R
+        self._gen = dict(zip(self.gens, R.gens))
+        self._iw, self._iu = self.gens.index(self.w), self.gens.index(self.u)
+        self._G = R.from_expr(sp.expand(self.w.square))
+        self._detg = R.from_expr(sp.expand(self.u.of))
+        self._sin = {}  # index of s_x -> (index of c_x)
+        for f, dmy in trig.items():
+            if f.func == sp.sin:
+                c = trig.get(sp.cos(f.args[0]))
+                if c is not None:
+                    self._sin[self.gens.index(dmy)] = self.gens.index(c)
+        self._coord_ix = {c: (self.gens.index(c) if c in self.gens else None) for c in S.coords}
+        self._dcache = {}
+        self.g = [[self.lift(S.metric[a, b]) for b in range(2)] for a in range(2)]
+        self.gi = [[self.lift(S.inverse_metric[a, b]) for b in range(2)] for a in range(2)]
+        self.K = [[self.lift(S.second_form[a, b]) for b in range(2)] for a in range(2)]
+        self.Kmix = [[self.simp(sum(self.gi[a][c] * self.K[c][b] for c in range(2))) for b in range(2)]
+                     for a in range(2)]
+        self.Gam = [[[self.lift(S.christoffel[c][a][b]) for b in range(2)] for a in range(2)] for c in range(2)]
+        self.H = self.simp((self.Kmix[0][0] + self.Kmix[1][1]) * R(sp.Rational(1, 2)))
+        self.KG = self.simp((self.K[0][0] * self.K[1][1] - self.K[0][1] * self.K[1][0]) * R.gens[self._iu])
+        self.inv_det = R.gens[self._iu]
+
+    # ---------------------------------------------------------------- conversion
+    def lift(self, expr):
+        """An expression (polynomial in the generators) as a reduced ring element."""
+        expr = sp.sympify(expr)
+        if self._trig:
+            expr = expr.xreplace(self._trig)
+        try:
+            return self.simp(self.R.from_expr(sp.expand(expr) if not expr.is_Atom else expr))
+        except Exception as e:  # a symbol outside the ring or a denominator
+            raise ChartError(f"chart {self.S.name!r}: cannot put {str(expr)[:80]}... in the jet ring ({e})") from None
+
+    def expr(self, p):
+        out = p.as_expr()
+        return out.xreplace(self._back) if self._back else out
+
+    # ---------------------------------------------------------------- reduction and derivative
+    def simp(self, p):
+        """Reduce sqrtg^k (k >= 2) with sqrtg^2 = G and sin^2 = 1 - cos^2."""
+        R = self.R
+        if not isinstance(p, type(R.zero)):
+            p = R(p)
+        iw = self._iw
+        if p.degree(R.gens[iw]) >= 2:
+            p = self._reduce_gen(p, iw, self._G)
+        for i_s, i_c in self._sin.items():
+            if p.degree(R.gens[i_s]) >= 2:
+                p = self._reduce_gen(p, i_s, 1 - R.gens[i_c] ** 2)
+        return p
+
+    def _reduce_gen(self, p, i, sq):
+        R = self.R
+        groups = {}
+        for monom, coeff in p.terms():
+            e = monom[i]
+            m2 = monom[:i] + (e % 2,) + monom[i + 1:]
+            groups.setdefault(e // 2, {})
+            d = groups[e // 2]
+            d[m2] = d.get(m2, 0) + coeff
+        out = R.zero
+        pw = {0: R.one}
+        for q in sorted(groups):
+            if q not in pw:
+                pw[q] = sq ** q
+            out += R.from_dict(groups[q]) * pw[q]
+        return out
+
+    def _dgen(self, i, a):
+        key = (i, a)
+        if key in self._dcache:
+            return self._dcache[key]
+        R, s = self.R, self.gens[i]
+        c = self.S.coords[a]
+        from ..jets import JetSymbol
+        if i == self._iw:
+            out = self.d(self._G, a) * R.gens[self._iw] * R.gens[self._iu] * R(sp.Rational(1, 2))
+            out = out * self._detg_over_G()
+        elif i == self._iu:
+            out = -self.d(self._detg, a) * R.gens[self._iu] ** 2
+        elif isinstance(s, JetSymbol):
+            if c not in s.coords:
+                out = R.zero
+            else:
+                t = s.shift(c)
+                if t not in self._jet_ix:
+                    raise ChartError(f"jet ring of chart {self.S.name!r}: {t} exceeds the maximal derivative order")
+                out = R.gens[self._jet_ix[t]]
+        elif s == c:
+            out = R.one
+        elif s in self._back:
+            f = self._back[s]
+            if f.args[0] != c:
+                out = self.lift(sp.diff(f, c)) if f.args[0].has(c) else R.zero
+            else:
+                out = self.lift(sp.diff(f, c))
+        else:
+            out = R.zero
+        self._dcache[key] = out
+        return out
+
+    def _detg_over_G(self):
+        """det g / sqrtg.square (the square factor taken out of the root), as a ring element."""
+        if not hasattr(self, "_ratio"):
+            q, r = self._detg.div(self._G)
+            if r != 0:
+                raise ChartError(f"chart {self.S.name!r}: sqrtg.square does not divide det g")
+            self._ratio = q
+        return self._ratio
+
+    def d(self, p, a):
+        """Total derivative along coordinate ``a`` (a ring operation)."""
+        R = self.R
+        if not isinstance(p, type(R.zero)):
+            p = R(p)
+        if p == 0:
+            return R.zero
+        degs = p.degrees()
+        out = R.zero
+        for i, dg in enumerate(degs):
+            if dg <= 0:
+                continue
+            Dg = self._dgen(i, a)
+            if Dg == 0:
+                continue
+            out += p.diff(R.gens[i]) * Dg
+        return self.simp(out)
+
+    # ---------------------------------------------------------------- exact zero
+    def residual(self, p):
+        """The numerator of ``p`` with ginv cleared (times g^m) as an expression; 0 iff p vanishes."""
+        p = self.simp(p)
+        if p == 0:
+            return sp.S.Zero
+        i = self._iu
+        groups = {}
+        for monom, coeff in p.terms():
+            e = monom[i]
+            m2 = monom[:i] + (0,) + monom[i + 1:]
+            groups.setdefault(e, {})[m2] = coeff
+        m = max(groups)
+        out = self.R.zero
+        for e, dct in groups.items():
+            out += self.R.from_dict(dct) * self._detg ** (m - e)
+        return self.expr(self.simp(out))
+
+    def is_zero(self, p) -> bool:
+        return self.residual(p) == 0
+
+
+def frame(S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+    """The fastest exact scalar frame of ``S``: the jet ring in polynomial mode, expressions otherwise.
+
+    ``params`` form the coefficient field QQ(params) of the ring (so 1/phi_0 is allowed).
+    """
+    if S.polynomial_mode:
+        return JetRingFrame(S, exprs, max_order, params, symbols)
+    return ExprFrame(S)
+
+
+class MembraneMechanics:
+    """Stress and force of ``energy`` on ``surface`` (immutable; every quantity a cached property).
+
+    The scalar frame components are computed exactly in :func:`frame` (the jet ring on
+    polynomial-mode charts): F^a = M^ab t_b + lambda^a n with M^ab = T^ab + E^ag K_g^b and
+    lambda^a = -nabla_b E^ab, and f = f^b t_b + f_n n.
+
+    Parameters
+    ----------
+    surface : Surface or str
+        The chart (or its catalogue name).
+    energy : Energy
+    fields : dict, optional
+        Value on the chart of each field of the energy (keys: field symbols or names).  By default
+        a field ``gamma`` becomes the unknown function gamma(xi^1, xi^2) of the chart's coordinates.
+    max_order : int
+        Highest jet order kept by the jet ring (4th derivatives of r appear in f_bend).
+
+    Examples
+    --------
+    >>> from symgeom.geometry import charts
+    >>> from symgeom.mechanics.energies import soap_film
+    >>> M = MembraneMechanics(charts.sphere(), soap_film())
+    >>> M.force.normal
+    -2*gamma/R
+    """
+
+    def __init__(self, surface, energy: Energy, fields: dict | None = None, *, max_order: int = 5):
+        S = _surface(surface)
+        if not isinstance(energy, Energy):
+            raise EnergyError(f"expected an Energy, got {type(energy).__name__}")
+        vals = {}
+        given = dict(fields or {})
+        byname = {f.name: f for f in energy.fields}
+        for k, v in given.items():
+            key = byname.get(k) if isinstance(k, str) else k
+            if key not in energy.fields:
+                raise EnergyError(f"energy {energy.name!r} has no field {k!r} (fields: "
+                                  f"{', '.join(map(str, energy.fields)) or 'none'})")
+            vals[key] = sp.sympify(v)
+        for f in energy.fields:
+            vals.setdefault(f, unknown(f.name, *S.coords, real=True))
+        self.surface = S
+        self.energy = energy
+        self.field_values = vals
+        self.max_order = max_order
+
+    def __repr__(self):
+        return f"MembraneMechanics({self.surface.name!r}, {self.energy.name!r})"
+
+    @cached_property
+    def _domain_params(self) -> tuple:
+        """Parameters that must be in the coefficient field: those in a denominator of T or E^ab."""
+        out = set()
+        for e in list(self.energy.T) + list(self.energy.E_K):
+            _num, den, _m = self._split(e)
+            out |= den.free_symbols
+        return tuple(p for p in self.energy.parameters if p in out)
+
+    @cached_property
+    def frame(self):
+        """The exact scalar backend (:class:`JetRingFrame` or :class:`ExprFrame`)."""
+        return frame(self.surface, list(self.field_values.values()), self.max_order, self._domain_params,
+                     self.energy.parameters)
+
+    # ------------------------------------------------------------------ placeholders -> chart
+    def _split(self, expr):
+        expr = sp.together(sp.sympify(expr))
+        num, den = sp.fraction(expr)
+        m = 0
+        while den.has(*METRIC.free_symbols):
+            q = sp.cancel(den / DET_G)
+            if sp.fraction(q)[1].has(*METRIC.free_symbols):
+                break
+            den, m = q, m + 1
+        return num, den, m
+
+    def on_chart(self, expr):
+        """A placeholder expression evaluated on the chart (sympy); 1/det g -> ``inv_det_metric``."""
+        S = self.surface
+        num, den, m = self._split(expr)
+        reps = {}
+        for a in range(2):
+            for b in range(a, 2):
+                reps[METRIC[a, b]] = S.metric[a, b]
+                reps[CURVATURE[a, b]] = S.second_form[a, b]
+        reps.update(self.field_values)
+        val = num.xreplace(reps) * S.inv_det_metric**m
+        if den != 1:
+            val = val / den.xreplace(reps)
+        return S.simp(val)
+
+    def lift(self, expr):
+        """A placeholder expression evaluated on the chart, in the frame's arithmetic."""
+        Fr = self.frame
+        num, den, m = self._split(expr)
+        base = {}
+        for a in range(2):
+            for b in range(a, 2):
+                base[METRIC[a, b]] = Fr.g[a][b]
+                base[CURVATURE[a, b]] = Fr.K[a][b]
+        for f, v in self.field_values.items():
+            base[f] = Fr.lift(v)
+        gens = [s for s in base if num.has(s)]
+        if den.free_symbols & set(base):
+            raise EnergyError(f"energy {self.energy.name!r}: denominator {den} is not a power of det g")
+        if not gens:
+            val = Fr.lift(num)
+        else:
+            P = sp.Poly(num, *gens)
+            val = 0
+            for monom, coeff in P.terms():
+                t = Fr.lift(coeff)
+                for s, k in zip(gens, monom):
+                    if k:
+                        t = t * base[s] ** k
+                val = val + t
+        val = val * Fr.inv_det**m
+        if den != 1:
+            val = val * Fr.lift(1 / den)
+        return Fr.simp(val)
+
+    # ------------------------------------------------------------------ frame components
+    @cached_property
+    def T_frame(self):
+        return [[self.lift(self.energy.T[a, b]) for b in range(2)] for a in range(2)]
+
+    @cached_property
+    def E_frame(self):
+        return [[self.lift(self.energy.E_K[a, b]) for b in range(2)] for a in range(2)]
+
+    @cached_property
+    def M_frame(self):
+        """M^ab = T^ab + E^ag K_gd g^db."""
+        Fr, T, E = self.frame, self.T_frame, self.E_frame
+        if all(E[a][b] == 0 for a in range(2) for b in range(2)):
+            return T
+        EK = [[sum(E[a][c] * Fr.K[c][d] for c in range(2)) for d in range(2)] for a in range(2)]
+        return [[Fr.simp(T[a][b] + sum(EK[a][d] * Fr.gi[d][b] for d in range(2))) for b in range(2)]
+                for a in range(2)]
+
+    @cached_property
+    def lam_frame(self):
+        """lambda^a = -nabla_b E^ab = -(d_b E^ab + Gamma^a_bc E^cb + Gamma^b_bc E^ac)."""
+        Fr, E = self.frame, self.E_frame
+        if all(E[a][b] == 0 for a in range(2) for b in range(2)):
+            return [Fr.lift(0), Fr.lift(0)]
+        G = Fr.Gam
+        out = []
+        for a in range(2):
+            e = sum(Fr.d(E[a][b], b) for b in range(2))
+            e += sum(G[a][b][c] * E[c][b] + G[b][b][c] * E[a][c] for b in range(2) for c in range(2))
+            out.append(Fr.simp(-e))
+        return out
+
+    @cached_property
+    def force_frame(self):
+        """(f^1, f^2, f_n) in the frame: f = (nabla_a M^ab - lambda^a K_a^b) t_b + (M^ab K_ab + nabla_a lambda^a) n.
+
+        Uses the Gauss--Weingarten equations nabla_a t_b = K_ab n, d_a n = -K_a^b t_b (eqs. dadtb,
+        Weingarten); :attr:`force_vector_direct` differentiates the Cartesian components instead.
+        """
+        Fr, M, lam = self.frame, self.M_frame, self.lam_frame
+        G, K, Kmix = Fr.Gam, Fr.K, Fr.Kmix
+        tang = []
+        for b in range(2):
+            e = sum(Fr.d(M[a][b], a) for a in range(2))
+            e += sum(G[a][a][c] * M[c][b] + G[b][a][c] * M[a][c] for a in range(2) for c in range(2))
+            e -= sum(lam[a] * Kmix[b][a] for a in range(2))
+            tang.append(Fr.simp(e))
+        divlam = sum(Fr.d(lam[a], a) for a in range(2)) + sum(G[a][a][c] * lam[c] for a in range(2) for c in range(2))
+        fn = Fr.simp(sum(M[a][b] * K[a][b] for a in range(2) for b in range(2)) + divlam)
+        return tang[0], tang[1], fn
+
+    # ------------------------------------------------------------------ sympy views
+    @cached_property
+    def T(self) -> Tensor:
+        """T^ab = g^ab E + 2 dE/dg_ab (eq. Tab), on the chart."""
+        return Tensor(self.surface, lambda a, b: self.frame.expr(self.T_frame[a][b]), "uu")
+
+    @cached_property
+    def E_K(self) -> Tensor:
+        """E^ab = dE/dK_ab, on the chart."""
+        return Tensor(self.surface, lambda a, b: self.frame.expr(self.E_frame[a][b]), "uu")
+
+    @cached_property
+    def density(self):
+        """The energy density E on the chart."""
+        return self.on_chart(self.energy.density)
+
+    @cached_property
+    def div_E_K(self) -> Tensor:
+        """nabla_b E^ab (upper index a), from Tensor.covariant_derivative of the 'uu' tensor E^ab."""
+        S = self.surface
+        if all(v == 0 for v in self.E_K.components.values()):
+            return Tensor(S, [0, 0], "u")
+        return self.E_K.covariant_derivative().contract(0, 2).applyfunc(S.simp)
+
+    @cached_property
+    def M(self) -> sp.ImmutableMatrix:
+        """M^ab = T^ab + E^ag K_g^b (so F^a = M^ab t_b + lambda^a n)."""
+        return sp.ImmutableMatrix(2, 2, lambda a, b: self.frame.expr(self.M_frame[a][b]))
+
+    @cached_property
+    def lam(self) -> tuple:
+        """lambda^a = -nabla_b E^ab."""
+        return tuple(self.frame.expr(v) for v in self.lam_frame)
+
+    @cached_property
+    def stress(self) -> Tensor:
+        """F^a = (T^ab + E^ag K_g^b) t_b - (nabla_b E^ab) n, a Tensor 'u' with 3-vector components."""
+        S = self.surface
+        t, n = S.tangents, S.normal
+        comps = {}
+        for a in range(2):
+            v = self.M[a, 0] * t[0] + self.M[a, 1] * t[1] + self.lam[a] * n
+            comps[(a,)] = v.applyfunc(S.simp)
+        return Tensor(S, comps, "u")
+
+    @cached_property
+    def force(self) -> MembraneForce:
+        """f = nabla_a F^a: 3-vector, normal part and contravariant tangential components."""
+        S, Fr = self.surface, self.frame
+        f1, f2, fn = (Fr.expr(v) for v in self.force_frame)
+        vec = (f1 * S.tangents[0] + f2 * S.tangents[1] + fn * S.normal).applyfunc(S.simp)
+        return MembraneForce(sp.ImmutableMatrix(vec), fn, (f1, f2))
+
+    @cached_property
+    def force_vector(self) -> sp.ImmutableMatrix:
+        """f = nabla_a F^a as a 3-vector."""
+        return self.force.vector
+
+    @cached_property
+    def normal_force(self):
+        """f_n = n . nabla_a F^a."""
+        return self.frame.expr(self.force_frame[2])
+
+    @cached_property
+    def force_vector_direct(self) -> sp.ImmutableMatrix:
+        """f = d_a F^a + Gamma^a_ab F^b on the Cartesian components (no Gauss--Weingarten; slower)."""
+        S = self.surface
+        F = self.stress
+        G = S.christoffel
+        terms = [S.d(F[a], a) for a in range(2)]
+        for b in range(2):
+            gam = S.simp(G[0][0][b] + G[1][1][b])
+            if gam != 0:
+                terms.append(gam * F[b])
+        return sp.ImmutableMatrix(_vsum(terms).applyfunc(S.simp))
+
+    def force_across(self, conormal) -> sp.ImmutableMatrix:
+        """Force per length F^a p_a across a curve with conormal p (lower components, or a Tensor)."""
+        S = self.surface
+        if isinstance(conormal, Tensor):
+            p = conormal.lower(0) if conormal.indices == ("u",) else conormal
+            p = [p[0], p[1]]
+        else:
+            p = [sp.sympify(c) for c in conormal]
+            if len(p) != 2:
+                raise ChartError(f"a conormal has 2 covariant components p_a, got {conormal!r}")
+        F = self.stress
+        return sp.ImmutableMatrix((F[0] * p[0] + F[1] * p[1]).applyfunc(S.simp))
+
+
+def mechanics(surface, energy: Energy, fields: dict | None = None) -> MembraneMechanics:
+    """The :class:`MembraneMechanics` of ``energy`` on ``surface`` (reuse it to avoid recomputation)."""
+    return MembraneMechanics(surface, energy, fields)
+
+
+def stress(surface, energy: Energy, fields: dict | None = None) -> Tensor:
+    """Guven's stress F^a (Tensor 'u' with 3-vector components) of ``energy`` on ``surface``."""
+    return MembraneMechanics(surface, energy, fields).stress
+
+
+def force(surface, energy: Energy, fields: dict | None = None) -> MembraneForce:
+    """f = nabla_a F^a with its normal part n.f and tangential components f^a."""
+    return MembraneMechanics(surface, energy, fields).force
+
+
+def normal_force(surface, energy: Energy, fields: dict | None = None):
+    """n . f, the normal force per area (f = -delta E / delta r per area).
+
+    >>> from symgeom.geometry import charts
+    >>> from symgeom.mechanics.energies import soap_film
+    >>> normal_force(charts.cylinder(), soap_film())
+    -gamma/a
+    """
+    return MembraneMechanics(surface, energy, fields).normal_force
+
+
+def force_across(surface, energy: Energy, conormal, fields: dict | None = None) -> sp.ImmutableMatrix:
+    """F^a p_a for a conormal with covariant components p_a."""
+    return MembraneMechanics(surface, energy, fields).force_across(conormal)
+
+
+# ------------------------------------------------------------------ the review's closed forms
+def review_bending_stress(S: Surface, kappa) -> Tensor:
+    """F^a_bend = 2 kappa [(g^ab H^2 - H K^ab) t_b - (nabla^a H) n] (eq. Fabend)."""
+    H, gi, Ku, t, n = S.mean_curvature, S.inverse_metric, upper_curvature(S), S.tangents, S.normal
+    dH = [S.d(H, b) for b in range(2)]
+    comps = {}
+    for a in range(2):
+        v = _vsum([(gi[a, b] * H**2 - H * Ku[a, b]) * t[b] for b in range(2)])
+        v = v - (gi[a, 0] * dH[0] + gi[a, 1] * dH[1]) * n
+        comps[(a,)] = (2 * kappa * v).applyfunc(S.simp)
+    return Tensor(S, comps, "u")
+
+
+def review_bending_force(S: Surface, kappa) -> sp.ImmutableMatrix:
+    """f_bend = -2 kappa (nabla^2 H + 2H^3 - 2HK) n (eq. fmembrane)."""
+    H, K = S.mean_curvature, S.gaussian_curvature
+    fn = S.simp(-2 * kappa * (S.laplace_beltrami(H) + 2 * H**3 - 2 * H * K))
+    return sp.ImmutableMatrix((fn * S.normal).applyfunc(S.simp))
+
+
+def review_soap_stress(S: Surface, gamma) -> Tensor:
+    """F^a_film = gamma g^ab t_b (eq. soapstress)."""
+    gi, t = S.inverse_metric, S.tangents
+    return Tensor(S, {(a,): (gamma * (gi[a, 0] * t[0] + gi[a, 1] * t[1])).applyfunc(S.simp) for a in range(2)}, "u")
+
+
+def _grad_up(S, f):
+    gi = S.inverse_metric
+    d = [S.d(f, b) for b in range(2)]
+    return _vsum([(gi[a, 0] * d[0] + gi[a, 1] * d[1]) * S.tangents[a] for a in range(2)])
+
+
+def review_soap_force(S: Surface, gamma) -> sp.ImmutableMatrix:
+    """f_film = 2 gamma H n + (d_a gamma) g^ab t_b (eq. fsoap; gamma may be a field)."""
+    v = 2 * gamma * S.mean_curvature * S.normal + _grad_up(S, gamma)
+    return sp.ImmutableMatrix(v.applyfunc(S.simp))
+
+
+def review_stretching_force(S: Surface, p2d) -> sp.ImmutableMatrix:
+    """f_s = -2 p_2d H n - (d_a p_2d) g^ab t_b (after eq. Fas)."""
+    v = -2 * p2d * S.mean_curvature * S.normal - _grad_up(S, p2d)
+    return sp.ImmutableMatrix(v.applyfunc(S.simp))
+
+
+def ou_yang_helfrich_force(S: Surface, kappa, c0) -> sp.ImmutableMatrix:
+    """Normal force of E = (kappa/2)(2H - c_0)^2 from the Ou-Yang--Helfrich shape equation.
+
+    Ou-Yang Zhong-can and W. Helfrich, PRL 59, 2486 (1987); PRA 39, 5280 (1989): for
+    F = (k/2) int (c_1 + c_2 - c_0')^2 dA + lambda A + Delta p V,
+    Delta p - 2 lambda H + k (2H + c_0')(2H^2 - c_0' H - 2K) + k nabla^2 (2H) = 0, with their
+    H = -(c_1 + c_2)/2 (= -1/R on a sphere, as ours) and Delta p = p_out - p_in.  Their
+    energy is ours with c_0' = -c_0, and their bending terms are -n.f, so
+
+    f = -kappa [2 nabla^2 H + (2H - c_0)(2H^2 + c_0 H - 2K)] n.
+    """
+    H, K = S.mean_curvature, S.gaussian_curvature
+    fn = S.simp(-kappa * (2 * S.laplace_beltrami(H) + (2 * H - c0) * (2 * H**2 + c0 * H - 2 * K)))
+    return sp.ImmutableMatrix((fn * S.normal).applyfunc(S.simp))
+
+
+# ------------------------------------------------------------------ the tether (Sec. IV B)
+@dataclass(frozen=True)
+class TetherResult:
+    """The cylindrical tether of radius R with E = gamma + (kappa/2)(2H)^2 (Sec. IV B).
+
+    ``normal_force`` is n.f at radius R; ``radius`` the root R = sqrt(kappa/(2 gamma)) of it;
+    ``F_z`` and ``F_phi`` the forces per length (F^a p_a with the unit conormals z_hat and phi_hat)
+    across a circle of constant z and a line of constant phi, as coefficients of z_hat and phi_hat,
+    at radius R (``*_eq`` at equilibrium); ``total_force`` = 2 pi R F_z at equilibrium
+    (= 2 pi sqrt(2 kappa gamma)); ``R`` is the radius symbol.
+    """
+
+    R: sp.Symbol
+    normal_force: object
+    radius: object
+    F_z: object
+    F_phi: object
+    F_z_eq: object
+    F_phi_eq: object
+    total_force: object
+    residual: tuple
+
+
+def tether(kappa=None, gamma=None) -> TetherResult:
+    """Equilibrium radius, forces per length and holding force of a tether (Sec. IV B).
+
+    >>> import sympy as sp
+    >>> k, g = sp.symbols('kappa gamma', positive=True)
+    >>> r = tether(k, g)
+    >>> r.radius, r.F_z_eq, r.F_phi_eq, r.total_force
+    (sqrt(2)*sqrt(kappa)/(2*sqrt(gamma)), 2*gamma, 0, 2*sqrt(2)*pi*sqrt(gamma)*sqrt(kappa))
+    """
+    from ..geometry import charts
+    kappa = sp.Symbol("kappa", positive=True) if kappa is None else sp.sympify(kappa)
+    gamma = sp.Symbol("gamma", positive=True) if gamma is None else sp.sympify(gamma)
+    R = sp.Symbol("R", positive=True)
+    S = charts.cylinder(R)
+    M = MembraneMechanics(S, tether_energy(gamma, kappa))
+    fn = sp.factor(M.normal_force)
+    roots = [r for r in sp.solve(sp.numer(sp.together(fn)), R) if r.is_positive is not False]
+    if len(roots) != 1:
+        raise EnergyError(f"tether: expected one positive equilibrium radius, got {roots}")
+    Req = roots[0]
+    ph = S.coords[0]
+    zhat = sp.ImmutableMatrix([0, 0, 1])
+    phihat = sp.ImmutableMatrix([-sp.sin(ph), sp.cos(ph), 0])
+    # unit conormals: p = z_hat -> p_a = t_a . z_hat = (0, 1); p = phi_hat -> p_a = (R, 0)
+    Fz_vec = M.force_across([dot(t, zhat) for t in S.tangents])
+    Fph_vec = M.force_across([sp.simplify(dot(t, phihat)) for t in S.tangents])
+    Fz = sp.simplify(dot(Fz_vec, zhat))
+    Fph = sp.simplify(dot(Fph_vec, phihat))
+    residual = tuple(Fz_vec - Fz * zhat) + tuple(Fph_vec - Fph * phihat)
+    Fz_eq = sp.simplify(Fz.subs(R, Req))
+    total = sp.simplify(2 * sp.pi * Req * Fz_eq)
+    return TetherResult(R, fn, Req, Fz, Fph, Fz_eq, sp.simplify(Fph.subs(R, Req)), total, residual)

@@ -1,0 +1,507 @@
+"""Inextensible, unshearable elastic rods: director frames, energies, moments and forces (Sec. III A, B).
+
+The configuration of a rod is an orthonormal, right-handed frame of directors d_1, d_2, d_3 at each
+arclength s (and time t), with d_3 = r' (unshearable, inextensible).  A :class:`DirectorFrame` is
+the rotation matrix whose columns are the directors; :func:`euler_frame` builds a generic one from
+three unknown Euler-angle jet functions phi, theta, psi of (s, t), so that every identity proved on
+it holds for every (sufficiently smooth) rod configuration.
+
+* strains: d_a' = Omega x d_a (eq. Omstrain), Omega = (1/2) sum_a d_a x d_a', and
+  Omega_1 = d_2' . d_3 with the other two by cyclic permutation;
+* a :class:`RodEnergy` is any density E(Omega_1, Omega_2, Omega_3) (eq. genE) with declared moduli;
+  :func:`kirchhoff` is eq. st_rodE, :func:`curved_rod` an anisotropic, intrinsically curved and
+  twisted rod (beyond the review);
+* :class:`RodStatics` gives the constitutive law M_a = dE/dOmega_a, the moment M = M_a d_a, the
+  force F = d_3 x M' + Lambda_F d_3 solving the transverse moment balance (eq. mombal), and the
+  twisting moment per length m = d_3 . M';
+* :func:`kirchhoff_moment` and :func:`kirchhoff_force` are the review's eqs. Melas and F.
+
+The variational derivation (eqs. vecdOm, dO1-dO3, deltachi1-2, MdOm1-3, fdr3, mombal) is in
+:mod:`symgeom.mechanics.rod_variation`; the equations of motion in
+:mod:`symgeom.mechanics.rod_motion`.
+
+Examples
+--------
+>>> from symgeom.algebra import prove_zero
+>>> fr = euler_frame()
+>>> prove_zero(fr.omstrain_residuals).status
+'proved'
+>>> kirchhoff().moments
+(A*Omega1, A*Omega2, C*Omega3)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import sympy as sp
+
+from ..algebra import prove_zero
+from ..errors import EnergyError, FrameError
+from ..geometry.surface import cross, dot
+from ..jets import total_diff, unknown
+
+__all__ = [
+    "S", "T", "OMEGA", "DirectorFrame", "euler_frame", "frame_from_matrix", "strain_vector_of",
+    "strains_of", "reduce_trig", "skew", "RodEnergy", "kirchhoff", "curved_rod", "RodStatics",
+    "kirchhoff_moment", "kirchhoff_force", "vec",
+]
+
+S, T = sp.symbols("s t", real=True)
+"""Arclength s (a material coordinate for an inextensible rod) and time t."""
+
+OMEGA = sp.symbols("Omega1 Omega2 Omega3", real=True)
+"""The strain symbols Omega_1, Omega_2, Omega_3 in which a :class:`RodEnergy` is written."""
+
+
+def vec(components) -> sp.ImmutableMatrix:
+    """A 3x1 column vector."""
+    return sp.ImmutableMatrix(list(components))
+
+
+def skew(v) -> sp.ImmutableMatrix:
+    """The matrix [v]_x with [v]_x w = v x w."""
+    return sp.ImmutableMatrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+
+def _zero3():
+    return sp.zeros(3, 1)
+
+
+def strain_vector_of(matrix, s, matrix_s=None) -> sp.Matrix:
+    """Omega = (1/2) sum_a d_a x d_a' for the frame whose columns are the d_a (eq. Omstrain).
+
+    For an orthonormal frame d_a' = Omega x d_a implies sum_a d_a x (Omega x d_a) = 2 Omega.
+    ``matrix_s`` is d(matrix)/ds when already known.
+    """
+    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
+    out = _zero3()
+    for a in range(3):
+        out += sp.Matrix(cross(matrix[:, a], Rs[:, a]))
+    return out / 2
+
+
+def strains_of(matrix, s, matrix_s=None) -> tuple:
+    """(Omega_1, Omega_2, Omega_3) with Omega_1 = d_2' . d_3 and cyclic permutations (Sec. III A)."""
+    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
+    return tuple(dot(Rs[:, (a + 1) % 3], matrix[:, (a + 2) % 3]) for a in range(3))
+
+
+def reduce_trig(expr):
+    """Exact normal form of ``expr`` modulo sin(x)^2 + cos(x)^2 = 1 for each angle x.
+
+    The numerator of ``expr`` is written as a polynomial in sin(x), cos(x) (one pair per distinct
+    argument x, e.g. each Euler-angle jet) and the other symbols, and every sin(x)^2 is replaced by
+    1 - cos(x)^2.  The relations {sin(x)^2 + cos(x)^2 - 1} form a Groebner basis (pairwise coprime
+    leading terms), so the result is the canonical remainder: it is 0 exactly when the expression
+    vanishes identically on the product of circles, i.e. for all angles.  The reduced numerator
+    over the original denominator is returned; a zero result is then proved instantly by
+    :func:`symgeom.algebra.prove_zero`, which keeps proofs of frame identities fast.
+
+    >>> x = sp.Symbol('x')
+    >>> reduce_trig(sp.sin(x)**4 - sp.cos(x)**4 + 2*sp.cos(x)**2 - 1)
+    0
+    """
+    from sympy.polys.rings import ring
+
+    expr = sp.sympify(expr)
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(reduce_trig)
+    args = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+    if not args:
+        return expr
+    num, den = expr, sp.S.One
+    if any(isinstance(a, sp.Pow) and a.exp.is_negative for a in sp.preorder_traversal(expr)):
+        num, den = sp.fraction(sp.together(expr))
+    rep, back, pairs = {}, {}, []
+    for a in args:
+        sn, cs = sp.Dummy("sin"), sp.Dummy("cos")
+        rep[sp.sin(a)], rep[sp.cos(a)] = sn, cs
+        back[sn], back[cs] = sp.sin(a), sp.cos(a)
+        pairs.append((sn, cs))
+    p = num.xreplace(rep)
+    if p.atoms(sp.Function):  # other transcendental functions: leave it to prove_zero
+        return expr
+    gens = sorted(p.free_symbols, key=sp.default_sort_key)
+    R = ring(gens, sp.QQ)[0]
+    try:
+        pe = R(p)
+    except Exception:  # not a polynomial over QQ: leave it to prove_zero
+        return expr
+    idx = {g: i for i, g in enumerate(gens)}
+    for sn, cs in pairs:
+        if sn not in idx:
+            continue
+        i = idx[sn]
+        one_minus = 1 - R.gens[idx[cs]] ** 2 if cs in idx else R.one
+        groups: dict = {}
+        for mon, c in pe.terms():
+            m2 = list(mon)
+            q, m2[i] = divmod(mon[i], 2)
+            g = groups.setdefault(q, {})
+            g[tuple(m2)] = g.get(tuple(m2), 0) + c
+        pe = R.zero
+        for q, d in groups.items():
+            pe += R.from_dict(d) * (one_minus ** q if q else R.one)
+    out = pe.as_expr().xreplace(back) if pe != 0 else sp.S.Zero
+    return out / den if out != 0 else sp.S.Zero
+
+
+@dataclass(frozen=True)
+class DirectorFrame:
+    """An orthonormal right-handed frame of directors d_1, d_2, d_3 (columns of ``matrix``).
+
+    Parameters
+    ----------
+    matrix : 3x3 sympy matrix
+        Columns d_1, d_2, d_3, functions (through jets or explicitly) of ``s`` and ``t``.
+    s, t : Symbol
+        Arclength and time.  ``t`` may be None for a static frame.
+    check : bool
+        Prove R^T R = 1 and d_1 x d_2 = d_3 exactly; a frame failing either raises FrameError.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> R = sp.Symbol('R', positive=True)
+    >>> c, n = sp.cos(S / R), sp.sin(S / R)
+    >>> fr = DirectorFrame(sp.Matrix([[-n, 0, c], [c, 0, n], [0, 1, 0]]), S, None)
+    >>> [sp.simplify(w) for w in fr.strains]
+    [0, 1/R, 0]
+    """
+
+    matrix: sp.ImmutableMatrix
+    s: sp.Symbol = S
+    t: sp.Symbol | None = T
+    check: bool = field(default=True, compare=False)
+
+    def __post_init__(self):
+        try:
+            m = sp.ImmutableMatrix(self.matrix)
+        except Exception as e:  # pragma: no cover - sympy conversion errors
+            raise FrameError(f"director frame must be a 3x3 matrix: {e}") from e
+        if m.shape != (3, 3):
+            raise FrameError(f"director frame must be a 3x3 matrix, got shape {m.shape}")
+        object.__setattr__(self, "matrix", m)
+        if self.check:
+            gram = m.T * m - sp.eye(3)
+            z = prove_zero(gram)
+            if not z.proved:
+                raise FrameError(f"director frame is not orthonormal (R^T R - 1 {z.status}: {z.detail})")
+            hand = cross(m[:, 0], m[:, 1]) - m[:, 2]
+            z = prove_zero(hand)
+            if not z.proved:
+                raise FrameError("director frame is not right-handed: d_1 x d_2 != d_3")
+
+    # -- directors ---------------------------------------------------------------------------
+    @cached_property
+    def directors(self) -> tuple:
+        """(d_1, d_2, d_3) as 3x1 matrices."""
+        return tuple(sp.ImmutableMatrix(self.matrix[:, a]) for a in range(3))
+
+    @property
+    def d1(self):
+        return self.directors[0]
+
+    @property
+    def d2(self):
+        return self.directors[1]
+
+    @property
+    def d3(self):
+        """The tangent d_3 = r' (unshearable rod)."""
+        return self.directors[2]
+
+    def ds(self, expr):
+        """Total derivative along arclength, ' = d/ds."""
+        return total_diff(expr, self.s)
+
+    def dt(self, expr):
+        """Total derivative along time (at fixed material point s)."""
+        if self.t is None:
+            raise FrameError("this frame is static (t=None)")
+        return total_diff(expr, self.t)
+
+    def components(self, v) -> tuple:
+        """Body-frame components (v . d_1, v . d_2, v . d_3)."""
+        return tuple(dot(v, d) for d in self.directors)
+
+    def vector(self, comps) -> sp.Matrix:
+        """sum_a comps[a] d_a."""
+        out = _zero3()
+        for c, d in zip(comps, self.directors):
+            out += c * sp.Matrix(d)
+        return out
+
+    # -- strains and angular velocity --------------------------------------------------------
+    @cached_property
+    def matrix_s(self) -> sp.ImmutableMatrix:
+        """dR/ds (columns d_a')."""
+        return sp.ImmutableMatrix(total_diff(self.matrix, self.s))
+
+    @cached_property
+    def strain_vector(self) -> sp.Matrix:
+        """Omega = Omega_a d_a (eq. Omstrain), as (1/2) sum_a d_a x d_a'."""
+        return strain_vector_of(self.matrix, self.s, self.matrix_s)
+
+    @cached_property
+    def strains(self) -> tuple:
+        """(Omega_1, Omega_2, Omega_3), Omega_1 = d_2' . d_3 and cyclic."""
+        return strains_of(self.matrix, self.s, self.matrix_s)
+
+    @cached_property
+    def curvature_squared(self):
+        """kappa^2 = Omega_1^2 + Omega_2^2 = |d_3'|^2."""
+        return self.strains[0] ** 2 + self.strains[1] ** 2
+
+    @cached_property
+    def angular_velocity(self) -> sp.Matrix:
+        """omega with d_t d_a = omega x d_a (eq. ddt), as (1/2) sum_a d_a x d_t d_a."""
+        if self.t is None:
+            raise FrameError("this frame is static (t=None): no angular velocity")
+        out = _zero3()
+        for d in self.directors:
+            out += sp.Matrix(cross(d, self.dt(d)))
+        return out / 2
+
+    @cached_property
+    def angular_velocity_components(self) -> tuple:
+        """(omega_1, omega_2, omega_3) = omega . d_a."""
+        return self.components(self.angular_velocity)
+
+    @cached_property
+    def omstrain_residuals(self) -> list:
+        """d_a' - Omega x d_a and Omega . d_a - Omega_a (eq. Omstrain and the definition of Omega_a)."""
+        out = []
+        W = self.strain_vector
+        for a, d in enumerate(self.directors):
+            out.extend(list(self.ds(d) - cross(W, d)))
+            out.append(dot(W, d) - self.strains[a])
+        return out
+
+
+def euler_frame(s=S, t=T, names=("phi", "theta", "psi"), check: bool = False) -> DirectorFrame:
+    """A generic director frame R = R_z(phi) R_y(theta) R_z(psi) (z-y-z Euler angles).
+
+    phi, theta, psi are unknown jet functions of (s, t) (of s alone when ``t`` is None).  The
+    matrix is orthonormal exactly (``check=True`` proves it again).
+
+    >>> euler_frame().d3.T
+    Matrix([[sin(theta)*cos(phi), sin(phi)*sin(theta), cos(theta)]])
+    """
+    coords = (s,) if t is None else (s, t)
+    phi, th, psi = (unknown(n, *coords) for n in names)
+
+    def rz(a):
+        c, n = sp.cos(a), sp.sin(a)
+        return sp.Matrix([[c, -n, 0], [n, c, 0], [0, 0, 1]])
+
+    def ry(a):
+        c, n = sp.cos(a), sp.sin(a)
+        return sp.Matrix([[c, 0, n], [0, 1, 0], [-n, 0, c]])
+
+    return DirectorFrame(sp.ImmutableMatrix(rz(phi) * ry(th) * rz(psi)), s, t, check=check)
+
+
+def frame_from_matrix(matrix, s=S, t=None) -> DirectorFrame:
+    """A checked frame (raises FrameError unless orthonormal and right-handed)."""
+    return DirectorFrame(sp.ImmutableMatrix(matrix), s, t, check=True)
+
+
+# ------------------------------------------------------------------------------------- energies
+@dataclass(frozen=True)
+class RodEnergy:
+    """An energy density E(Omega_1, Omega_2, Omega_3) per unit length (eq. genE).
+
+    Parameters
+    ----------
+    density : sympy expression
+        In the strain symbols :data:`OMEGA` and the declared ``moduli`` only.
+    moduli : tuple of Symbol
+        Material constants (bend/twist moduli, intrinsic curvatures).
+    name : str
+
+    Raises
+    ------
+    EnergyError
+        If the density contains any other symbol, or a modulus is also a strain symbol.
+
+    Examples
+    --------
+    >>> A = sp.Symbol('A')
+    >>> RodEnergy(A / 2 * OMEGA[0] ** 2, (A,)).moments
+    (A*Omega1, 0, 0)
+    """
+
+    density: sp.Expr
+    moduli: tuple = ()
+    name: str = "rod"
+
+    def __post_init__(self):
+        try:
+            dens = sp.sympify(self.density)
+        except (sp.SympifyError, TypeError) as e:
+            raise EnergyError(f"energy density is not a sympy expression: {e}") from e
+        mods = tuple(self.moduli)
+        if not all(isinstance(m, sp.Symbol) for m in mods):
+            raise EnergyError(f"moduli must be sympy Symbols, got {mods}")
+        if set(mods) & set(OMEGA):
+            raise EnergyError("a modulus cannot be a strain symbol Omega_a")
+        if not isinstance(dens, sp.Expr) or dens.has(sp.Derivative, sp.Integral):
+            raise EnergyError("energy density must be an algebraic expression in Omega_1..3 (no strain gradients)")
+        extra = dens.free_symbols - set(OMEGA) - set(mods)
+        if extra:
+            raise EnergyError(f"energy {self.name!r} depends on undeclared symbols "
+                              f"{sorted(map(str, extra))}; declare them as moduli")
+        if dens.atoms(sp.core.function.AppliedUndef):
+            raise EnergyError("energy density contains undefined functions")
+        object.__setattr__(self, "density", dens)
+        object.__setattr__(self, "moduli", mods)
+
+    @cached_property
+    def moments(self) -> tuple:
+        """Constitutive law M_a = dE/dOmega_a, in the strain symbols."""
+        return tuple(sp.factor_terms(sp.diff(self.density, w)) for w in OMEGA)
+
+    def at(self, strains):
+        """The density evaluated at given strains (e.g. a frame's)."""
+        return self.density.xreplace(dict(zip(OMEGA, strains)))
+
+    def moments_at(self, strains) -> tuple:
+        """M_a at given strains."""
+        rep = dict(zip(OMEGA, strains))
+        return tuple(m.xreplace(rep) for m in self.moments)
+
+    @cached_property
+    def isotropic_bending(self):
+        """(A, G) when E = A/2 (Omega_1^2 + Omega_2^2) + G(Omega_3) with A a constant, else None.
+
+        These are the energies whose force can be written in terms of the centerline r alone (the
+        form used by eq. F and by the equations of motion of Sec. III E).
+        """
+        w1, w2, w3 = OMEGA
+        M1, M2, _ = self.moments
+        A = sp.cancel(M1 / w1) if M1 != 0 else sp.S.Zero
+        if A == 0 or A.free_symbols & set(OMEGA):
+            return None
+        if sp.expand(M2 - A * w2) != 0:
+            return None
+        G = sp.expand(self.density - A / 2 * (w1**2 + w2**2))
+        if G.free_symbols & {w1, w2}:
+            return None
+        return A, G
+
+
+def kirchhoff(A=None, C=None) -> RodEnergy:
+    """E = A/2 (Omega_1^2 + Omega_2^2) + C/2 Omega_3^2 (eq. st_rodE).
+
+    >>> kirchhoff().density
+    A*(Omega1**2 + Omega2**2)/2 + C*Omega3**2/2
+    """
+    A = sp.Symbol("A", positive=True) if A is None else A
+    C = sp.Symbol("C", positive=True) if C is None else C
+    w1, w2, w3 = OMEGA
+    return RodEnergy(A / 2 * (w1**2 + w2**2) + C / 2 * w3**2, (A, C), "kirchhoff")
+
+
+def curved_rod(A1=None, A2=None, C=None, k1=None, tau0=None) -> RodEnergy:
+    """E = A1/2 (Omega_1 - k1)^2 + A2/2 Omega_2^2 + C/2 (Omega_3 - tau0)^2 (beyond the review).
+
+    An anisotropic rod (bend moduli A1 != A2) with intrinsic curvature k1 about d_1 and intrinsic
+    twist tau0.
+
+    >>> curved_rod().moments
+    (A1*(Omega1 - k1), A2*Omega2, C*(Omega3 - tau0))
+    """
+    P = lambda n: sp.Symbol(n, positive=True)  # noqa: E731
+    A1 = P("A1") if A1 is None else A1
+    A2 = P("A2") if A2 is None else A2
+    C = P("C") if C is None else C
+    k1 = sp.Symbol("k1", real=True) if k1 is None else k1
+    tau0 = sp.Symbol("tau0", real=True) if tau0 is None else tau0
+    w1, w2, w3 = OMEGA
+    return RodEnergy(A1 / 2 * (w1 - k1) ** 2 + A2 / 2 * w2**2 + C / 2 * (w3 - tau0) ** 2,
+                     (A1, A2, C, k1, tau0), "curved")
+
+
+# ------------------------------------------------------------------------------------- statics
+@dataclass(frozen=True)
+class RodStatics:
+    """Moment, force and twisting moment of a rod with energy ``energy`` in frame ``frame``.
+
+    The moment balance m d_3 = M' + d_3 x F (eq. mombal) determines the transverse force,
+    F_perp = d_3 x M', and m = d_3 . M'; the tangential force Lambda_F = F . d_3 is left free
+    (a Lagrange multiplier for inextensibility).  For the Kirchhoff rod the review's Lambda of
+    eq. F is Lambda_F - A kappa^2 (since -A r''' has the tangential part A kappa^2 r').
+
+    Examples
+    --------
+    >>> st = RodStatics(kirchhoff(), euler_frame(t=None))
+    >>> from symgeom.algebra import prove_zero
+    >>> prove_zero(st.moment_balance_residual).status
+    'proved'
+    """
+
+    energy: RodEnergy
+    frame: DirectorFrame
+    tension_name: str = "LambdaF"
+
+    @cached_property
+    def strains(self) -> tuple:
+        return self.frame.strains
+
+    @cached_property
+    def moment_components(self) -> tuple:
+        """M_a = dE/dOmega_a at the frame's strains."""
+        return self.energy.moments_at(self.strains)
+
+    @cached_property
+    def moment(self) -> sp.Matrix:
+        """M = M_a d_a."""
+        return self.frame.vector(self.moment_components)
+
+    @cached_property
+    def tension(self):
+        """Lambda_F = F . d_3, an unknown jet of the frame's coordinates."""
+        coords = (self.frame.s,) if self.frame.t is None else (self.frame.s, self.frame.t)
+        return unknown(self.tension_name, *coords)
+
+    @cached_property
+    def moment_derivative(self) -> sp.Matrix:
+        return self.frame.ds(sp.Matrix(self.moment))
+
+    @cached_property
+    def force(self) -> sp.Matrix:
+        """F = d_3 x M' + Lambda_F d_3: the general solution of the transverse part of eq. mombal."""
+        d3 = self.frame.d3
+        return sp.Matrix(cross(d3, self.moment_derivative)) + self.tension * sp.Matrix(d3)
+
+    @cached_property
+    def twisting_moment(self):
+        """m = d_3 . M' (tangential part of eq. mombal)."""
+        return dot(self.frame.d3, self.moment_derivative)
+
+    @cached_property
+    def force_density(self) -> sp.Matrix:
+        """f = F' (force per length the rod exerts on the medium)."""
+        return self.frame.ds(self.force)
+
+    @cached_property
+    def moment_balance_residual(self) -> sp.Matrix:
+        """M' + d_3 x F - m d_3 (eq. mombal): zero for every frame."""
+        d3 = self.frame.d3
+        return self.moment_derivative + sp.Matrix(cross(d3, self.force)) - self.twisting_moment * sp.Matrix(d3)
+
+
+def kirchhoff_moment(frame: DirectorFrame, A, C) -> sp.Matrix:
+    """M = A d_3 x d_3' + C Omega_3 d_3 (eq. Melas)."""
+    d3 = frame.d3
+    return sp.Matrix(cross(d3, frame.ds(d3))) * A + C * frame.strains[2] * sp.Matrix(d3)
+
+
+def kirchhoff_force(frame: DirectorFrame, A, C, Lam) -> sp.Matrix:
+    """F = -A r''' + C Omega_3 r' x r'' + Lambda r' (eq. F) with r' = d_3."""
+    d3 = frame.d3
+    d3s = frame.ds(d3)
+    return (-A * frame.ds(d3s) + C * frame.strains[2] * sp.Matrix(cross(d3, d3s)) + Lam * sp.Matrix(d3))

@@ -1,0 +1,306 @@
+"""Membrane mechanics: energies, Guven's stress and force, closed forms, tether, viscous force, CLI."""
+
+import pytest
+import sympy as sp
+
+from symgeom.algebra import clear_inverses, prove_zero
+from symgeom.errors import ChartError, EnergyError, SymgeomError
+from symgeom.geometry import charts
+from symgeom.jets import RootSymbol, jets_of, unknown
+from symgeom.mechanics import energies as en
+from symgeom.mechanics.membrane import (MembraneMechanics, force, force_across, normal_force,
+                                        review_bending_force, stress, tether)
+from symgeom.mechanics.viscous import ViscousMechanics, review_fvisint, viscous_force, viscous_stress
+from symgeom.verify import membrane_identities as mi
+
+kappa, kappabar, gamma, c0, mu = sp.symbols("kappa kappabar gamma c_0 mu")
+
+
+def proved(residuals):
+    return prove_zero(list(residuals)).proved
+
+
+# ---------------------------------------------------------------- energies
+def test_energy_rejects_undeclared_symbols_and_names_them():
+    with pytest.raises(EnergyError, match="undeclared symbols x"):
+        en.Energy(sp.Symbol("x") * en.MEAN_CURVATURE)
+    with pytest.raises(EnergyError, match="MEAN_CURVATURE"):
+        en.Energy(sp.Symbol("H") ** 2)
+    x = sp.Symbol("x")
+    with pytest.raises(EnergyError, match="declare a field"):
+        en.Energy(sp.Function("gamma")(x), parameters=("x",))
+    with pytest.raises(EnergyError, match="both as field and parameter"):
+        en.Energy(gamma, fields=("gamma",), parameters=("gamma",))
+    with pytest.raises(EnergyError, match="conserved"):
+        en.Energy(gamma, parameters=("gamma",), conserved=("gamma",))
+    with pytest.raises(EnergyError, match="chart quantities"):
+        en.Energy(unknown("h", x) * gamma, parameters=("gamma",))
+    with pytest.raises(EnergyError, match="unknown energy"):
+        en.get("nonsense")
+    assert isinstance(en.EnergyError("x"), SymgeomError)
+
+
+def test_symmetric_derivative_convention():
+    # off-diagonal: half the partial with respect to the single symbol g_12
+    assert en.sym_diff(en.DET_G, en.METRIC, 0, 1) == -en.g12
+    assert en.sym_diff(en.DET_G, en.METRIC, 0, 0) == en.g22
+    # d g^ab / d g_cd = -(g^ac g^bd + g^ad g^bc)/2 (the review's formula) for every index combination
+    gi = en.INVERSE_METRIC
+    for a in range(2):
+        for b in range(2):
+            for c in range(2):
+                for d in range(2):
+                    lhs = en.sym_diff(gi[a, b], en.METRIC, c, d)
+                    rhs = -(gi[a, c] * gi[b, d] + gi[a, d] * gi[b, c]) / 2
+                    assert sp.cancel(lhs - rhs) == 0
+
+
+@pytest.mark.parametrize("E", [en.helfrich(), en.soap_film(), en.soap_film(field=True), en.spontaneous_curvature(),
+                               en.stretching(), en.tether_energy(),
+                               en.Energy(sp.Symbol("a") * en.MEAN_CURVATURE**3 + en.K11 * en.g22,
+                                         parameters=("a",))])
+def test_two_forms_of_Tab_agree(E):
+    assert all(r == 0 for r in E.check_tab_forms())
+
+
+def test_stretching_pressure_and_stress():
+    E = en.stretching()
+    phi, phi0, phi1, k = sp.symbols("phi phi_0 phi_1 k")
+    p = en.pressure_2d(E)
+    Es = E.density
+    assert sp.cancel(p + (Es - phi * sp.diff(Es, phi))) == 0
+    assert en.linearize(p, phi, phi0, phi1) == k * phi1 / phi0
+    # T_s = -p_2d g^ab (eq. Fas), from delta(sqrt g phi) = 0
+    assert all(sp.cancel(E.T[a, b] + p * en.INVERSE_METRIC[a, b]) == 0 for a in range(2) for b in range(2))
+    # without particle conservation the stress would differ (the constraint matters)
+    plain = en.Energy(Es, fields=("phi",), parameters=("k", "phi_0"))
+    assert sp.cancel(plain.T[0, 0] + p * en.INVERSE_METRIC[0, 0]) != 0
+
+
+def test_helfrich_E_ab():
+    E = en.helfrich(kappa, kappabar=0)
+    assert all(sp.cancel(E.E_K[a, b] - 2 * kappa * en.MEAN_CURVATURE * en.INVERSE_METRIC[a, b]) == 0
+               for a in range(2) for b in range(2))
+
+
+def test_energy_sum():
+    E = en.soap_film(gamma) + en.helfrich(kappa, kappabar=0)
+    assert set(E.parameters) == {gamma, kappa}
+    assert sp.cancel(E.density - en.tether_energy(gamma, kappa).density) == 0
+
+
+# ---------------------------------------------------------------- closed forms on explicit charts
+def test_sphere_forces():
+    S = charts.sphere()
+    R = sp.Symbol("R", positive=True)
+    assert sp.simplify(normal_force(S, en.helfrich(kappa, kappabar))) == 0
+    f = force(S, en.soap_film(gamma))
+    assert sp.simplify(f.normal + 2 * gamma / R) == 0 and f.tangential == (0, 0)
+    fs = normal_force(S, en.spontaneous_curvature(kappa, c0))
+    assert sp.simplify(fs + kappa * c0 * (2 + c0 * R) / R**2) == 0
+
+
+def test_cylinder_forces():
+    S = charts.cylinder()
+    a = sp.Symbol("a", positive=True)
+    f = force(S, en.helfrich(kappa, kappabar=0))
+    assert sp.simplify(f.normal - kappa / (2 * a**3)) == 0
+    assert all(sp.simplify(t) == 0 for t in f.tangential)
+    assert sp.simplify(normal_force(S, en.soap_film(gamma)) + gamma / a) == 0
+    # force per length across a circle z = const (p = z_hat): kappa/(2a^2) + gamma along z_hat
+    Fz = force_across(S, en.tether_energy(gamma, kappa), [0, 1])
+    assert [sp.simplify(c) for c in Fz] == [0, 0, sp.simplify(gamma + kappa / (2 * a**2))]
+
+
+def test_tether():
+    k, g = sp.symbols("kappa gamma", positive=True)
+    r = tether(k, g)
+    R = r.R
+    assert sp.simplify(r.radius - sp.sqrt(k / (2 * g))) == 0
+    assert sp.simplify(r.normal_force - (-g / R + k / (2 * R**3))) == 0
+    assert sp.simplify(r.F_phi - (g - k / (2 * R**2))) == 0
+    assert sp.simplify(r.F_z - (g + k / (2 * R**2))) == 0
+    assert r.F_z_eq == 2 * g and r.F_phi_eq == 0
+    assert sp.simplify(r.total_force - 2 * sp.pi * sp.sqrt(2 * k * g)) == 0
+    # the review's "4 pi gamma" is 2 pi R F^z / R: the holding force is 4 pi gamma R
+    assert sp.simplify(r.total_force - 4 * sp.pi * g * r.radius) == 0
+    assert all(sp.simplify(c) == 0 for c in r.residual)
+
+
+def test_stress_tensor_api():
+    S = charts.cylinder()
+    F = stress(S, en.soap_film(gamma))
+    assert F.indices == ("u",)
+    a, ph = sp.Symbol("a", positive=True), S.coords[0]
+    assert sp.simplify(F[0] - gamma / a**2 * S.tangents[0]) == sp.zeros(3, 1)
+    assert sp.simplify(F[1] - gamma * S.tangents[1]) == sp.zeros(3, 1)
+    del ph
+
+
+def test_mechanics_errors():
+    with pytest.raises(ChartError):
+        MembraneMechanics(42, en.helfrich())
+    with pytest.raises(ChartError, match="unknown chart"):
+        MembraneMechanics("nochart", en.helfrich())
+    with pytest.raises(EnergyError, match="no field"):
+        MembraneMechanics("monge", en.soap_film(), fields={"beta": 1})
+    with pytest.raises(EnergyError):
+        MembraneMechanics("monge", "helfrich")
+
+
+# ---------------------------------------------------------------- the identities (fast charts)
+FAST = ("monge", "revolution", "cylinder")
+
+
+@pytest.mark.parametrize("check", [mi.f_bend, mi.f_bend_stress, mi.kbar_divergence_free, mi.soap_film,
+                                   mi.stretching_force, mi.spontaneous_shape])
+@pytest.mark.parametrize("name", FAST)
+def test_membrane_identities(check, name):
+    assert proved(check(name))
+
+
+@pytest.mark.parametrize("name", ["sphere", "perturbed_tube"])
+def test_f_bend_more_charts(name):
+    assert proved(mi.f_bend(name))
+
+
+def test_identity_can_fail():
+    """The f_bend check is not vacuous: the opposite sign, or a missing 2H^3 term, is refuted."""
+    M = MembraneMechanics("monge", en.helfrich(kappa, kappabar=0))
+    Fr = M.frame
+    fn = M.force_frame[2]
+    H, K = Fr.H, Fr.KG
+    k = Fr.lift(kappa)
+    wrong_sign = Fr.residual(fn - 2 * k * (Fr.lap(H) + 2 * H**3 - 2 * H * K))
+    missing = Fr.residual(fn + 2 * k * (Fr.lap(H) - 2 * H * K))
+    assert prove_zero(wrong_sign).status == "failed"
+    assert prove_zero(missing).status == "failed"
+
+
+def test_cartesian_divergence_agrees_with_frame():
+    assert proved(mi.f_bend_cartesian("revolution"))
+
+
+def test_kbar_stress_vanishes_on_sphere():
+    assert proved(mi.kbar_divergence_free("sphere"))
+
+
+def _at_zero_jets(expr):
+    """expr at vanishing jets: sqrtg -> sqrt(square at 0), ginv -> 1/(det g at 0)."""
+    from symgeom.jets import InverseSymbol
+    e = sp.sympify(expr)
+    zero = {j: 0 for j in jets_of(e)}
+    reps = dict(zero)
+    for s_ in e.free_symbols:
+        if isinstance(s_, RootSymbol):
+            reps[s_] = sp.sqrt(s_.square.xreplace({j: 0 for j in jets_of(s_.square)}))
+        elif isinstance(s_, InverseSymbol):
+            reps[s_] = 1 / s_.of.xreplace({j: 0 for j in jets_of(s_.of)})
+    return e.xreplace(reps)
+
+
+def test_monge_linearized_bending_force():
+    """To first order in h, n.f_bend = -kappa nabla^4 h (eq. ftot).
+
+    sqrtg = sqrt(1 + h_x^2 + h_y^2) and ginv = 1/(1 + h_x^2 + h_y^2) are 1 + O(h^2), so the linear
+    part is the part of degree 1 in the jets with sqrtg = ginv = 1.
+    """
+    S = charts.monge()
+    fn = normal_force(S, en.helfrich(kappa, kappabar))
+    from symgeom.jets import InverseSymbol
+    e = sp.expand(fn.xreplace({s_: 1 for s_ in fn.free_symbols if isinstance(s_, (RootSymbol, InverseSymbol))}))
+    js = jets_of(e)
+    eps = sp.Symbol("eps")
+    lin = sp.expand(e.xreplace({j: eps * j for j in js})).coeff(eps, 1)
+    x, y = S.coords
+    h = unknown("h", x, y, real=True)
+    from symgeom.jets import jet
+    assert sp.expand(lin + kappa * (jet(h, x, x, x, x) + 2 * jet(h, x, x, y, y) + jet(h, y, y, y, y))) == 0
+
+
+def test_perturbed_tube_normal_forces():
+    """The unperturbed tube: n.f_bend = kappa/(2a^3), n.f_film = -gamma/a (Sec. IV E)."""
+    S = charts.perturbed_tube()
+    a = sp.Symbol("a", positive=True)
+    for E, val in [(en.helfrich(kappa, kappabar=0), kappa / (2 * a**3)), (en.soap_film(gamma), -gamma / a)]:
+        fn = _at_zero_jets(normal_force(S, E))
+        assert sp.simplify(fn - val) == 0
+
+
+# ---------------------------------------------------------------- viscous
+@pytest.mark.parametrize("name", ["monge", "revolution", "perturbed_tube"])
+def test_viscous_force(name):
+    assert proved(mi.viscous_force(name))
+
+
+@pytest.mark.slow
+def test_viscous_fixed_sphere():
+    assert proved(mi.viscous_force("sphere"))
+
+
+def test_viscous_printed_form_needs_incompressibility():
+    vm = ViscousMechanics("monge")
+    Fr = vm.frame
+    printed = review_fvisint(vm)
+    f = vm.force_frame
+    assert Fr.residual(f[2] - printed[2]) == 0          # the normal part holds for any V
+    assert prove_zero(Fr.residual(f[0] - printed[0])).status == "failed"  # the tangential part does not
+    # the difference is exactly mu nabla^b D, D = nabla_a V^a - 2 H V_n
+    D = vm.divergence_defect
+    dD = [Fr.d(D, c) for c in range(2)]
+    mu_ = Fr.lift(mu)
+    assert all(Fr.residual(f[b] - printed[b] - mu_ * sum(Fr.gi[b][c] * dD[c] for c in range(2))) == 0
+               for b in range(2))
+
+
+def test_viscous_api():
+    S = charts.cylinder()
+    a = sp.Symbol("a", positive=True)
+    U = sp.Symbol("U")
+    F = viscous_stress(S, V=(0, 0), Vn=U)
+    assert F.indices == ("u",)
+    f = viscous_force(S, V=(0, 0), Vn=U)
+    assert sp.simplify(f.normal + 2 * U * mu / a**2) == 0
+    from symgeom.errors import IndexPositionError
+    from symgeom.tensor import Tensor
+    with pytest.raises(IndexPositionError):
+        ViscousMechanics(S, V=Tensor(S, [0, 0], "d"))
+
+
+# ---------------------------------------------------------------- CLI
+def test_cli_derive(capsys):
+    from symgeom.cli import main
+    assert main(["derive", "membrane", "--energy", "soap", "--chart", "sphere"]) == 0
+    out = capsys.readouterr().out
+    assert "f_n = -2*gamma/R" in out
+    assert main(["derive", "membrane", "--energy", "tether", "--chart", "cylinder", "--latex"]) == 0
+    assert "\\gamma" in capsys.readouterr().out
+    assert main(["derive", "membrane", "--energy", "kappa*H**2 + x", "--param", "kappa"]) == 2
+    assert "undeclared symbols x" in capsys.readouterr().err
+    assert main(["derive", "membrane", "--energy", "helfrich", "--chart", "nochart"]) == 2
+    assert "unknown chart" in capsys.readouterr().err
+    assert main(["derive", "membrane", "--energy", "nonsense"]) == 2
+    assert "unknown energy" in capsys.readouterr().err
+    assert main(["derive", "membrane", "--energy", "kappa*(2*H)**2/2", "--param", "kappa", "--chart", "cylinder"]) == 0
+    assert "f_n = kappa/(2*a**3)" in capsys.readouterr().out
+
+
+def test_bench_symgeom_route():
+    from symgeom.bench.membrane import symgeom_route
+    seconds, status = symgeom_route()
+    assert status == "proved" and seconds > 0
+
+
+def test_cli_derive_dispatches_rod(capsys):
+    """`derive rod` is handed to symgeom.mechanics.rod_cli when that module exists."""
+    pytest.importorskip("symgeom.mechanics.rod_cli")
+    from symgeom.cli import main
+    assert main(["derive", "rod"]) == 0
+    assert capsys.readouterr().out.strip()
+
+
+@pytest.mark.parametrize("name", ["revolution", "monge", "sphere"])
+def test_tensor_covariant_derivative_route_agrees(name):
+    """nabla_b E^ab from Tensor.covariant_derivative (sympy) equals the frame's -lambda^a."""
+    M = MembraneMechanics(name, en.spontaneous_curvature(kappa, c0))
+    assert proved([M.div_E_K[a] + M.lam[a] for a in range(2)])

@@ -96,3 +96,28 @@ def test_bad_input():
     bad[0, 3] = np.inf
     with pytest.raises(DynamicsError, match="non-finite"):
         rod.solve(bad, None, 1.0, 0.1)
+
+
+def test_hinged_base_decay_matches_beam_theory():
+    """Hinged-free: x(0) = x''(0) = 0; lowest flexible mode has tan(beta) = tanh(beta), beta = 3.9266."""
+    from scipy.optimize import brentq
+    b = brentq(lambda x: np.tan(x) - np.tanh(x), 3.5, 4.2)
+    rod = Filament(P, base=End("hinged"), tip=End("free"))
+    s = rod.s
+    phi = np.sin(b * s) + np.sinh(b * s) * np.sin(b) / np.sinh(b)
+    r0 = straight_state(P)
+    r0[0] = 1e-6 * phi
+    T = 1.0 / b**4
+    res = rod.solve(r0, None, T, T / 200, save_every=200)
+    w = rod._weights()
+    measured = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
+    assert abs(measured / b**4 - 1) < 1e-4
+
+
+def test_uniform_background_flow_advects_the_rod():
+    """A uniform flow U moves a free rod rigidly with U (no drag, no deformation)."""
+    U = np.array([0.3, -0.2, 0.1])
+    rod = Filament(P, base=End("free"), tip=End("free"), flow=lambda x: U)
+    r0 = straight_state(P)
+    res = rod.solve(r0, None, 0.5, 0.01, save_every=50)
+    assert np.allclose(res.r[-1], r0 + 0.5 * U[:, None], atol=1e-10)

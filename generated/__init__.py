@@ -13,6 +13,8 @@ membrane_axisymmetric
     Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 filament_rft
     Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
+tube
+    Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 """
 
-__all__ = ["membrane_monge", "membrane_axisymmetric", "filament_rft", ]
+__all__ = ["membrane_monge", "membrane_axisymmetric", "filament_rft", "tube", ]

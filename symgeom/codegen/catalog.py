@@ -19,7 +19,7 @@ force 2 gamma H (eq. fsoap, uniform gamma), H, K, sqrt(g) and all five at once.
 Examples
 --------
 >>> [e.name for e in entries()]
-['membrane_monge', 'membrane_axisymmetric', 'filament_rft']
+['membrane_monge', 'membrane_axisymmetric', 'filament_rft', 'tube']
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import SpecError
 from .spec import FunctionSpec, Input, ModuleSpec, Output
 
-__all__ = ["Entry", "entries", "get", "membrane_monge", "membrane_axisymmetric", "filament_rft",
+__all__ = ["Entry", "entries", "get", "membrane_monge", "membrane_axisymmetric", "filament_rft", "tube",
            "membrane_expressions",
            "azimuth_free", "MEMBRANE_SIGN_NOTE"]
 
@@ -279,10 +279,90 @@ def filament_rft() -> ModuleSpec:
                                   "twistable Kirchhoff rod under resistive force theory. " + FILAMENT_NOTE)
 
 
+def _tube_parts():
+    """N_I, N_K, Den of Lambda/a = N_I N_K / Den from the derived Stokes solution, in exponentially
+    scaled Bessel functions i_n = e^{-x} I_n(x), k_n = e^{x} K_n(x) (every exponential cancels)."""
+    from ..stability.stokes_tube import TubeStokes
+    x = sp.Symbol("x", positive=True)
+    La = TubeStokes().dynamical_factor
+    xs = [s_ for s_ in La.free_symbols if s_.name == "x"]
+    if len(xs) != 1:
+        raise SpecError(f"tube: the dynamical factor must depend on x only, got {La.free_symbols}")
+    La = La.xreplace({xs[0]: x})
+    i0, i1, k0, k1 = sp.symbols("i0 i1 k0 k1", positive=True)
+    sc = {sp.besseli(0, x): i0 * sp.exp(x), sp.besseli(1, x): i1 * sp.exp(x),
+          sp.besselk(0, x): k0 * sp.exp(-x), sp.besselk(1, x): k1 * sp.exp(-x)}
+    num, den = sp.fraction(La)
+    NI = [f for f in sp.Mul.make_args(num) if f.has(sp.besseli) and not f.has(sp.besselk)]
+    NK = [f for f in sp.Mul.make_args(num) if f.has(sp.besselk) and not f.has(sp.besseli)]
+    rest = [f for f in sp.Mul.make_args(num) if f not in NI + NK]
+    if len(NI) != 1 or len(NK) != 1 or sp.Mul(*rest) != 1:
+        raise SpecError("tube: unexpected structure of the derived dynamical factor")
+    # the small-x branch sums N_I = x (I_0^2 - I_1^2) - 2 I_0 I_1 from its series: check it is this factor
+    I0_, I1_ = sp.besseli(0, x), sp.besseli(1, x)
+    if sp.expand(NI[0] - (x * (I0_**2 - I1_**2) - 2 * I0_ * I1_)) != 0:
+        raise SpecError("tube: the derived N_I is not the factor whose series the small-x branch sums")
+    parts = {"N_I": NI[0], "N_K": NK[0], "Den": den}
+    scale = {"N_I": sp.exp(-2 * x), "N_K": sp.exp(2 * x), "Den": sp.S.One}
+    out = {}
+    for k, e in parts.items():
+        e2 = sp.powsimp(sp.expand(e.xreplace(sc) * scale[k]))
+        if e2.has(sp.exp):
+            raise SpecError(f"tube: exponentials do not cancel in {k}")
+        out[k] = e2
+    return x, (i0, i1, k0, k1), out
+
+
+@lru_cache(maxsize=None)
+def tube() -> ModuleSpec:
+    """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV F)."""
+    from ..stability import tube as numerics
+    from ..stability.tube_linear import TubeLinearization
+    x, (i0, i1, k0, k1), P = _tube_parts()
+    xin = Input("x", x, "field", "1", "x = q a")
+    bess = [Input(n, s_, "field", "1", d) for n, s_, d in (
+        ("i0", i0, "exp(-x) I_0(x)"), ("i1", i1, "exp(-x) I_1(x)"),
+        ("k0", k0, "exp(x) K_0(x)"), ("k1", k1, "exp(x) K_1(x)"))]
+    parts = FunctionSpec(
+        "dynamical_factor_parts", (xin, *bess),
+        tuple(Output(k, P[k], "1", d) for k, d in (
+            ("N_I", "exp(-2x) x (I_0^2 - I_1^2) - 2 I_0 I_1 (scaled numerator factor)"),
+            ("N_K", "exp(2x) [x (K_0^2 - K_1^2) + 2 K_0 K_1] (scaled numerator factor)"),
+            ("Den", "the denominator (no exponential)"))),
+        kind="pointwise", summary="Scaled factors of Lambda/a = N_I N_K / Den (derived axisymmetric Stokes "
+        "flow inside and outside the tube, no slip at rho = a).", equation="(unlabelled, after gispk)",
+        tuple_name="DynamicalFactorParts")
+    T = TubeLinearization()
+    g = T.growth_rate
+    syms = {s_.name: s_ for s_ in g.free_symbols}
+    inv_l = sp.Symbol("inv_l", nonnegative=True)
+    gx = sp.Symbol("x", positive=True)
+    g = sp.cancel(g.xreplace({syms["l"]: 1 / inv_l, syms["x"]: gx}))
+    growth = FunctionSpec(
+        "growth_rate_kernel",
+        (Input("x", gx, "field", "1", "x = q a"), Input("pbar", syms["pbar"], "parameter", "1", "p a^3/kappa"),
+         Input("Lambda_a", syms["Lambda_a"], "field", "1", "dynamical factor Lambda/a"),
+         Input("inv_l", inv_l, "parameter", "1", "a / l_SD (0 for l_SD = inf)")),
+        (Output("growth_rate", g, "1", "lambda mu a^2/kappa"),),
+        kind="pointwise", summary="Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived "
+        "by symgeom.stability.tube_linear.", equation="polygrowth")
+    return ModuleSpec("tube", "Pearling and buckling of a tubular polymersome: dynamical factor and growth rate "
+                      "(generated from symgeom's Stokes solution and linearization).", (parts, growth),
+                      section="Sec. IV F, eq. (polygrowth)", template="tube_module.j2", fast=False,
+                      description="dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = "
+                                  "lambda mu a^2/kappa, vectorized, with lsd_over_a = numpy.inf allowed. The "
+                                  "naive Bessel formula overflows for qa > ~700 and cancels for small qa: the "
+                                  "evaluation uses scaled Bessel functions, the exact power series of N_I for "
+                                  "qa <= 2 and the asymptotic series for qa >= 30.",
+                      data=(("ni_series", tuple(numerics._ni_series())),
+                            ("asym_series", tuple(numerics._asym_series()))))
+
+
 _ENTRIES = (
     Entry("membrane_monge", membrane_monge),
     Entry("membrane_axisymmetric", membrane_axisymmetric),
     Entry("filament_rft", filament_rft),
+    Entry("tube", tube),
 )
 
 

@@ -186,6 +186,7 @@ def _render(m: ModuleSpec) -> str:
         review=_wrap("Review: T. R. Powers, Rev. Mod. Phys. 82, 1607 (2010)" +
                      (f", {m.section}" if m.section else "") + ".", 0),
         functions=funcs,
+        data={k: [repr(x) for x in v] for k, v in m.data},
     )
 
 

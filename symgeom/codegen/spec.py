@@ -370,9 +370,11 @@ class ModuleSpec:
     description: str = ""
     template: str = DEFAULT_TEMPLATE
     fast: bool = True
+    data: tuple = ()
 
     def __post_init__(self):
         _check_name("module", self.name)
+        object.__setattr__(self, "data", tuple((str(k), tuple(float(x) for x in v)) for k, v in self.data))
         object.__setattr__(self, "functions", tuple(self.functions))
         if not self.functions:
             raise SpecError(f"module {self.name!r}: no functions")
@@ -398,6 +400,8 @@ class ModuleSpec:
         h = hashlib.sha256()
         h.update(f"module {self.name} {self.template} {self.fast} {self.summary!r} {self.section!r} "
                  f"{self.description!r}\n".encode())
+        for k, v in self.data:
+            h.update(f"data {k} {[repr(x) for x in v]}\n".encode())
         for f in self.functions:
             h.update((f.signature(self.template) + "\n").encode())
         return h.hexdigest()

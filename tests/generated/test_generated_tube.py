@@ -1,0 +1,66 @@
+"""generated/tube.py against the derived Stokes solution evaluated with mpmath (50 digits)."""
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+from symgeom.codegen import load
+
+HARD = [1e-8, 3e-7, 1e-5, 1e-3, 0.05, 0.3, 1.0, 1.999999, 2.0, 2.000001, 7.5, 29.99999, 30.0, 30.00001,
+        100.0, 699.0, 710.0, 720.0, 5000.0, 1e4]
+
+
+@pytest.fixture(scope="module")
+def tube():
+    return load("tube")
+
+
+@pytest.fixture(scope="module")
+def reference():
+    """The derived dynamical factor (not the review's printed form) as an mpmath function."""
+    from symgeom.stability.stokes_tube import TubeStokes
+    e = TubeStokes().dynamical_factor
+    (x,) = e.free_symbols
+    return sp.lambdify(x, e, modules="mpmath")
+
+
+def test_dynamical_factor_hard_cases(tube, reference):
+    xs = np.array(HARD + list(np.logspace(-8, 4, 60)))
+    v = tube.dynamical_factor(xs)
+    with mp.workdps(50):
+        err = max(abs(float((mp.mpf(float(a)) - reference(mp.mpf(float(x)))) / reference(mp.mpf(float(x)))))
+                  for a, x in zip(v, xs))
+    assert err <= 1e-12
+
+
+def test_growth_rate_against_mpmath_and_infinite_lsd(tube, reference):
+    xs = np.array([1e-6, 0.2, 0.8, 1.5, 3.0, 40.0, 800.0])
+    for pbar in (3.0, -5.0):
+        for lsd in (1000.0, np.inf):
+            g = tube.growth_rate(xs, pbar, lsd)
+            with mp.workdps(50):
+                for a, x in zip(g, xs):
+                    X = mp.mpf(float(x))
+                    E = X**4 + pbar * X**2 + 1 - pbar
+                    La = reference(X)
+                    ref = -E / (2 + (0 if lsd == np.inf else 1 / (mp.mpf(lsd) * La)))
+                    assert abs(float((a - ref) / ref)) < 1e-12
+
+
+def test_vectorized_and_errors(tube):
+    assert tube.dynamical_factor(np.ones((2, 3))).shape == (2, 3)
+    assert isinstance(tube.growth_rate(0.5, 3.0, np.inf), float)
+    with pytest.raises(ValueError, match="positive"):
+        tube.dynamical_factor(-1.0)
+    with pytest.raises(ValueError, match="lsd_over_a"):
+        tube.growth_rate(0.5, 3.0, 0.0)
+
+
+def test_imports_no_sympy():
+    import subprocess
+    import sys
+    code = ("import sys; from symgeom.codegen import load; m = load('tube'); m.dynamical_factor(1.0); "
+            "print('sympy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

@@ -339,6 +339,8 @@ def _dim(e, reg, offences):
         return _dim(e.args[0], reg, offences)
     if isinstance(e, (sp.Max, sp.Min)):
         return _dim(sp.Add(*e.args), reg, offences)
+    if isinstance(e, sp.core.function.AppliedUndef):
+        return reg[str(e.func)]  # an unknown function h(z): its declared name carries the dimension
     if isinstance(e, sp.Function):
         for a in e.args[-1:] if isinstance(e, (sp.besseli, sp.besselk, sp.besselj)) else e.args:
             da = _dim(a, reg, offences)

@@ -267,3 +267,25 @@ def test_write_os_error_becomes_write_error(tmp_path, monkeypatch):
     monkeypatch.setattr(R.tempfile, "mkstemp", boom)
     with pytest.raises(WriteError, match="Permission denied"):
         write_atomic(tmp_path, "a.py", "x = 1\n")
+
+
+def test_single_sqrt_and_no_division_by_sqrtg():
+    """Every square root in the generated membrane modules is the single sqrtg = np.sqrt(g) line,
+    and no line divides by sqrtg or multiplies sqrtg by itself (half-integer powers of g)."""
+    from symgeom.codegen.catalog import membrane_axisymmetric
+    for m in (membrane_monge(), membrane_axisymmetric()):
+        lines = render_module(m).splitlines()
+        roots = [ln.strip() for ln in lines if "np.sqrt(" in ln]
+        assert roots and set(roots) == {"sqrtg = np.sqrt(g)"}
+        assert not any("/sqrtg" in ln or "sqrtg*sqrtg" in ln for ln in lines)
+
+
+def test_reduce_powers_rules():
+    g, sq, gi, rho = sp.symbols("g sqrtg ginv rho")
+    from symgeom.codegen.spec import Prepared
+    P = Prepared((), (), (), ((sq, g, gi, 1),))
+    assert P.reduce_powers(sq**3 * gi**2) == sq * gi
+    assert P.reduce_powers(1 / sq) == sq * gi
+    assert P.reduce_powers(sq**4 * gi) == g
+    Q = Prepared((), (), (), ((sq, g, gi, rho**2),))
+    assert Q.reduce_powers(1 / sq) == sq * rho**2 * gi

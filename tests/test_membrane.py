@@ -304,3 +304,9 @@ def test_tensor_covariant_derivative_route_agrees(name):
     """nabla_b E^ab from Tensor.covariant_derivative (sympy) equals the frame's -lambda^a."""
     M = MembraneMechanics(name, en.spontaneous_curvature(kappa, c0))
     assert proved([M.div_E_K[a] + M.lam[a] for a in range(2)])
+
+
+@pytest.mark.parametrize("check", [mi.f_bend_stress, mi.kbar_divergence_free, mi.soap_film, mi.stretching_force])
+def test_generic_chart_identities(check):
+    """The generic r(u, v) chart (f-bend and the shape equation take minutes there: symgeom verify only)."""
+    assert proved(check("generic"))

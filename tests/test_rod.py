@@ -320,8 +320,9 @@ def test_rft_other_twist_energy():
 
 @pytest.mark.slow
 def test_rft_full_unit_speed_check():
+    """The tension ODE equals f'.r' + (1 - rho) f.r'' directly on a generic unit-speed curve (no chain)."""
     res = rft_residuals(kirchhoff_eq(), full=True)
-    assert prove_zero(res["unit-speed"]).proved
+    assert prove_zero(res["unit-speed"][0]).proved
 
 
 def test_registered_rod_identities_subset():

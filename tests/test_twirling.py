@@ -6,12 +6,10 @@ import sympy as sp
 from scipy.optimize import brentq
 
 from symgeom.algebra import prove_zero
+from symgeom.errors import SymgeomError
 from symgeom.jets import JetSymbol
 from symgeom.solvers.evp import BoundaryCondition, EvpError, PolyOdeEvp
 from symgeom.stability import twirling as T
-
-REF = T.shooting_onset  # independent method
-
 
 @pytest.fixture(scope="module")
 def D():
@@ -52,11 +50,6 @@ def test_complex_equation_is_ExComplexEqn(D):
     y2 = D.y.shift(s, 2)
     expect = D.zeta_perp * D.x.shift(D.t) + D.A * D.x.shift(s, 4) + D.C * (sp.diff(Om, s) * y2 + Om * y2.shift(s))
     assert prove_zero(e - expect).proved
-
-
-def _beam_k(n):
-    f = lambda k: np.cos(k) * np.cosh(k) + 1
-    return brentq(f, (n - 0.5) * np.pi, (n + 0.5) * np.pi if n > 1 else 2.5, xtol=1e-15)
 
 
 def test_no_rotation_spectrum_is_the_clamped_free_beam():
@@ -114,5 +107,15 @@ def test_evp_errors():
         PolyOdeEvp(((), (), (1.0,)), ((1.0,),), (BoundaryCondition(0, 0),))
     with pytest.raises(EvpError):
         BoundaryCondition(2, 0)
-    with pytest.raises(T.SymgeomError if hasattr(T, "SymgeomError") else Exception):
+    with pytest.raises(SymgeomError):
         T.boundary_conditions("glued")
+
+
+def test_filament_layer_velocity_agrees(D):
+    """symgeom.mechanics.rod_motion's d_t r (reqn + LambdaEqn + |r'| = 1), linearized, equals ours."""
+    v = D.rod_module_velocity_first_order()
+    E = D.shape_first_order
+    for i, jt in enumerate((D.x.shift(D.t), D.y.shift(D.t))):
+        xt = sp.solve(E[i], jt)[0]
+        assert prove_zero(v[i] - xt).proved
+    assert v[2] == 0

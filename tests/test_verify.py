@@ -15,14 +15,14 @@ FAST = ["plane", "sphere", "cylinder", "torus", "catenoid", "helicoid", "monge",
 def test_catalogue_fast_charts(chart):
     res = run(charts=[chart])
     assert res, chart
-    bad = [r for r in res if r.status not in ("proved", "passed")]
+    bad = [r for r in res if r.status not in ("proved", "passed", "skipped")]
     assert not bad, bad
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("chart", ["ellipsoid", "perturbed_tube", "generic"])
 def test_catalogue_heavy_charts(chart):
-    res = run(charts=[chart])
+    res = run(charts=[chart], include_slow=True)
     bad = [r for r in res if r.status not in ("proved", "passed")]
     assert not bad, bad
 

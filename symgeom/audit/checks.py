@@ -28,7 +28,9 @@ Kinds
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import itertools
+import re
+from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
@@ -97,10 +99,6 @@ def sym(name: str) -> sp.Symbol:
     return namespace().get(name) or sp.Symbol(name, real=True)
 
 
-import itertools  # noqa: E402
-import re  # noqa: E402
-
-
 def expand_template(form, index=()):
     """Expand ``{a}`` placeholders over 1, 2 for each index letter, and ``SUM_d[...]`` sums."""
     def sums(s):
@@ -134,7 +132,7 @@ def expand_template(form, index=()):
 def _mutate_side(expr, families, ell):
     terms = list(sp.Add.make_args(expr))
     out = []
-    for k, t in enumerate(terms[:3]):
+    for k, t in enumerate(terms[:6]):
         if "sign" in families:
             out.append(("flip sign of term %d" % k, expr - 2 * t))
         if "scale" in families:
@@ -155,10 +153,11 @@ MUTATION_FAMILIES = {
     "scaling": ("dimension", "power"),
     "numeric": ("magnitude",),
     "exact": ("sign", "scale", "drop"),
+    "reproduce": ("sign", "scale"),
 }
 
 
-def mutants(forms, kind: str, which: tuple | None = None):
+def mutants(forms, kind: str, which: tuple | None = None, families: tuple | None = None):
     """Altered copies of ``forms`` (parsed pairs), each with a description.
 
     The right side of each form (or of the forms listed in ``which``) is altered by the families of
@@ -166,7 +165,7 @@ def mutants(forms, kind: str, which: tuple | None = None):
     checks -- multiply a term by a length (and square it), since numerical factors are outside a
     scaling law; numeric claims -- scale by 10 (they are order-of-magnitude claims).
     """
-    fam = MUTATION_FAMILIES[kind]
+    fam = tuple(families) if families else MUTATION_FAMILIES[kind]
     ell = sym("ell_mut")
     out = []
     idx = range(len(forms)) if which is None else which
@@ -174,12 +173,15 @@ def mutants(forms, kind: str, which: tuple | None = None):
         lhs, rhs = forms[i]
         if lhs == 0 and rhs == 0:
             continue  # a component that is trivially 0 = 0 (e.g. a = b of an antisymmetric identity)
-        side = rhs if rhs != 0 else lhs
+        # alter the right side, unless it is a bare symbol or number (e.g. a Kronecker delta that
+        # evaluates to 0) and the left side has structure
+        use_lhs = rhs == 0 or (getattr(rhs, "is_Atom", False) and not getattr(lhs, "is_Atom", True))
+        side = lhs if use_lhs else rhs
         for desc, new in _mutate_side(side, fam, ell):
             if sp.expand(new - side) == 0:
                 continue
             f = list(forms)
-            f[i] = (lhs, new) if rhs != 0 else (new, rhs)
+            f[i] = (new, rhs) if use_lhs else (lhs, new)
             out.append((f"form {i}: {desc}", tuple(f)))
     return out
 
@@ -328,21 +330,72 @@ def check_exact(forms, params) -> Outcome:
     return Outcome(True, f"{len(out)} residual(s) proved zero", "; ".join(sorted(methods)))
 
 
-def check_registry(forms, params) -> Outcome:
+# Explicit charts are the cheapest subjects of an identity; the audit runs each registered identity
+# on its cheapest subject (``params['thorough']``: on all of them), once per process.
+_CHEAP = ("sphere", "cylinder", "torus", "helicoid", "catenoid", "ellipsoid", "plane", "monge")
+
+
+@lru_cache(maxsize=None)
+def _registry_result(name: str, thorough: bool):
     from ..verify import registry
 
-    name = params["identity"]
-    idents = {i.name for i in registry.collect()}
+    idents = {i.name: i for i in registry.collect()}
     if name not in idents:
+        return None
+    ident = idents[name]
+    charts = list(ident.charts)
+    if not thorough:
+        cheap = [c for c in _CHEAP if c in charts]
+        charts = cheap[:1] or charts[:1]
+    return tuple(registry.run_one(ident, c) for c in charts)
+
+
+def check_registry(forms, params) -> Outcome:
+    name = params["identity"]
+    res = _registry_result(name, bool(params.get("thorough")))
+    if res is None:
         return Outcome(False, f"check not yet available: {name}", "registry", available=False)
-    res = registry.run(identities=[name])
     bad = [r for r in res if r.status not in ("proved", "passed")]
     if bad:
         return Outcome(False, "; ".join(f"{r.chart}: {r.status} {r.detail}" for r in bad), "registry")
-    return Outcome(True, f"symgeom verify {name}: " + ", ".join(f"{r.chart} {r.status}" for r in res), "registry")
+    return Outcome(True, f"symgeom verify --identity {name}: " + ", ".join(f"{r.chart} {r.status}" for r in res),
+                   "registry")
+
+
+_ROW_CTX: dict = {}
+
+
+@lru_cache(maxsize=None)
+def _row_value(row_id: str):
+    try:
+        from ..reproduce import rows as rr
+    except ModuleNotFoundError:
+        return None
+    rows = {r.id: r for r in rr.all_rows()}
+    if row_id not in rows:
+        return None
+    return rows[row_id].compute({}).value
+
+
+def check_reproduce(forms, params) -> Outcome:
+    """The numerical coefficient of the form's right side (e.g. 8.9 in 8.9 A/(zeta_r L^2)) against the
+    value computed by the reproduce row ``params['row']``, rounded to the printed decimals."""
+    row = params["row"]
+    val = _row_value(row)
+    if val is None:
+        return Outcome(False, f"check not yet available: reproduce row {row}", "reproduce", available=False)
+    rhs = forms[0][1]
+    nums = [a for a in sp.Mul.make_args(rhs) if a.is_Number]
+    if len(nums) != 1:
+        return Outcome(False, f"no single numerical coefficient in {rhs}", "reproduce")
+    printed = float(nums[0])
+    dec = params.get("decimals", 1)
+    ok = abs(round(float(val), dec) - printed) < 0.5 * 10 ** -dec
+    return Outcome(ok, f"reproduce {row}: computed {float(val):.6g}, printed {printed:g}", "reproduce")
 
 
 KINDS = {
+    "reproduce": check_reproduce,
     "dimensions": check_dimensions,
     "scaling": check_scaling,
     "numeric": check_numeric,

@@ -13,7 +13,6 @@ coordinates and parameters by name.
 from __future__ import annotations
 
 import re
-from functools import lru_cache
 
 import sympy as sp
 
@@ -142,6 +141,8 @@ def monge_normal_first_order(forms, params):
     """The Monge normal to first order in the slope, against the form (a 3-vector)."""
     S, h, xy, eps = _small_monge()
     n = explicit(S.normal).applyfunc(lambda c: sp.series(c, eps, 0, 2).removeO().subs(eps, 1))
+    if params.get("zhat"):
+        n = n - sp.Matrix([0, 0, 1])
     rhs = bind(forms[0][1], [h], xy)
     return [sp.Matrix(n) - sp.Matrix(rhs)]
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from functools import lru_cache
 
 from .checks import AuditError, Outcome, expand_template, parse_form, run_check
@@ -143,10 +143,11 @@ def forms_of(c: Curation, corrected: bool = False) -> tuple:
     return tuple(parse_form(f, extra) for f in src)
 
 
-def evaluate(c: Curation, forms, corrected: bool = False) -> Outcome:
+def evaluate(c: Curation, forms, corrected: bool = False, thorough: bool = False) -> Outcome:
     """Run the curation's check on (possibly mutated) parsed forms."""
     params = dict(c.param_dict)
     params.setdefault("context", c.context)
+    params["thorough"] = thorough
     if corrected:
         for k in list(params):
             if k.startswith("corrected_"):
@@ -164,7 +165,7 @@ def _dims(c: Curation, forms) -> str:
     return o.detail
 
 
-def run_entry(e: dict, c: Curation | None) -> Row:
+def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
     t0 = time.perf_counter()
     base = dict(id=e["id"], label=e["label"], section=e["section"], section_title=e["section_title"],
                 source=e["source"], line=e["line"], quote=e["quote"])
@@ -189,13 +190,13 @@ def run_entry(e: dict, c: Curation | None) -> Row:
                            seconds=time.perf_counter() - t0)
         return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
                    corrected=c.corrected, seconds=time.perf_counter() - t0)
-    out = evaluate(c, forms)
+    out = evaluate(c, forms, thorough=thorough)
     if out.passed:
         status, detail = "verified", out.detail
     elif not out.available:
         status, detail = "not-checkable", out.detail
     elif c.corrected_forms:
-        fixed = evaluate(c, forms_of(c, True), corrected=True)
+        fixed = evaluate(c, forms_of(c, True), corrected=True, thorough=thorough)
         status = "discrepancy"
         detail = f"printed form fails: {out.detail} | corrected form " + (
             f"passes: {fixed.detail}" if fixed.passed else f"ALSO FAILS: {fixed.detail}")
@@ -209,13 +210,13 @@ def run_entry(e: dict, c: Curation | None) -> Row:
                seconds=time.perf_counter() - t0)
 
 
-def run(section: str | None = None) -> list:
+def run(section: str | None = None, thorough: bool = False) -> list:
     """Check every entry (optionally only sections starting with ``section``, e.g. "IV" or "II A")."""
     rows = []
     for e, c in load():
         if section and not (e["section"] == section or e["section"].startswith(section + " ")):
             continue
-        rows.append(run_entry(e, c))
+        rows.append(run_entry(e, c, thorough))
     return rows
 
 
@@ -233,8 +234,14 @@ def summary(rows) -> dict:
     by_source = {}
     for r in rows:
         by_source[r.source] = by_source.get(r.source, 0) + 1
+    verified_by = {}
+    for r in rows:
+        if r.status == "verified":
+            k = r.check.split(":")[0] or "?"
+            verified_by[k] = verified_by.get(k, 0) + 1
     return {
         "entries": len(rows),
+        "verified_by": verified_by,
         "by_source": by_source,
         "counts": counts,
         "checkable": checkable,

@@ -10,7 +10,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..jets import JetSymbol, unknown
-from .checks import AuditError, parse_form, sym
+from .checks import sym
 from .exact_checks import bind, explicit
 from .rod_checks import vec_eval
 
@@ -119,7 +119,7 @@ def _small_monge_lin():
     H = S.mean_curvature
     kappa = sym("kappa")
     fbend_n = -2 * kappa * (S.laplace_beltrami(H) + 2 * H ** 3 - 2 * H * S.gaussian_curvature)  # eq. fmembrane
-    return {"H": _lin(H, eps, ("h",)), "fbend_n": _lin(fbend_n, eps, ("h",))}, h, xy
+    return {"H": _lin(H, eps, ()), "fbend_n": _lin(fbend_n, eps, ())}, h, xy  # h already scaled by eps
 
 
 def monge_linear(forms, params):
@@ -256,13 +256,14 @@ def tube_continuity(forms, params):
     """Linearised eq. VVn on the cylinder: V^alpha = (0, V_z e^{iqz}), V_n = hdot e^{iqz}; solve for V_z."""
     S, a = _cylinder()
     z = S.coords[1]
-    q, hd, Vz = sym("q"), sym("hdot"), sym("V_z")
+    q, hd, Vz = sym("q"), sym("hdot"), sp.Symbol("Vz_")  # complex amplitude
     e = sp.exp(sp.I * q * z)
-    div = S.divergence(S.tensor([0, Vz * e], "u")) if hasattr(S, "divergence") else None
+    V = (0, Vz * e)
+    div = sum(S.d(S.sqrt_g * V[k], k) for k in range(2)) / S.sqrt_g  # (1/sqrt g) d_a (sqrt g V^a)
     eq = sp.Eq(sp.simplify(div / e), sp.simplify(2 * S.mean_curvature * hd))
     sol = sp.solve(eq, Vz)[0]
     lhs, rhs = forms[0]
-    return [sp.simplify((lhs - rhs).subs(Vz, sol).subs(sym("a"), a))]
+    return [sp.simplify((lhs - rhs).subs(sym("V_z"), sol).subs(sym("a"), a))]
 
 
 def _E_of_q():
@@ -345,7 +346,7 @@ def height_over_tangent_plane(forms, params):
     A, B, Cc, c3 = sp.symbols("A_ B_ C_ c3_", real=True)
     zf = (A * x ** 2 + 2 * B * x * y + Cc * y ** 2) / 2 + c3 * x ** 3
     S = Surface([x, y, zf], (x, y))
-    K0 = S.second_form.subs({x: 0, y: 0})
+    K0 = explicit(S.second_form).subs({x: 0, y: 0})
     env = {f"K{a + 1}{b + 1}": sp.simplify(K0[a, b]) for a in range(2) for b in range(2)}
     env.update(dxi1=x, dxi2=y)
     quad = (A * x ** 2 + 2 * B * x * y + Cc * y ** 2) / 2
@@ -369,3 +370,39 @@ def viscous_stress_tensor(forms, params):
         env[f"Tvis{a + 1}{b + 1}"] = T
         env[f"Su{a + 1}{b + 1}"] = Su[a, b]
     return [sp.simplify(sp.together(vec_eval(l, env) - vec_eval(r, env))) for l, r in forms]
+
+
+@lru_cache(maxsize=1)
+def _tube_stokes_factor():
+    from ..stability.stokes_tube import TubeStokes, _bessel_symbols
+
+    D = TubeStokes()
+    derived, syms = _bessel_symbols(D.dynamical_factor, D.x)
+    return derived, syms, D.x
+
+
+def tube_dynamical_factor(forms, params):
+    """The printed dynamical factor Lambda (Bessel functions at qa as symbols I0, I1, K0, K1) against
+    Lambda/a derived from the axisymmetric Stokes flow of symgeom.stability.stokes_tube; the Wronskian
+    I0 K1 + I1 K0 = 1/(qa) eliminates K1."""
+    derived, (I0, I1, K0, K1), x = _tube_stokes_factor()
+    rhs = forms[0][1]
+    byname = {s.name: s for s in rhs.free_symbols}
+    a, q = byname.get("a", sym("a")), byname.get("q", sym("q"))
+    reps = {byname[n]: v for n, v in (("I0", I0), ("I1", I1), ("K0", K0), ("K1", K1)) if n in byname}
+    printed = sp.cancel((rhs.xreplace(reps) / a).subs(q, x / a))
+    diff = sp.together(printed - derived).subs(K1, (1 / x - I1 * K0) / I0)
+    return [sp.together(diff)]
+
+
+def tube_E(forms, params):
+    """E(q) derived by symgeom.stability.tube_linear (n.(f_bend + f_s) to first order = -E(q) h, with
+    the base tension from the normal balance, p = pbar kappa/a^3) against the form."""
+    from ..stability.tube_linear import _tube
+
+    T = _tube()
+    derived = T.E
+    byname = {s.name: s for s in derived.free_symbols}
+    rhs = forms[0][1]
+    rhs = rhs.xreplace({s: byname[s.name] for s in rhs.free_symbols if s.name in byname})
+    return [sp.expand(derived - rhs)]

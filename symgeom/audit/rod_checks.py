@@ -34,6 +34,9 @@ def vec_eval(expr, env: dict, deriv=None, funcs=None):
         return expr.applyfunc(lambda c: vec_eval(c, env, deriv, funcs))
     args = [vec_eval(a, env, deriv, funcs) for a in expr.args]
     if isinstance(expr, sp.Add):
+        kinds = {isinstance(a, sp.MatrixBase) for a in args}
+        if len(kinds) > 1:
+            raise AuditError(f"sum of vectors and scalars in {sp.sstr(expr)} (an index or vector is missing)")
         out = args[0]
         for a in args[1:]:
             out = out + a
@@ -62,10 +65,24 @@ def vec_eval(expr, env: dict, deriv=None, funcs=None):
     return expr.func(*args)
 
 
+def vsub(a, b):
+    """a - b for scalars and 3-vectors (a vector minus the scalar 0 is allowed)."""
+    am, bm = isinstance(a, sp.MatrixBase), isinstance(b, sp.MatrixBase)
+    if am and not bm:
+        if b != 0:
+            raise AuditError(f"vector minus non-zero scalar {b}")
+        return a
+    if bm and not am:
+        if a != 0:
+            raise AuditError(f"scalar {a} minus a vector")
+        return -b
+    return a - b
+
+
 def _residual(forms, env, deriv, simp=None):
     out = []
     for lhs, rhs in forms:
-        r = vec_eval(lhs, env, deriv) - vec_eval(rhs, env, deriv)
+        r = vsub(vec_eval(lhs, env, deriv), vec_eval(rhs, env, deriv))
         if simp is not None:
             r = r.applyfunc(simp) if isinstance(r, sp.MatrixBase) else simp(r)
         out.append(r)
@@ -209,7 +226,11 @@ def rod_shape(forms, params):
             rpp = np.gradient(rp, s, axis=0)
             rppp = np.gradient(rpp, s, axis=0)
             cr = np.cross(rp, rpp)
-            tors = (np.einsum("ij,ij->i", cr, rppp) / np.einsum("ij,ij->i", cr, cr))[4:-4]
+            crn = np.einsum("ij,ij->i", cr, cr)
+            if crn.min() < 1e-12:  # a straight piece: torsion undefined, not a helix
+                errs.append(float("inf"))
+                continue
+            tors = (np.einsum("ij,ij->i", cr, rppp) / crn)[4:-4]
             errs.append(float(np.abs(kap - kap.mean()).max()))
             errs.append(float(np.abs(tors - tors.mean()).max()))
             errs.append(max(0.0, 0.05 - abs(float(tors.mean()))))  # a helix has torsion

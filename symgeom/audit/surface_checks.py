@@ -18,15 +18,13 @@ nabla_a nabla_b W^c, ``DK{a}{b}{c}`` = nabla_a K_bc, ``DKm{a}{b}{c}`` = nabla_a 
 from __future__ import annotations
 
 import itertools
-import re
 from functools import lru_cache
 
 import sympy as sp
 
 from ..jets import unknown
 from ..tensor import Tensor
-from .checks import AuditError, expand_template, parse_form, sym
-from .rod_checks import vec_eval
+from .rod_checks import vec_eval, vsub
 
 
 @lru_cache(maxsize=None)
@@ -101,6 +99,5 @@ def chart_identity(forms, params):
     env = surface_env(params.get("chart", "monge"))
     out = []
     for lhs, rhs in forms:
-        r = _eval(lhs, env) - _eval(rhs, env)
-        out.append(r)
+        out.append(vsub(_eval(lhs, env), _eval(rhs, env)))
     return out

@@ -1,5 +1,6 @@
-"""Membrane mechanics (Sec. IV B, IV D of the review): energies, Guven's stress, forces, viscous stress.
+"""Mechanics: membrane energies, Guven's stress and forces, viscous stress (Sec. IV B, IV D), rods (Sec. III).
 
-Modules are imported on demand (no eager imports): :mod:`.energies`, :mod:`.membrane`,
-:mod:`.variation`, :mod:`.viscous`, :mod:`.cli`.
+Submodules are imported on demand (no eager imports here), e.g. :mod:`symgeom.mechanics.energies`,
+:mod:`symgeom.mechanics.membrane`, :mod:`symgeom.mechanics.variation`, :mod:`symgeom.mechanics.viscous`,
+:mod:`symgeom.mechanics.cli`.
 """

@@ -323,22 +323,54 @@ class JetRingFrame(ExprFrame):
             self._ratio = q
         return self._ratio
 
+    def _shift_table(self, a):
+        """For coordinate ``a``: gen index -> index of its shifted jet (jets only), and the other gens."""
+        key = ("shift", a)
+        if key not in self._dcache:
+            from ..jets import JetSymbol
+            c = self.S.coords[a]
+            shift, special = {}, []
+            for i, s in enumerate(self.gens):
+                if isinstance(s, JetSymbol):
+                    if c in s.coords:
+                        t = s.shift(c)
+                        shift[i] = self._jet_ix.get(t, -1)
+                else:
+                    special.append(i)
+            self._dcache[key] = (shift, special)
+        return self._dcache[key]
+
     def d(self, p, a):
-        """Total derivative along coordinate ``a`` (a ring operation)."""
+        """Total derivative along coordinate ``a``: one pass over the terms for the jets
+        (u_J -> u_{J+a}), ring products for sqrtg, ginv, coordinates and trigonometric generators."""
         R = self.R
         if not isinstance(p, type(R.zero)):
             p = R(p)
         if p == 0:
             return R.zero
+        shift, special = self._shift_table(a)
+        acc = {}
+        for monom, coeff in p.items():
+            for i, j in shift.items():
+                e = monom[i]
+                if not e:
+                    continue
+                if j < 0:
+                    raise ChartError(f"jet ring of chart {self.S.name!r}: {self.gens[i]} differentiated beyond "
+                                     f"the maximal derivative order")
+                m = list(monom)
+                m[i] -= 1
+                m[j] += 1
+                m = tuple(m)
+                acc[m] = acc.get(m, 0) + coeff * e
+        out = R.from_dict({m: c for m, c in acc.items() if c}) if acc else R.zero
         degs = p.degrees()
-        out = R.zero
-        for i, dg in enumerate(degs):
-            if dg <= 0:
+        for i in special:
+            if degs[i] <= 0:
                 continue
             Dg = self._dgen(i, a)
-            if Dg == 0:
-                continue
-            out += p.diff(R.gens[i]) * Dg
+            if Dg != 0:
+                out += p.diff(R.gens[i]) * Dg
         return self.simp(out)
 
     # ---------------------------------------------------------------- exact zero
@@ -529,23 +561,33 @@ class MembraneMechanics:
         return out
 
     @cached_property
-    def force_frame(self):
-        """(f^1, f^2, f_n) in the frame: f = (nabla_a M^ab - lambda^a K_a^b) t_b + (M^ab K_ab + nabla_a lambda^a) n.
-
-        Uses the Gauss--Weingarten equations nabla_a t_b = K_ab n, d_a n = -K_a^b t_b (eqs. dadtb,
-        Weingarten); :attr:`force_vector_direct` differentiates the Cartesian components instead.
-        """
+    def tangential_frame(self):
+        """(f^1, f^2) = nabla_a M^ab - lambda^a K_a^b (Gauss--Weingarten: nabla_a t_b = K_ab n, d_a n = -K_a^b t_b)."""
         Fr, M, lam = self.frame, self.M_frame, self.lam_frame
-        G, K, Kmix = Fr.Gam, Fr.K, Fr.Kmix
+        G, Kmix = Fr.Gam, Fr.Kmix
         tang = []
         for b in range(2):
             e = sum(Fr.d(M[a][b], a) for a in range(2))
             e += sum(G[a][a][c] * M[c][b] + G[b][a][c] * M[a][c] for a in range(2) for c in range(2))
             e -= sum(lam[a] * Kmix[b][a] for a in range(2))
             tang.append(Fr.simp(e))
+        return tuple(tang)
+
+    @cached_property
+    def normal_frame(self):
+        """f_n = M^ab K_ab + nabla_a lambda^a."""
+        Fr, M, lam, G, K = self.frame, self.M_frame, self.lam_frame, self.frame.Gam, self.frame.K
         divlam = sum(Fr.d(lam[a], a) for a in range(2)) + sum(G[a][a][c] * lam[c] for a in range(2) for c in range(2))
-        fn = Fr.simp(sum(M[a][b] * K[a][b] for a in range(2) for b in range(2)) + divlam)
-        return tang[0], tang[1], fn
+        return Fr.simp(sum(M[a][b] * K[a][b] for a in range(2) for b in range(2)) + divlam)
+
+    @cached_property
+    def force_frame(self):
+        """(f^1, f^2, f_n): f = (nabla_a M^ab - lambda^a K_a^b) t_b + (M^ab K_ab + nabla_a lambda^a) n.
+
+        Uses the Gauss--Weingarten equations (eqs. dadtb, Weingarten, proved in symgeom verify);
+        :attr:`force_vector_direct` differentiates the Cartesian components instead.
+        """
+        return (*self.tangential_frame, self.normal_frame)
 
     # ------------------------------------------------------------------ sympy views
     @cached_property

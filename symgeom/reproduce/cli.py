@@ -37,7 +37,7 @@ def table(results) -> str:
     w = [max(len(c), *(len(x[i]) for x in rows)) if rows else len(c) for i, c in enumerate(cols)]
     line = lambda xs: "  ".join(x.ljust(w[i]) for i, x in enumerate(xs)).rstrip()
     out = [line(cols), line(["-" * n for n in w])] + [line(x) for x in rows]
-    notes = [f"  {r['id']}: {r['note']}" for r in results if r["note"] and r["status"] in ("differs", "error", "new")]
+    notes = [f"  {r['id']} [{r['status']}]: {r['note']}" for r in results if r["note"]]
     if notes:
         out += ["", "notes:"] + notes
     return "\n".join(out)

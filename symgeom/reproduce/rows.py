@@ -26,7 +26,7 @@ from __future__ import annotations
 import importlib
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 __all__ = ["Row", "Computed", "evaluate", "all_rows", "ROWS", "ROW_MODULES"]
@@ -117,6 +117,17 @@ def _twirl_chi(ctx):
     return Computed(o.chi, f"Re sigma at onset (xi ~ e^(i sigma t)), n = {o.n}")
 
 
+def _hinged(what):
+    def f(ctx):
+        if "twirling.hinged" not in ctx:
+            from ..stability import twirling
+            ctx["twirling.hinged"] = twirling.onset(n=48, base="hinged")
+        o = ctx["twirling.hinged"]
+        return Computed(getattr(o, what), "hinged base (xi = xi'' = 0 at s = 0), free end; the exact neutral pivot "
+                                          "mode sigma = 0 is excluded")
+    return f
+
+
 def _ripple(ctx):
     import sympy as sp
 
@@ -131,8 +142,8 @@ def _ripple(ctx):
 
 def _tube(ctx):
     if "tube" not in ctx:
-        from ..stability.tube_linear import TubeLinearization
-        ctx["tube"] = TubeLinearization()
+        from ..stability.tube_linear import _tube as shared   # the instance fastest_growth uses too
+        ctx["tube"] = shared()
     return ctx["tube"]
 
 
@@ -175,21 +186,37 @@ def _fastest(pbar, lsd, what):
     return f
 
 
-def _tether_radius(ctx):
+def _fastest_tp(pbar, lsd, what):
+    def f(ctx):
+        key = ("fastest_tp", pbar, lsd)
+        if key not in ctx:
+            from ..stability.tube_linear import fastest_growth_with_tension_perturbation
+            ctx[key] = fastest_growth_with_tension_perturbation(pbar, lsd)
+        return Computed(ctx[key][what], "eq. polygrowth plus the tension perturbation gamma_1 fixed by the tangential "
+                                        "force balance (omitted in the review): for l_SD = inf the damping doubles, "
+                                        "lambda = -E a^2/(4 mu), as the dissipation 4 mu hdot^2/a^2 requires")
+    return f
+
+
+def _tether(ctx):
     import sympy as sp
 
     from ..mechanics.membrane import tether
     k, g = sp.symbols("kappa gamma", positive=True)
-    r = tether(k, g)
+    if "tether" not in ctx:
+        ctx["tether"] = tether(k, g)
+    return ctx["tether"], k, g
+
+
+def _tether_radius(ctx):
+    import sympy as sp
+    r, k, g = _tether(ctx)
     return Computed(sp.simplify(r.radius * sp.sqrt(2 * g / k)), "root of n.f = 0 of E = gamma + (kappa/2)(2H)^2")
 
 
 def _tether_force(ctx):
     import sympy as sp
-
-    from ..mechanics.membrane import tether
-    k, g = sp.symbols("kappa gamma", positive=True)
-    r = tether(k, g)
+    r, k, g = _tether(ctx)
     return Computed(sp.simplify(r.total_force / (2 * sp.pi * sp.sqrt(2 * k * g))),
                     "2 pi R F^z at equilibrium")
 
@@ -207,6 +234,10 @@ ROWS = (
     Row("twirling.chi", "chi zeta_perp L^4/A (whirl rate at onset)", 22.9, _twirl_chi, "symgeom.stability.twirling",
         decimals=1, differs_note="the converged value (error < 1e-12, ultraspherical, cross-checked by shooting in "
                                  "`symgeom bench stability`) is 22.8456, which rounds to 22.8, not 22.9."),
+    Row("twirling.hinged.omega_c", "omega_c zeta_r L^2/A, hinged base", None, _hinged("omega_c"),
+        "symgeom.stability.twirling"),
+    Row("twirling.hinged.chi", "chi zeta_perp L^4/A at onset, hinged base", None, _hinged("chi"),
+        "symgeom.stability.twirling"),
     Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _ripple, "symgeom.stability.ripple"),
     Row("tube.p0", "p_0 a^3/kappa", -0.5, _p0, "symgeom.stability.tube_linear"),
     Row("tube.pearling_threshold_pbar", "pearling threshold pbar = p a^3/kappa", 1.0, _pearl_p,
@@ -226,6 +257,12 @@ ROWS = (
         _fastest(3, 1000.0, "rate"), "symgeom.stability.tube_linear"),
     Row("tube.max_rate.p3_lsdinf", "max lambda mu a^2/kappa, pbar = 3, l_SD/a = inf", None,
         _fastest(3, math.inf, "rate"), "symgeom.stability.tube_linear"),
+    Row("tube.tension_perturbation.fastest_qa.p3_lsd1000", "fastest q a with gamma_1, pbar = 3, l_SD/a = 1000", None,
+        _fastest_tp(3, 1000.0, "qa"), "symgeom.stability.tube_linear"),
+    Row("tube.tension_perturbation.max_rate.p3_lsd1000", "max lambda mu a^2/kappa with gamma_1, pbar = 3, l_SD/a = 1000",
+        None, _fastest_tp(3, 1000.0, "rate"), "symgeom.stability.tube_linear"),
+    Row("tube.tension_perturbation.max_rate.p3_lsdinf", "max lambda mu a^2/kappa with gamma_1, pbar = 3, l_SD/a = inf",
+        None, _fastest_tp(3, math.inf, "rate"), "symgeom.stability.tube_linear"),
     Row("tether.radius", "R sqrt(2 gamma/kappa)", 1.0, _tether_radius, "symgeom.mechanics.membrane"),
     Row("tether.force", "f / (2 pi sqrt(2 kappa gamma))", "4*pi*gamma", _tether_force, "symgeom.mechanics.membrane",
         differs_note="the review prints the holding force as 4 pi gamma (a force per length); 2 pi R F^z with "

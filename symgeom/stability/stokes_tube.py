@@ -143,6 +143,19 @@ class TubeStokes:
         """(sigma_nn^+ - sigma_nn^-)_{rho=a} per mode amplitude, without the static pressure p."""
         return sp.cancel(self._normal_stress(self.outer) - self._normal_stress(self.inner))
 
+    def _shear_stress(self, flow):
+        coeff = sp.solve([(flow["u_rho"] / self.mode).subs(self.rho, self.a) - self.hdot,
+                          (flow["u_z"] / self.mode).subs(self.rho, self.a) - self.membrane_velocity],
+                         [self.A, self.B], dict=True)[0]
+        s = reduce_bessel(self.eta * (sp.diff(flow["u_rho"], self.z) + sp.diff(flow["u_z"], self.rho)))
+        return sp.expand((s / self.mode).subs(self.rho, self.a).xreplace(coeff))
+
+    @cached_property
+    def shear_stress_jump(self):
+        """(sigma_rho z^+ - sigma_rho z^-)_{rho=a} per mode amplitude: the solvent's tangential traction
+        (it enters the membrane's tangential force balance, hence the tension perturbation)."""
+        return self._shear_stress(self.outer) - self._shear_stress(self.inner)
+
     @cached_property
     def dynamical_factor(self):
         """Lambda/a as a function of x = q a: Lambda = -eta hdot / (jump)."""

@@ -31,7 +31,7 @@ import sympy as sp
 
 from ..algebra import prove_zero
 from ..geometry import charts
-from ..jets import JetSymbol, total_diff, unknown
+from ..jets import unknown
 from ..linearize import NormalMode, Perturbation
 from ..tensor import Tensor
 
@@ -247,6 +247,53 @@ class TubeLinearization:
         rev = -(x**4 + pb * x**2 + 1 - pb) / (2 + (1 / La) * (1 / l))
         return prove_zero(self.growth_rate - rev).proved
 
+    # ---------------------------------------------------------------- tension perturbation
+    @cached_property
+    def tension_perturbation(self):
+        """gamma_1 per hdot amplitude from the tangential (z) force balance, which the review omits:
+
+            d_z gamma_1 + f_vis^z + (sigma_rho z^+ - sigma_rho z^-) = 0,
+
+        with f_s = 2 gamma H n + (nabla_a gamma) g^ab t_b (tangential part d_z gamma_1), f_vis^z from
+        :class:`symgeom.mechanics.viscous.ViscousMechanics` on the base cylinder and the solvent shear
+        from :class:`~symgeom.stability.stokes_tube.TubeStokes`.  For an incompressible membrane the
+        tension is the Lagrange multiplier of eq. VVn, so it must vary along the tube at first order.
+        Returns gamma_1 / hdot_hat as a function of q (and a, mu, eta, Bessel functions of q a).
+        """
+        from ..mechanics.viscous import ViscousMechanics
+        from .stokes_tube import TubeStokes
+        vm = ViscousMechanics(self.base_cylinder, V=(0, self.wdot), Vn=self.hdot, mu=self.mu)
+        fz = vm.force.tangential[1]
+        Hd = sp.Symbol("hdot__hat")
+        Vz = self.continuity_mode                       # in terms of hdot__hat
+        e = NormalMode("hdot", {self.z: self.q}, amplitude="hdot__hat").apply(fz)
+        e = NormalMode("wdot", {self.z: self.q}, amplitude="V__z").apply(e).subs(sp.Symbol("V__z"), Vz)
+        D = TubeStokes()
+        shear = D.shear_stress_jump.subs({D.hdot: Hd, D.q: self.q, D.a: self.a, D.eta: self.eta})
+        # i q gamma_1 + f_vis^z + shear = 0 (linear in gamma_1)
+        return sp.expand(-(e + shear) / (sp.I * self.q * Hd))
+
+    @cached_property
+    def growth_rate_with_tension_perturbation(self):
+        """lambda mu a^2/kappa when the normal balance also carries 2 gamma_1 H_0 = -gamma_1/a.
+
+        The normal balance is C lambda hhat - E hhat = 0 with the total damping coefficient
+        C = n.f_vis/hdot - gamma_1/(a hdot) - eta/Lambda, so lambda = E/C.  Returned as an expression
+        in x = q a, il = a/l_SD (il = 0: no solvent) and Bessel functions of x.  In the solvent-free
+        limit it is -E a^4/(4 kappa) -- twice the damping of eq. polygrowth, as the dissipation
+        2 mu S_ab S^ab = 4 mu hdot^2/a^2 of the constrained mode requires.
+        """
+        from .stokes_tube import TubeStokes
+        D = TubeStokes()
+        Hd = sp.Symbol("hdot__hat")
+        Lam = D.dynamical_factor.subs(D.x, self.q * self.a) * self.a
+        fvis = NormalMode("hdot", {self.z: self.q}, amplitude="hdot__hat").apply(self.viscous_normal_force_orders[1])
+        C = sp.expand(fvis / Hd) - self.tension_perturbation / self.a - self.eta / Lam
+        il = sp.Symbol("il", nonnegative=True)
+        Cd = (C * self.a**2 / self.mu).subs(self.eta, il * self.mu / self.a).subs(self.q, self.x / self.a)
+        Ed = self.E_dimensionless
+        return Ed / Cd        # dimensionless; a and mu cancel (not simplified: checked in the tests)
+
     # ---------------------------------------------------------------- thresholds
     @cached_property
     def pearling_threshold(self):
@@ -270,6 +317,40 @@ class TubeLinearization:
         pb = roots[0]
         Xs = sp.solve(sp.diff(poly, X).subs(self.pbar, pb), X)[0]
         return {"pbar": sp.nsimplify(sp.radsimp(pb)), "qa": sp.sqrt(sp.radsimp(Xs)), "qa_squared": sp.radsimp(Xs)}
+
+
+def fastest_growth_with_tension_perturbation(pbar, lsd_over_a, *, dps: int = 20) -> dict:
+    """As :func:`fastest_growth` for :attr:`TubeLinearization.growth_rate_with_tension_perturbation`
+    (mpmath on the derived expression; l_SD = inf exactly, where it is a polynomial)."""
+    import mpmath as mp
+
+    T = _tube()
+    x, il = T.x, sp.Symbol("il", nonnegative=True)
+    g = T.growth_rate_with_tension_perturbation.subs({T.pbar: sp.nsimplify(pbar), T.a: 1, T.mu: 1})
+    if lsd_over_a == float("inf"):
+        ginf = sp.expand(sp.cancel(g.subs(il, 0)))
+        crit = [r for r in sp.solve(sp.diff(ginf, x), x) if r.is_positive]
+        cands = [(ginf.subs(x, 0), sp.S.Zero)] + [(ginf.subs(x, r), r) for r in crit]
+        best = max(cands, key=lambda c: float(c[0]))
+        return {"qa": float(best[1]), "rate": float(best[0]), "rate_expression": ginf}
+    import numpy as np
+    from scipy.optimize import brentq, minimize_scalar
+
+    expr = g.subs(il, 1 / sp.nsimplify(lsd_over_a))
+    fn = sp.lambdify(x, expr, modules=["scipy", "numpy"])      # x <= 100 here: no overflow
+    grid = np.logspace(-3, 1, 161)
+    k = int(np.argmax([fn(v) for v in grid]))
+    res = minimize_scalar(lambda t: -fn(np.exp(t)), bounds=(np.log(grid[max(k - 1, 0)]), np.log(grid[min(k + 1, 160)])),
+                          method="bounded", options={"xatol": 1e-12})
+    xs = float(np.exp(res.x))
+    hstep = 1e-5 * xs
+    try:
+        xs = brentq(lambda v: (fn(v + hstep) - fn(v - hstep)) / (2 * hstep), xs * (1 - 1e-3), xs * (1 + 1e-3), xtol=1e-14)
+    except ValueError:
+        pass
+    with mp.workdps(dps):
+        rate = sp.lambdify(x, expr, modules="mpmath")(mp.mpf(xs))
+    return {"qa": xs, "rate": float(rate), "rate_expression": None}
 
 
 def fastest_growth(pbar, lsd_over_a, *, dps: int = 30) -> dict:

@@ -23,7 +23,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property, lru_cache
 
 import numpy as np
@@ -31,7 +31,6 @@ import scipy.linalg as sla
 import sympy as sp
 from scipy.optimize import brentq
 
-from ..algebra import prove_zero
 from ..errors import SymgeomError
 from ..jets import JetSymbol, total_diff, unknown
 from ..linearize import LinearOperator, NormalMode, Perturbation
@@ -185,6 +184,29 @@ class TwirlingDerivation:
         """zeta_par does not enter the linear shape equation (exact)."""
         return all(sp.expand(sp.diff(e, self.zeta_par)) == 0 for e in self.shape_first_order)
 
+    def rod_module_velocity_first_order(self) -> sp.Matrix:
+        """Cross-check against the filament layer: the O(eps) part of d_t r from
+        :func:`symgeom.mechanics.rod_motion.rft_equations` (eq. reqn solved for d_t r with the
+        tension ODE and |r'| = 1 relations derived there), evaluated on r' = (eps x', eps y', 1),
+        Omega_3 = Omega_0(s), Lambda = 0 (second order, see ``tension_first_order``)."""
+        from ..mechanics.rod_motion import rft_equations
+        eq = rft_equations()
+        sr, e = eq.s, self.eps
+        mine = {p.name: p for p in (self.A, self.C, self.zeta_perp, self.zeta_par, self.zeta_r)}
+        reps = {p: mine[p.name] for p in eq.parameters}
+        for k in range(1, 6):
+            reps[eq.r[k][0]] = e * self.x.shift(self.s, k)
+            reps[eq.r[k][1]] = e * self.y.shift(self.s, k)
+            reps[eq.r[k][2]] = sp.S.One if k == 1 else sp.S.Zero
+        Om = self.base_twist
+        reps[eq.Omega3] = Om
+        reps[eq.Omega3.shift(sr)] = sp.diff(Om, self.s)
+        reps[eq.Omega3.shift(sr, 2)] = sp.diff(Om, self.s, 2)
+        for j in (eq.Lambda, eq.Lambda.shift(sr), eq.Lambda.shift(sr, 2)):
+            reps[j] = sp.S.Zero
+        v = eq.velocity.xreplace(reps).xreplace({sr: self.s})
+        return sp.ImmutableMatrix([sp.expand(sp.diff(c, e).subs(e, 0)) for c in v])
+
     # ------------------------------------------------------------------ normal modes
     @cached_property
     def sigma(self):
@@ -242,13 +264,10 @@ def _coefficient_parts():
         p = sp.Poly(sp.expand(expr), u)
         c = [complex(v) for v in reversed(p.all_coeffs())]
         return tuple(c)
-    parts = []
-    for m in (0, 1):
-        parts.append(tuple(pw(sp.expand(lhs.coefficients.get(k, 0)).coeff(Wr, m)) for k in range(K + 1)))
-    for k in range(K + 1):
-        if sp.expand(lhs.coefficients.get(k, 0)).as_poly(Wr) is not None and \
-                sp.Poly(sp.expand(lhs.coefficients.get(k, 0)), Wr).degree() > 1:
-            raise SymgeomError("operator is not affine in the rotation rate")
+    coeffs = [sp.expand(lhs.coefficients.get(k, 0)) for k in range(K + 1)]
+    if any(sp.Poly(c, Wr).degree() > 1 for c in coeffs if c != 0):
+        raise SymgeomError("operator is not affine in the rotation rate")
+    parts = [tuple(pw(c.coeff(Wr, m)) for c in coeffs) for m in (0, 1)]
     rhs_c = tuple(pw(rhs.coefficients.get(k, 0)) for k in range(K + 1))
     return parts[0], parts[1], rhs_c
 

@@ -12,6 +12,7 @@ def add_arguments(p):
     p.add_argument("--chart", action="append", help="only this chart (repeatable)")
     p.add_argument("--identity", action="append", help="only this identity (repeatable)")
     p.add_argument("--list", action="store_true", help="list identities and charts without running")
+    p.add_argument("--all", action="store_true", help="also run the checks marked slow (minutes)")
 
 
 def main(args) -> int:
@@ -32,9 +33,9 @@ def main(args) -> int:
             print(f"symgeom verify: unknown identity {i!r}; known: {', '.join(sorted(known_ids))}", file=sys.stderr)
             return 2
     t0 = time.perf_counter()
-    results = run(identities=args.identity, charts=args.chart)
+    results = run(identities=args.identity, charts=args.chart, include_slow=getattr(args, "all", False))
     total = time.perf_counter() - t0
-    bad = [r for r in results if r.status not in ("proved", "passed")]
+    bad = [r for r in results if r.status not in ("proved", "passed", "skipped")]
     if args.json:
         print(json.dumps({"results": [r.as_dict() for r in results], "total_seconds": round(total, 3)}, indent=1))
     else:

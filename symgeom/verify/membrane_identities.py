@@ -30,15 +30,48 @@ def _K_upper(Fr):
              for b in range(2)] for a in range(2)]
 
 
+#: Charts on which the 4th-order normal force is proved through the lemma route (see _normal_check).
+LEMMA_CHARTS = ("generic",)
+
+
+def _normal_check(M, algebraic_part):
+    """Residuals proving f_n = -2 kappa nabla^2 H + algebraic_part for an energy with E^ab = kappa (2H - c) g^ab.
+
+    Direct route: f_n = M^ab K_ab + nabla_a lambda^a is compared with the closed form.  Lemma route
+    (the generic r(u, v) chart, where the direct 4th-order residual takes minutes): prove
+    lambda^a = -2 kappa g^ab d_b H exactly; then nabla_a lambda^a = -2 kappa nabla_a (g^ab d_b H),
+    which equals -2 kappa g^ab (d_a d_b H - Gamma^c_ab d_c H) by the lemma
+    nabla_a (g^ab d_b f) = g^ab (d_a d_b f - Gamma^c_ab d_c f), proved here for a generic function f
+    on the same chart; what is left, M^ab K_ab = algebraic_part, is proved exactly.  Both routes
+    are exact.
+    """
+    Fr = M.frame
+    k, H = Fr.lift(kappa), Fr.H
+    if M.surface.name in LEMMA_CHARTS:
+        from ..jets import unknown
+        from ..mechanics.membrane import frame
+        S = M.surface
+        Ff = frame(S, [unknown("f", *S.coords, real=True)])
+        f = Ff.lift(unknown("f", *S.coords, real=True))
+        grad = [Ff.simp(sum(Ff.gi[a][b] * Ff.d(f, b) for b in range(2))) for a in range(2)]
+        div = sum(Ff.d(grad[a], a) for a in range(2)) + sum(Ff.Gam[a][a][c] * grad[c] for a in range(2)
+                                                           for c in range(2))
+        out = [Ff.residual(div - Ff.lap(f))]
+        dH = [Fr.d(H, c) for c in range(2)]
+        out += [Fr.residual(M.lam_frame[a] + 2 * k * sum(Fr.gi[a][c] * dH[c] for c in range(2))) for a in range(2)]
+        MK = sum(M.M_frame[a][b] * Fr.K[a][b] for a in range(2) for b in range(2))
+        return out + [Fr.residual(MK - algebraic_part)]
+    return [Fr.residual(M.normal_frame - (-2 * k * Fr.lap(H) + algebraic_part))]
+
+
 def f_bend(name):
     """f_bend = -2 kappa (nabla^2 H + 2H^3 - 2HK) n, zero tangential part (eq. fmembrane)."""
     from ..mechanics.energies import helfrich
     M = _mech(name, helfrich(kappa, kappabar=0))
     Fr = M.frame
-    f1, f2, fn = M.force_frame
     H, K = Fr.H, Fr.KG
-    expected = -2 * Fr.lift(kappa) * (Fr.lap(H) + 2 * H**3 - 2 * H * K)
-    return [Fr.residual(fn - expected), Fr.residual(f1), Fr.residual(f2)]
+    f1, f2 = M.tangential_frame
+    return _normal_check(M, -4 * Fr.lift(kappa) * (H**3 - H * K)) + [Fr.residual(f1), Fr.residual(f2)]
 
 
 def f_bend_stress(name):
@@ -110,10 +143,9 @@ def spontaneous_shape(name):
     from ..mechanics.energies import spontaneous_curvature
     M = _mech(name, spontaneous_curvature(kappa, c0))
     Fr = M.frame
-    f1, f2, fn = M.force_frame
+    f1, f2 = M.tangential_frame
     H, K, k, c = Fr.H, Fr.KG, Fr.lift(kappa), Fr.lift(c0)
-    expected = -k * (2 * Fr.lap(H) + (2 * H - c) * (2 * H**2 + c * H - 2 * K))
-    return [Fr.residual(fn - expected), Fr.residual(f1), Fr.residual(f2)]
+    return _normal_check(M, -k * (2 * H - c) * (2 * H**2 + c * H - 2 * K)) + [Fr.residual(f1), Fr.residual(f2)]
 
 
 def viscous_force(name):

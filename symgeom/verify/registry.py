@@ -15,7 +15,10 @@ Status values:
 ``unproved``
     the random-rational pre-check finds zero but the exact reduction did not close;
 ``timeout`` / ``error``
-    the check did not finish in its time budget / raised.
+    the check did not finish in its time budget / raised;
+``skipped``
+    a check marked slow on this chart (``Identity.slow``), not run unless ``include_slow``
+    (``symgeom verify --all``).
 """
 
 from __future__ import annotations
@@ -76,6 +79,7 @@ class Identity:
     check: Callable
     description: str = ""
     timeout: float = 60.0
+    slow: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -155,14 +159,22 @@ def run_one(ident: Identity, chart: str) -> Result:
 
 
 def run(*, identities: Sequence[str] | None = None, charts: Sequence[str] | None = None,
-        modules: Sequence[str] = MODULES) -> list[Result]:
-    """Run the catalogue (optionally filtered by identity and chart names)."""
+        modules: Sequence[str] = MODULES, include_slow: bool = False) -> list[Result]:
+    """Run the catalogue (optionally filtered by identity and chart names).
+
+    Checks marked slow on a chart are reported as ``skipped`` unless ``include_slow`` or the
+    identity was asked for by name.
+    """
     results = []
     for ident in collect(modules):
         if identities and ident.name not in identities:
             continue
         for ch in ident.charts:
             if charts and ch not in charts:
+                continue
+            if ch in ident.slow and not include_slow and not identities:
+                results.append(Result(ident.name, ch, "skipped", "slow: run with --all", 0.0,
+                                      "marked slow on this chart"))
                 continue
             results.append(run_one(ident, ch))
     return results

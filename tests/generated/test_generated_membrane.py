@@ -311,4 +311,20 @@ def test_numba_fast_path(module):
             for x, y in zip(a, b):
                 assert x.shape == y.shape == (30, 10) and x.dtype == y.dtype
                 np.testing.assert_allclose(y, x, rtol=1e-13, atol=1e-13 * np.max(np.abs(x)))
-    assert m._jit(f"_{'bending_force_normal'}_loop") is not None
+        # scalar parameters take the hoisted loop (_<name>_loop_p)
+        kw = _random_inputs(f, rng, 50)
+        kw.update({k: 1.25 for k in ("kappa", "gamma") if k in kw})
+        for x, y in zip(_as_list(f(**kw)), _as_list(ff(**kw))):
+            np.testing.assert_allclose(y, x, rtol=1e-13, atol=1e-13 * np.max(np.abs(x)))
+    assert m._jit("_bending_force_normal_loop") is not None
+    assert m._jit("_bending_force_normal_loop_p").signatures  # compiled by the scalar-parameter call
+
+
+def test_fast_path_falls_back_without_numba(monkeypatch):
+    """With numba not importable, *_fast calls the NumPy function (same result, no error)."""
+    monkeypatch.setitem(sys.modules, "numba", None)  # makes `import numba` raise ImportError
+    m = load("membrane_monge", generated_dir())  # a fresh module object, empty _jit cache
+    assert m._jit("_bending_force_normal_loop") is None
+    rng = np.random.default_rng(8)
+    kw = _random_inputs(m.bending_force_normal, rng, 20)
+    np.testing.assert_array_equal(m.bending_force_normal_fast(**kw), m.bending_force_normal(**kw))

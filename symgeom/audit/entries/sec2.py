@@ -43,6 +43,8 @@ CURATED = [
            "eq. membenden with h -> eps h to O(eps^2)", no_dims=True, expect="Equadratic"),
     C("txt-006", "derived", "exact", [("n_hat", "Matrix([-h_x, -h_y, 1])")], fn="monge_normal_first_order",
       no_dims=True, expect="\\hat\\mathbf{z}-\\bnabla h"),
+    C("txt-009", "derived", "exact", [("n_hat - zhat", "Matrix([-h_x, -h_y, 0])")], fn="monge_normal_first_order",
+      no_dims=True, note="same check as txt-006 (zhat = (0, 0, 1))", zhat=True),
     D("txt-007", [("h", "h_q/L**2")], note="Fourier convention; with it h_q has dimension length^3",
       expect="h_\\mathbf{q}/L^2"),
     D("txt-008", note="wave vectors of the periodic box", expect="2\\pi m/L"),

@@ -9,7 +9,7 @@ belong to the membrane/moving layers and are checked by their registered identit
 
 from __future__ import annotations
 
-from ._base import C, D, N, Q, R
+from ._base import C, D, N, R
 
 MEM = "membrane"
 
@@ -45,9 +45,9 @@ CURATED = [
     D("eq-073", note="Lagrange function for the extreme normal curvatures", context=MEM),
     R("eq-074", "normal-curvature", kind="derived", expect="extremevalues"),
     R("txt-148", "normal-curvature", kind="derived"),
-    G("txt-150", [("(K11 - k1*g11)*(K22 - k1*g22) - (K12 - k1*g12)**2", "0"),
-                  ("(K11 - k2*g11)*(K22 - k2*g22) - (K12 - k2*g12)**2", "0")],
-      note="the principal curvatures k1, k2 of symgeom solve det(K_ab - kappa_n g_ab) = 0", kind="derived"),
+    G("txt-150", [("((K11 - lam*g11)*(K22 - lam*g22) - (K12 - lam*g12)**2)/detg", "lam**2 - 2*H*lam + KG")],
+      note="det(K_ab - lam g_ab) = g (lam^2 - 2 H lam + K) identically in lam: its roots are the eigenvalues of "
+           "K^a_b (the principal curvatures)", kind="derived"),
     G("eq-075", [("SUM_c[gu{a}{c}*g{c}{b}]", "delta{a}{b}")], "ab"),
     G("eq-076", [("Ku{a}{b}", "SUM_c[gu{a}{c}*K{c}{b}]")], "ab", kind="definition",
       note="symgeom's shape operator is this definition"),
@@ -65,6 +65,7 @@ CURATED = [
     C("clm-06", "identity", "exact", [("KG", "k1*k2")], fn="chart_identity", chart="monge", context=MEM, no_dims=True),
     D("txt-141", [("g11*g22", "g12*g21")], note="determinant", context=MEM, kind="definition", no_dims=True),
     G("txt-143", [("K12", "K21")], note="K_ab symmetric"),
+    G("txt-158", [("K12", "K21")], note="K_ab symmetric"),
     G("txt-156", [("Gam{c}{a}{b}", "Gam{c}{b}{a}")], "abc"),
     G("txt-159", [("K{a}{b}", "dot(n, D{a}(D{b}(r)))")], "ab", kind="definition"),
     G("txt-171", [("K{a}{b}", "dot(n, D{a}(D{b}(r)))")], "ab", kind="definition"),
@@ -193,6 +194,13 @@ CURATED = [
       corrected_forms=[("F", "4*pi*gamma*R")],
       note="F^z = 2 gamma z_hat is a force per length (txt-220); integrated over the circumference 2 pi R it gives "
            "4 pi gamma R = 2 pi sqrt(2 kappa gamma); 4 pi gamma is not a force"),
+    N("fig-06", "verbal caption (the stresses F^z, F^phi are txt-220, txt-221)", kind="definition"),
+    R("txt-145", "normal-curvature", kind="definition"),
+    R("txt-186", "soap-film", kind="derived"),
+    R("txt-187", "soap-film", kind="derived"),
+    G("txt-191", [("(SUM_a[SUM_b[gu{a}{b}*K{a}{b}]])**2", "(2*H)**2")], kind="definition",
+      note="g^ab K_ab = 2H, so this is (kappa/2)(2H)^2 of eq. helf-can"),
+    R("txt-200", "stretching-force", kind="derived"),
     # ---------------------------------------------------------------- IV C moving surfaces
     D("eq-118", note="velocity in material coordinates", context=MEM),
     D("eq-119", note="surface-fixed coordinates", context=MEM, expect="fixedframe"),
@@ -201,6 +209,8 @@ CURATED = [
     R("eq-124", "strain-rate", expect="strainrate"),
     R("txt-230", "rigid-motion-strain"),
     D("eq-125", note="convected coordinates", context=MEM), D("eq-126", note="chain rule", context=MEM),
+    R("txt-233", "continuity", kind="derived"),
+    R("txt-234", "continuity", kind="derived"),
     R("eq-127", "continuity", expect="GdG"),
     R("eq-128", "continuity"),
     R("eq-129", "continuity", expect="ContEqn"),
@@ -263,26 +273,34 @@ CURATED = [
     D("eq-143", note="normal force balance", context=MEM),
     C("eq-144", "derived", "exact", [("I*q*V_z", "-hdot/a")], fn="tube_continuity", context=MEM, no_dims=True),
     R("eq-145", "tube-normal-force", note="linearised normal forces (stability layer)"),
-    C("txt-271", "definition", "dimensions", [("kappa/a**4", "kappa*(q**4*a**2 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
+    C("txt-271", "derived", "dimensions", [("kappa/a**4", "kappa*(q**4*a**2 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
       context=MEM,
       corrected=r"\mathcal{E}(q)=\kappa(q^4a^4+\bar{p}q^2a^2+1-\bar{p})/a^4",
       corrected_forms=[("kappa/a**4", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
       note="q^4 a^2 is an inverse area while the other terms in the bracket are pure numbers; the later "
            "statement (txt-283, eq. polygrowth) has q^4 a^4. (E(q) h is a force per area, E(q) itself an energy/"
            "length^4; the check compares the terms of the bracket)"),
-    C("txt-283", "definition", "dimensions", [("kappa/a**4", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
-      context=MEM),
+    C("txt-283", "derived", "exact", [("E_q", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
+      fn="tube_E", context=MEM, no_dims=True,
+      note="E(q) derived from eqs. fmembrane, fsoap on the perturbed tube (symgeom.stability.tube_linear)"),
     C("txt-272", "definition", "dimensions", [("pbar", "p*a**3/kappa")], context=MEM),
-    R("eq-146", "tube-dynamical-factor", kind="quoted from literature",
-      note="Goldstein et al. (1996) corrected; stability layer"),
+    N("txt-279", "notation: for the axisymmetric flow the review's u = curl(psi z_hat) is planar (it gives "
+                 "u_rho = u_z = 0 for psi(rho, z)); the derivation needs the Stokes stream function, u_rho = "
+                 "(1/rho) d_z psi, u_z = -(1/rho) d_rho psi (as in symgeom.stability.stokes_tube, which reproduces "
+                 "eq-146)", kind="definition"),
+    C("eq-146", "quoted from literature", "exact",
+      [("Lambda_dyn", "-a/2*(q*a*(I0**2 - I1**2) - 2*I0*I1)*(q*a*(K0**2 - K1**2) + 2*K0*K1)"
+                      "/(I1*K1 + I0*K0 + q*a*(I1*K0 - I0*K1))")], fn="tube_dynamical_factor", context=MEM,
+      no_dims=True, note="against the axisymmetric Stokes solution of symgeom.stability.stokes_tube (Stokes stream "
+                         "function; the review's u = curl(psi z_hat) is planar notation, the result agrees)"),
     C("eq-147", "derived", "exact", [("lambda_g", "-kappa/(mu*a**2)*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)"
                                                  "/(2 + (a/Lambda_dyn)*(a/l_SD))")],
       fn="tube_growth", context=MEM, no_dims=True, expect="polygrowth"),
     C("txt-284", "derived", "exact", [("p_c", "kappa/a**3")], fn="pearling_threshold", context=MEM, no_dims=True),
-    C("txt-285", "derived", "numeric", [("kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4", "0")], compare="greater",
-      corrected_compare="less", values={"kappa": "1e-20*joule", "a": "1e-6*meter", "q": "1e5/meter", "pbar": 2},
+    C("txt-285", "derived", "numeric", [("q**4*a**4 + pbar*q**2*a**2 + 1 - pbar", "0")], compare="greater",
+      corrected_compare="less", values={"a": "1e-6*meter", "q": "1e5/meter", "pbar": 2},
       context=MEM, corrected="$\\mathcal{E}<0$ (for $qa$ small)",
-      corrected_forms=[("kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4", "0")],
+      corrected_forms=[("q**4*a**4 + pbar*q**2*a**2 + 1 - pbar", "0")],
       note="lambda = -kappa P/(mu a^2 (2 + ...)) is positive (unstable) where E(q) < 0: for p > kappa/a^3, "
            "E(q -> 0) = kappa (1 - pbar)/a^4 < 0 (checked at pbar = 2, qa = 0.1)"),
     C("txt-286", "derived", "exact", [("gamma", "3*kappa/(2*a**3)")], fn="substitute",

@@ -1,0 +1,167 @@
+"""Dimensional homogeneity of symgeom's derived results (symgeom.units).
+
+Each check declares the dimensions of a chart's parameters, coordinates and unknown functions
+(lengths; angles and the catenoid/helicoid parameters u, v dimensionless; on the generic chart the
+coordinates get an *arbitrary* dimension, time, to show that the results do not depend on it) and
+returns the differences between the exponents of the computed dimension and the expected one -- all
+must vanish.  An inhomogeneous expression raises :class:`symgeom.units.DimensionError`, reported as
+an error by the runner.
+
+Subjects: the surface charts (H is 1/length, K 1/length^2, Gamma^c_ab has dimension
+[xi^c]/([xi^a][xi^b]), the bending force -2 kappa (lap H + 2 H^3 - 2 H K) of eq. fmembrane a
+pressure); ``generic-curve`` (Frenet curvature and torsion 1/length); and, when the mechanics layer
+is installed, the membrane results it derives.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from ..units import Dim, default_registry, dim
+from .registry import Identity
+
+L = Dim.of(length=1)
+ONE = Dim()
+
+# chart -> dimensions of coordinates/parameters/unknown functions
+_CHART_DIMS = {
+    "plane": {"x": "length", "y": "length"},
+    "sphere": {"theta": "dimensionless", "phi": "dimensionless", "R": "length"},
+    "cylinder": {"phi": "dimensionless", "z": "length", "a": "length"},
+    "torus": {"theta": "dimensionless", "phi": "dimensionless", "R": "length", "r": "length"},
+    "catenoid": {"u": "length", "v": "dimensionless", "c": "length"},
+    "helicoid": {"u": "length", "v": "dimensionless", "c": "length"},
+    "ellipsoid": {"theta": "dimensionless", "phi": "dimensionless", "a": "length", "b": "length", "c": "length"},
+    "monge": {"x": "length", "y": "length", "h": "length"},
+    "revolution": {"phi": "dimensionless", "z": "length", "rho": "length"},
+    "perturbed_tube": {"phi": "dimensionless", "z": "length", "a": "length", "h": "length", "w": "length"},
+    "generic": {"u": "time", "v": "time", "X": "length", "Y": "length", "Z": "length"},
+}
+SURFACES = tuple(_CHART_DIMS)
+
+
+@lru_cache(maxsize=None)
+def _chart(name):
+    from ..geometry import charts
+
+    return charts.get(name)
+
+
+def _registry(name):
+    return default_registry("membrane").with_(**_CHART_DIMS[name])
+
+
+def _diff(d: Dim, expected: Dim) -> list:
+    return [sp.Rational(a) - sp.Rational(b) for a, b in zip(d.exps, expected.exps)]
+
+
+def curvature_dimensions(name):
+    """H is an inverse length and K an inverse area, whatever the coordinates' dimensions."""
+    S, reg = _chart(name), _registry(name)
+    out = []  # a vanishing H (plane, minimal surfaces) or K has no dimension to check
+    if S.mean_curvature != 0:
+        out += _diff(dim(S.mean_curvature, reg), L ** -1)
+    if S.gaussian_curvature != 0:
+        out += _diff(dim(S.gaussian_curvature, reg), L ** -2)
+    return out
+
+
+def christoffel_dimensions(name):
+    """Gamma^c_ab has dimension [xi^c]/([xi^a][xi^b]); the metric g_ab has [r]^2/([xi^a][xi^b])."""
+    S, reg = _chart(name), _registry(name)
+    cd = [dim(c, reg) for c in S.coords]
+    out = []
+    for c in range(2):
+        for a in range(2):
+            for b in range(2):
+                G = S.christoffel[c][a][b]
+                if G != 0:
+                    out += _diff(dim(G, reg), cd[c] / (cd[a] * cd[b]))
+    for a in range(2):
+        for b in range(2):
+            if S.metric[a, b] != 0:
+                out += _diff(dim(S.metric[a, b], reg), L ** 2 / (cd[a] * cd[b]))
+    return out
+
+
+def bending_force_dimensions(name):
+    """-2 kappa (lap H + 2 H^3 - 2 H K) (eq. fmembrane) is a force per area (pressure)."""
+    S, reg = _chart(name), _registry(name)
+    kappa = sp.Symbol("kappa")
+    H, K = S.mean_curvature, S.gaussian_curvature
+    f = -2 * kappa * (S.laplace_beltrami(H) + 2 * H ** 3 - 2 * H * K)
+    if f == 0:  # e.g. the sphere: the three terms cancel; check each of them
+        f = 2 * kappa * (S.laplace_beltrami(H) + 2 * H ** 3 + 2 * H * K)
+    return _diff(dim(f, reg), Dim.of(mass=1, length=-1, time=-2))
+
+
+def soap_force_dimensions(name):
+    """2 gamma H (eq. fsoap, normal part) is a force per area for a tension gamma (force/length)."""
+    S, reg = _chart(name), _registry(name)
+    return _diff(dim(2 * sp.Symbol("gamma") * S.mean_curvature, reg), Dim.of(mass=1, length=-1, time=-2))
+
+
+def curve_dimensions(name):
+    """Frenet curvature and torsion of the generic curve (X, Y, Z)(s): 1/length for any dimension of s."""
+    from ..geometry import curve as cv
+
+    C = cv.generic_curve()
+    reg = default_registry("rod").with_(X="length", Y="length", Z="length", s="time")
+    return _diff(dim(C.curvature, reg), L ** -1) + _diff(dim(C.torsion, reg), L ** -1)
+
+
+def _has(module: str) -> bool:
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec(module) is not None
+    except ModuleNotFoundError:
+        return False
+
+
+def tube_dimensions(name):
+    """Results of symgeom.stability.tube_linear: E(q) is energy/length^4 (E(q) h a pressure); the growth
+    rate (in units kappa/(mu a^2), variables x = q a, Lambda/a, l_SD/a) and p_0 a^3/kappa are pure numbers."""
+    from ..stability.tube_linear import _tube
+
+    T = _tube()
+    reg = default_registry("membrane").with_(a="length", q="1/length", pbar="dimensionless", x="dimensionless",
+                                             gamma_1="force/length", Lambda="length", Lambda_a="dimensionless",
+                                             l="dimensionless")
+    P = Dim.of(mass=1, length=-1, time=-2)
+    out = _diff(dim(T.E, reg), P / L) + _diff(dim(T.p0, reg), ONE)
+    return out + _diff(dim(T.growth_rate, reg), ONE)
+
+
+def ripple_dimensions(name):
+    """The ripple's Stokes flow (symgeom.stability.ripple.flow): u_x, u_z velocities, p a pressure."""
+    from ..stability.ripple import flow
+
+    reg = default_registry("membrane").with_(hdot="velocity")
+    out = []
+    for side in (1, -1):
+        ux, uz, p = flow(side)
+        out += _diff(dim(ux, reg), L / Dim.of(time=1)) + _diff(dim(uz, reg), L / Dim.of(time=1))
+        out += _diff(dim(p, reg), Dim.of(mass=1, length=-1, time=-2))
+    return out
+
+
+IDENTITIES = [
+    Identity("dim-curvatures", "(H = K^a_a/2, K = det K^a_b)", SURFACES, curvature_dimensions,
+             "H has dimension 1/length and K 1/length^2 on every chart (coordinates of any dimension)"),
+    Identity("dim-christoffel", "Christoffel", SURFACES, christoffel_dimensions,
+             "Gamma^c_ab ~ [xi^c]/([xi^a][xi^b]), g_ab ~ length^2/([xi^a][xi^b])"),
+    Identity("dim-bending-force", "fmembrane", ("sphere", "cylinder", "monge", "revolution", "perturbed_tube"),
+             bending_force_dimensions, "-2 kappa (lap H + 2H^3 - 2HK) is a pressure"),
+    Identity("dim-soap-force", "fsoap", ("sphere", "cylinder", "monge", "torus"), soap_force_dimensions,
+             "2 gamma H is a pressure for a tension gamma"),
+    Identity("dim-curve", "dN, dB, dT", ("generic-curve",), curve_dimensions,
+             "Frenet curvature and torsion are inverse lengths"),
+] + ([Identity("dim-tube", "gispk, polygrowth", ("tube",), tube_dimensions,
+                 "E(q) ~ energy/length^4, p_0 a pressure, lambda 1/time (symgeom.stability.tube_linear)")]
+     if _has("symgeom.stability.tube_linear") else []) + (
+    [Identity("dim-ripple", "(Stokes flow of Sec. IV D)", ("ripple",), ripple_dimensions,
+              "u_x, u_z velocities and p a pressure (symgeom.stability.ripple)")]
+    if _has("symgeom.stability.ripple") else [])

@@ -31,7 +31,7 @@ import sympy as sp
 
 from .jets import InverseSymbol, RootSymbol
 
-__all__ = ["ZeroTest", "compact", "nonzero_somewhere", "expand_poly", "exact_zero", "rationalize", "reduce_roots", "normal", "prove_zero", "precheck", "roots_in",
+__all__ = ["ZeroTest", "compact", "trig_reduce", "nonzero_somewhere", "expand_poly", "exact_zero", "rationalize", "reduce_roots", "normal", "prove_zero", "precheck", "roots_in",
            "inverses_in", "clear_inverses"]
 
 _TRIG = (sp.sin, sp.cos, sp.tan, sp.cot, sp.sec, sp.csc)
@@ -212,6 +212,42 @@ def reduce_roots(expr):
                 na += term
         num = na + nb * w
     return num / den
+
+
+def _reduce_cos_squares(expr):
+    """Rewrite cos(x)**n (cosh(x)**n), n >= 2, as cos(x)**(n % 2) (1 - sin(x)**2)**(n // 2)
+    (cosh(x)**(n % 2) (1 + sinh(x)**2)**(n // 2)), then expand."""
+    def rep(p):
+        a = p.base.args[0]
+        if isinstance(p.base, sp.cos):
+            return sp.cos(a) ** (p.exp % 2) * (1 - sp.sin(a) ** 2) ** (p.exp // 2)
+        return sp.cosh(a) ** (p.exp % 2) * (1 + sp.sinh(a) ** 2) ** (p.exp // 2)
+    changed = True
+    while changed:
+        reps = {p: rep(p) for p in expr.atoms(sp.Pow)
+                if isinstance(p.base, (sp.cos, sp.cosh)) and p.exp.is_Integer and p.exp >= 2}
+        changed = bool(reps)
+        if changed:
+            expr = expand_poly(expr.xreplace(reps))
+    return expr
+
+
+def trig_reduce(expr):
+    """Cheap canonical form on explicit trigonometric charts (no ``trigsimp``).
+
+    Numerator and denominator are expanded and reduced modulo cos^2 = 1 - sin^2 (a Groebner
+    normal form), then ``cancel``-ed.
+
+    >>> import sympy as sp
+    >>> t, R = sp.symbols('t R')
+    >>> trig_reduce(R**2 * sp.sin(t)**2 + R**2 * sp.cos(t)**2)
+    R**2
+    """
+    expr = sp.together(sp.sympify(expr))
+    num, den = sp.fraction(expr)
+    num = _reduce_cos_squares(expand_poly(num))
+    den = _reduce_cos_squares(expand_poly(den))
+    return sp.cancel(num / den)
 
 
 def compact(expr):

@@ -35,7 +35,7 @@ from typing import Iterable, Sequence
 
 import sympy as sp
 
-from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots
+from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots, trig_reduce
 from ..errors import ChartError, SingularPointError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of, total_diff
 from ..tensor import Tensor
@@ -140,8 +140,9 @@ class Surface:
     def simp(self, expr):
         """Cheap normalisation used for cached quantities.
 
-        Roots are reduced (w**2 -> g), then ``cancel``; on charts with trigonometric functions a
-        ``trigsimp`` follows when the expression is small.  Never calls ``simplify``.
+        Roots are reduced (w**2 -> g), then ``cancel``; on charts with trigonometric functions the
+        numerator and denominator are reduced modulo cos^2 = 1 - sin^2 (:func:`~symgeom.algebra.trig_reduce`)
+        and small results factored.  Never calls ``simplify`` or ``trigsimp``.
         """
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.applyfunc(self.simp))
@@ -156,9 +157,9 @@ class Surface:
         if not roots_free(expr):
             expr = reduce_roots(expr)
         if expr.has(*_TRANSCENDENTAL):
-            expr = sp.cancel(expr)
+            expr = trig_reduce(expr)
             if sp.count_ops(expr) < 150:
-                expr = sp.factor(sp.trigsimp(expr))
+                expr = sp.factor(expr)
             return expr
         if roots_free(expr):
             return sp.cancel(expr)

@@ -75,3 +75,13 @@ def test_figures_message_without_or_with_matplotlib(tmp_path):
         assert (tmp_path / "pearling.png").exists() and (tmp_path / "buckling.png").exists()
     except ImportError:
         assert "matplotlib" in msg
+
+
+def test_figures_are_written_when_matplotlib_is_available(tmp_path):
+    import pytest
+    pytest.importorskip("matplotlib")
+    from symgeom.reproduce.figures import write_figures
+    write_figures(str(tmp_path))
+    for name in ("pearling.png", "buckling.png"):
+        p = tmp_path / name
+        assert p.is_file() and p.stat().st_size > 10000

@@ -12,21 +12,20 @@ P = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0,
 
 
 def decay_rate(kind, base, steps=200):
-    rod = Filament(P, base=base, tip=End("free"))
-    phi, beta = beam_mode(kind, rod.s, P.L)
-    r0 = straight_state(P)
-    r0[0] = 1e-6 * phi
-    T = 1.0 / beta**4
-    res = rod.solve(r0, None, T, T / steps, save_every=steps)
-    w = rod._weights()
-    measured = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
-    return measured, beta**4 * P.A / (P.zeta_perp * P.L**4), res
+    """(measured, linear) decay rates of the lowest mode, via the reproduce row's helper."""
+    from symgeom.dynamics.rows import filament_decay
+    return filament_decay(kind, steps)
 
 
 @pytest.mark.parametrize("kind,base", [("clamped-free", End("clamped")), ("free-free", End("free"))])
 def test_small_amplitude_decay_matches_beam_theory(kind, base):
-    measured, linear, res = decay_rate(kind, base)
+    measured, linear = decay_rate(kind, base)
     assert abs(measured / linear - 1) < 1e-4
+    rod = Filament(P, base=base, tip=End("free"))
+    phi, beta = beam_mode(kind, rod.s, P.L)
+    r0 = straight_state(P)
+    r0[0] = 1e-6 * phi
+    res = rod.solve(r0, None, 1.0 / beta**4, 1.0 / beta**4 / 100, save_every=100)
     assert res.length_drift.max() < 1e-8
 
 
@@ -38,8 +37,9 @@ def test_beam_roots():
 
 
 def test_second_order_in_time():
-    e1 = abs(decay_rate("clamped-free", End("clamped"), 50)[0] / decay_rate("clamped-free", End("clamped"), 50)[1] - 1)
-    m2, l2, _ = decay_rate("clamped-free", End("clamped"), 100)
+    m1, l1 = decay_rate("clamped-free", End("clamped"), 50)
+    e1 = abs(m1 / l1 - 1)
+    m2, l2 = decay_rate("clamped-free", End("clamped"), 100)
     e2 = abs(m2 / l2 - 1)
     assert 3.0 < e1 / e2 < 5.0
 

@@ -105,7 +105,9 @@ def run(quick: bool = False) -> dict:
     for title, base, ours in cases:
         # each side in a fresh process, so that neither profits from the other's SymPy caches
         def measure(fn):
-            code = ("import time, sympy as sp; from symgeom.bench import geometry as G; t=time.perf_counter(); "
+            # imports happen before the clock starts (sympy for both; symgeom's modules for symgeom)
+            code = ("import time, sympy as sp; from symgeom.bench import geometry as G; "
+                    "import symgeom.geometry, symgeom.algebra; t=time.perf_counter(); "
                     f"out=G.{fn}(); dt=time.perf_counter()-t; "
                     "print(dt); print(sp.count_ops(out) if not hasattr(out,'status') else out.status)")
             p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=900)
@@ -126,5 +128,5 @@ def run(quick: bool = False) -> dict:
                      f"{r['baseline_out']} | {r['symgeom_out']} |")
     lines += ["", f"Monge Ricci scalar (symgeom, compact form, {sp.count_ops(rsc)} operations): `{rsc}`",
               "", "Output columns: operation count (`sympy.count_ops`) of the result, or the proof status. "
-              "Each side runs in a fresh interpreter."]
+              "Each side runs in a fresh interpreter; imports are not timed."]
     return {"title": "geometry", "rows": rows, "text": "\n".join(lines)}

@@ -58,5 +58,6 @@ def main(args) -> int:
         fd, tmp = tempfile.mkstemp(dir=d, prefix=".bench-", suffix=".md")
         with os.fdopen(fd, "w") as f:
             f.write(body)
+        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a report is for everyone to read
         os.replace(tmp, args.write)
     return 0

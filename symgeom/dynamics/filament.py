@@ -131,12 +131,14 @@ class FilamentResult:
         fd, tmp = tempfile.mkstemp(dir=d, suffix=".npz")
         os.close(fd)
         np.savez(tmp, t=self.t, r=self.r, Omega3=self.Omega3, s=self.s, length_drift=self.length_drift)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, base + ".npz")
         meta = {"params": asdict(self.params), "nsteps": self.nsteps, "success": self.success,
                 "message": self.message, "symgeom": __version__}
         fd, tmp = tempfile.mkstemp(dir=d, suffix=".json")
         with os.fdopen(fd, "w") as f:
             json.dump(meta, f, indent=1, sort_keys=True)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, base + ".json")
         return base + ".npz", base + ".json"
 

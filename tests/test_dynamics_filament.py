@@ -121,3 +121,13 @@ def test_uniform_background_flow_advects_the_rod():
     r0 = straight_state(P)
     res = rod.solve(r0, None, 0.5, 0.01, save_every=50)
     assert np.allclose(res.r[-1], r0 + 0.5 * U[:, None], atol=1e-10)
+
+
+def test_solver_object_is_reusable():
+    """A clamped end takes its position from each initial state, not from the first solve."""
+    rod = Filament(P, base=End("clamped"), tip=End("free"))
+    rod.solve(straight_state(P), None, 0.01, 0.005)
+    r1 = straight_state(P)
+    r1[0] += 1.0
+    res = rod.solve(r1, None, 0.01, 0.005)
+    assert np.allclose(res.r[-1][:, 0], [1.0, 0.0, 0.0], atol=1e-12)

@@ -65,7 +65,7 @@ def nonlinear_force(Sp: float, eps: float = 1e-3, zeta_ratio: float = 0.5, n: in
     k0 = (periods - 1) * steps_per_period   # average over the last period
     Fz = []
     for k in range(k0, len(res.t)):
-        v, _ = rod.velocity(res.r[k], res.Omega3[k], res.t[k])
+        v, _ = rod.velocity(res.r[k], res.Omega3[k], res.t[k], dt)  # as in the run (penalty included)
         J = rod.jets(res.r[k])
         t = np.array([J["x_s"], J["y_s"], J["z_s"]])
         t = t / np.linalg.norm(t, axis=0)

@@ -186,6 +186,7 @@ class Filament:
     def __init__(self, params: FilamentParams, *, base: End = End("clamped"), tip: End = End("free"),
                  flow: Callable | None = None):
         self.params = params
+        self._ends0 = (base, tip)       # as given; solve() resolves positions from each initial state
         self.base, self.tip = base, tip
         self.flow = flow
         self.s, D1 = _cheb(params.n, params.L)
@@ -239,8 +240,10 @@ class Filament:
                              Omega3=Om, Omega3_s=Oms, Lambda=Lam, Lambda_s=Lams, **self._pars)
         return np.array(v)
 
-    def tension(self, r: np.ndarray, Om: np.ndarray, t: float = 0.0) -> np.ndarray:
-        """Solve the tension boundary-value problem for the current state."""
+    def tension(self, r, Om: np.ndarray, t: float = 0.0, dt: float | None = None) -> np.ndarray:
+        """Solve the tension boundary-value problem for the current state.
+
+        With ``dt`` the inextensibility penalty zeta_par (penalty/dt)(1 - |r'|^2)/2 is added."""
         p = self.params
         J = self.jets(r)
         co = self._k.tension_coefficients(**{k: J[k] for k in _JET_NAMES if not k.endswith("sssss")},
@@ -248,7 +251,8 @@ class Filament:
         a2, a1, a0, rhs = (np.asarray(c) * np.ones(p.n) for c in co)
         tt = np.array([J["x_s"], J["y_s"], J["z_s"]])
         stretch = 1.0 - np.sum(tt * tt, axis=0)
-        rhs = rhs + p.zeta_par * (p.penalty / self._dt) * stretch / 2 if getattr(self, "_dt", None) else rhs
+        if dt:
+            rhs = rhs + p.zeta_par * (p.penalty / dt) * stretch / 2
         M = a2[:, None] * self.D[2] + a1[:, None] * self.D[1] + a0[:, None] * self.D[0]
         b = rhs.copy()
         Oms = self.D[1] @ Om
@@ -273,9 +277,9 @@ class Filament:
             M[i], b[i] = row, ti @ (Vend - v0)
         return np.linalg.solve(M, b)
 
-    def velocity(self, r: np.ndarray, Om: np.ndarray, t: float = 0.0):
+    def velocity(self, r, Om: np.ndarray, t: float = 0.0, dt: float | None = None):
         """(d_t r, Lambda) for the current state (generated velocity with the solved tension)."""
-        Lam = self.tension(r, Om, t)
+        Lam = self.tension(r, Om, t, dt)
         J = self.jets(r)
         v = self._velocity(J, Om, self.D[1] @ Om, Lam, self.D[1] @ Lam)
         if self.flow is not None:
@@ -401,10 +405,10 @@ class Filament:
             raise DynamicsError("initial state contains non-finite values")
         if not (dt > 0 and np.isfinite(dt) and t_end >= 0):
             raise DynamicsError(f"need dt > 0 and t_end >= 0, got dt={dt!r}, t_end={t_end!r}")
+        self.base, self.tip = self._ends0
         self._fix_ends(r)
         nsteps = max(1, int(np.ceil(t_end / dt - 1e-12)))
         dt = t_end / nsteps
-        self._dt = dt
         n = p.n
         kt = p.C / p.zeta_r
 
@@ -415,7 +419,7 @@ class Filament:
         def explicit(rr, OO, t):
             """Velocity split v = v0 + B r^(4) (B from the generated velocity, which is linear in r^(4)),
             so that D^4 r enters only through the implicit solve; and the non-diffusive twist rate."""
-            Lam = self.tension(rr, OO, t)
+            Lam = self.tension(rr, OO, t, dt)
             J = self.jets(rr)
             for c in "xyz":
                 J[f"{c}_ssss"] = np.zeros(n)

@@ -41,3 +41,8 @@ class SpecError(SymgeomError, ValueError):
 
 class FrameError(SymgeomError, ValueError):
     """A director field is not orthonormal or right-handed."""
+
+
+class DynamicsError(SymgeomError, RuntimeError):
+    """A dynamical run cannot continue (non-finite state, blow-up, inconsistent data); the last good
+    state is attached as ``err.state``."""

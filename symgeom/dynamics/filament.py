@@ -42,8 +42,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import SymgeomError
-from .monge import DynamicsError
+from ..errors import DynamicsError, SymgeomError
 
 __all__ = ["FilamentParams", "End", "Filament", "FilamentResult", "straight_state", "beam_mode", "planar_from_angle"]
 
@@ -391,7 +390,7 @@ class Filament:
               save_every: int = 1, progress: bool = False, checkpoint: str | None = None) -> FilamentResult:
         """Integrate from (r0, Omega0) to t_end with SBDF2 and step dt.
 
-        Raises :class:`~symgeom.dynamics.monge.DynamicsError` on a non-finite state or a blow-up,
+        Raises :class:`~symgeom.errors.DynamicsError` on a non-finite state or a blow-up,
         with the last good state in ``err.state`` (and written to ``checkpoint`` if given).
         """
         p = self.params

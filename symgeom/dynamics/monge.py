@@ -36,13 +36,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import SymgeomError
+from ..errors import DynamicsError, SymgeomError
 
 __all__ = ["MongeParams", "MongeMembrane", "MongeResult", "DynamicsError"]
-
-
-class DynamicsError(SymgeomError, RuntimeError):
-    """A dynamical run cannot continue (non-finite state, blow-up, inconsistent data)."""
 
 
 @dataclass(frozen=True)

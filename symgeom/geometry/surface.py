@@ -35,7 +35,7 @@ from typing import Iterable, Sequence
 
 import sympy as sp
 
-from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots, trig_reduce
+from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots, roots_in, trig_reduce
 from ..errors import ChartError, SingularPointError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of, total_diff
 from ..tensor import Tensor
@@ -435,7 +435,7 @@ class Surface:
             raise SingularPointError(
                 f"chart {self.name!r}: the metric is degenerate at {point} (det g = 0); quantities are undefined there")
         e = clear_inverses(sp.sympify(expr))
-        for w in roots_in_expr(e):
+        for w in roots_in(e):
             subs[w] = sp.sqrt(sp.N(w.square.subs(subs), 30))
         val = sp.N(e.subs(subs), 20)
         if val.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
@@ -461,7 +461,3 @@ class Surface:
 
 def roots_free(expr) -> bool:
     return not any(isinstance(s, RootSymbol) for s in expr.free_symbols)
-
-
-def roots_in_expr(expr):
-    return [s for s in expr.free_symbols if isinstance(s, RootSymbol)]

@@ -19,10 +19,21 @@ def test_catalogue_fast_charts(chart):
     assert not bad, bad
 
 
+HEAVY = ["ellipsoid", "perturbed_tube", "generic"]
+# one test per (identity, heavy chart), so that a parallel run (pytest -n) spreads the minute-long
+# proofs over the workers instead of queueing them behind one test
+HEAVY_CASES = [(i.name, ch) for i in collect() for ch in i.charts if ch in HEAVY]
+
+
+def test_heavy_cases_cover_every_heavy_chart():
+    assert {ch for _, ch in HEAVY_CASES} == set(HEAVY)
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("chart", ["ellipsoid", "perturbed_tube", "generic"])
-def test_catalogue_heavy_charts(chart):
-    res = run(charts=[chart], include_slow=True)
+@pytest.mark.parametrize("identity,chart", HEAVY_CASES, ids=[f"{i}-{c}" for i, c in HEAVY_CASES])
+def test_catalogue_heavy_charts(identity, chart):
+    res = run(identities=[identity], charts=[chart], include_slow=True)
+    assert res, (identity, chart)
     bad = [r for r in res if r.status not in ("proved", "passed")]
     assert not bad, bad
 

@@ -55,7 +55,7 @@ from ..jets import unknown
 from .rod import (DirectorFrame, RodEnergy, RodStatics, euler_frame, kirchhoff, kirchhoff_force,
                   kirchhoff_moment, skew, strain_vector_of, strains_of, vec)
 
-__all__ = ["DirectorVariation", "VirtualWork", "virtual_work", "generic_variation"]
+__all__ = ["DirectorVariation", "VirtualWork", "virtual_work", "generic_variation", "kirchhoff_balance_residuals"]
 
 
 def _m(v):

@@ -37,7 +37,8 @@ from ..linearize import LinearOperator, NormalMode, Perturbation
 from ..solvers.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
-           "onset", "Onset", "OnsetError", "marginal_curve", "eigenfunction", "SIGMA_MAX"]
+           "onset", "onset_by", "collocation_onset", "shooting_onset", "Onset", "OnsetError", "marginal_curve",
+           "eigenfunction", "SIGMA_MAX"]
 
 
 class OnsetError(SymgeomError, RuntimeError):

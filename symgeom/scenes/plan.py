@@ -1,0 +1,175 @@
+"""The plan of a scene: the scale analysis of Sec. II and the model it selects (issue 10).
+
+:func:`plan` computes the relevant time scales and length ratios of Sec. II of the review for the
+scene's parameters (each a :class:`Scale` with its formula), decides for every physical term
+whether it is kept, dropped or turned into a constraint (a :class:`Term` with the number that
+justifies it; a decision near its threshold is *flagged*), and picks the model id run by
+:mod:`symgeom.scenes.models`.  The rules and their thresholds are in :mod:`symgeom.scenes.rules`
+and documented in docs/scenes.md.
+
+Examples
+--------
+>>> from symgeom.scenes import load
+>>> p = plan(load("filament-relaxation"))
+>>> p.model, p.options["twist"]
+('filament.relaxation', False)
+>>> "stretching" in p.kept()
+False
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Mapping
+
+from .scene import Scene, SceneError
+
+__all__ = ["Term", "Scale", "Plan", "plan", "STATUSES"]
+
+STATUSES = ("kept", "dropped", "constraint")
+
+
+def _fmt(x) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float) and (x == 0 or math.isinf(x) or math.isnan(x)):
+        return str(x)
+    return f"{x:.3g}"
+
+
+@dataclass(frozen=True)
+class Term:
+    """A physical term and the decision taken on it.
+
+    Parameters
+    ----------
+    name : str
+        'bend', 'twist', 'stretching', 'membrane-viscosity', 'solvent-viscosity', 'inertia', ...
+    status : str
+        'kept' | 'dropped' | 'constraint'.
+    reason : str
+        Sentence with the number, e.g. 'tau_s/tau_b = 1e-9 -> inextensible constraint'.
+    ratio : float or None
+        The number that justifies the decision.
+    flagged : bool
+        True when the ratio is near the threshold (within a factor 10): the decision is fragile.
+
+    >>> Term("inertia", "dropped", "Re = 1e-6 << 1", 1e-6, False).status
+    'dropped'
+    """
+
+    name: str
+    status: str
+    reason: str
+    ratio: float | None = None
+    flagged: bool = False
+
+    def __post_init__(self):
+        if self.status not in STATUSES:
+            raise SceneError(f"term {self.name!r}: status {self.status!r} not in {STATUSES}")
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "status": self.status, "reason": self.reason, "ratio": self.ratio,
+                "flagged": self.flagged}
+
+
+@dataclass(frozen=True)
+class Scale:
+    """A characteristic scale: name, symbol, SI value, unit and the formula it comes from.
+
+    >>> Scale("bend relaxation time", "tau_b", 1.0, "s", "zeta_perp L^4/A").symbol
+    'tau_b'
+    """
+
+    name: str
+    symbol: str
+    value: float
+    unit: str
+    formula: str
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "symbol": self.symbol, "value": self.value, "unit": self.unit,
+                "formula": self.formula}
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The model chosen for a scene (see :func:`plan`)."""
+
+    scene: Scene
+    model: str
+    terms: tuple = ()
+    scales: tuple = ()
+    options: Mapping = field(default_factory=dict)
+    keep_all: bool = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "terms", tuple(self.terms))
+        object.__setattr__(self, "scales", tuple(self.scales))
+        object.__setattr__(self, "options", MappingProxyType(dict(self.options)))
+
+    def kept(self) -> tuple:
+        """Names of the terms kept (constraints excluded)."""
+        return tuple(t.name for t in self.terms if t.status == "kept")
+
+    def term(self, name: str) -> Term:
+        for t in self.terms:
+            if t.name == name:
+                return t
+        raise SceneError(f"plan of {self.scene.name!r} has no term {name!r}; terms: {[t.name for t in self.terms]}")
+
+    def scale(self, symbol: str) -> Scale:
+        for s in self.scales:
+            if s.symbol == symbol:
+                return s
+        raise SceneError(f"plan of {self.scene.name!r} has no scale {symbol!r}; scales: {[s.symbol for s in self.scales]}")
+
+    @property
+    def flagged(self) -> tuple:
+        return tuple(t.name for t in self.terms if t.flagged)
+
+    def to_dict(self) -> dict:
+        return {"scene": self.scene.name, "model": self.model, "keep_all": self.keep_all,
+                "terms": [t.to_dict() for t in self.terms], "scales": [s.to_dict() for s in self.scales],
+                "options": dict(self.options)}
+
+    def text(self) -> str:
+        """The printed report of ``symgeom scene plan``."""
+        sc = self.scene
+        lines = [f"scene {sc.name}: {sc.object} / {sc.question}" + (f" -- {sc.description}" if sc.description else ""),
+                 f"model: {self.model}" + ("  (keep-all: every term forced)" if self.keep_all else ""), "",
+                 "scales (Sec. II):"]
+        w = max([len(s.symbol) for s in self.scales] + [4])
+        for s in self.scales:
+            lines.append(f"  {s.symbol:<{w}} = {_fmt(s.value):>9} {s.unit:<4}  {s.formula}   ({s.name})")
+        lines += ["", "terms:"]
+        wn = max([len(t.name) for t in self.terms] + [4])
+        for t in self.terms:
+            flag = "  [FLAGGED: near the boundary of validity]" if t.flagged else ""
+            lines.append(f"  {t.name:<{wn}}  {t.status:<10}  {t.reason}{flag}")
+        if self.options:
+            lines += ["", "model options: " + ", ".join(f"{k}={v}" for k, v in self.options.items())]
+        return "\n".join(lines)
+
+
+def plan(scene: Scene, *, keep_all: bool = False) -> Plan:
+    """The scale analysis and model of ``scene``.
+
+    Parameters
+    ----------
+    scene : Scene
+    keep_all : bool
+        Force every term the model can carry (e.g. twist in a filament relaxation) -- the benchmark
+        compares a plan with its keep-all version.
+
+    Raises
+    ------
+    SceneError
+        A parameter the model needs is missing, or the object/question combination is unsupported.
+    """
+    from .rules import analyse
+
+    model, terms, scales, options = analyse(scene, keep_all=keep_all)
+    return Plan(scene=scene, model=model, terms=terms, scales=scales, options=options, keep_all=keep_all)

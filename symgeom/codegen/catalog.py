@@ -225,27 +225,39 @@ def _filament_jet_input(j):
 
 
 @lru_cache(maxsize=None)
-def filament_rft() -> ModuleSpec:
-    """``generated/filament_rft.py``: right-hand-side pieces of the RFT filament equations (Sec. III E)."""
+def filament_rft(energy=None, name: str = "filament_rft", title: str = "") -> ModuleSpec:
+    """``generated/filament_rft.py``: right-hand-side pieces of the RFT filament equations (Sec. III E).
+
+    Parameters
+    ----------
+    energy : symgeom.mechanics.rod.RodEnergy, optional
+        The rod's energy density; default the Kirchhoff energy of ``rft_equations()``.  With another
+        energy (e.g. bend only, when a scene plan drops twist) the module is named ``name`` and the
+        spin rate is left out when it vanishes identically.
+    name, title : str
+        Module name and one-line title for a non-default energy.
+    """
     from ..mechanics.rod_motion import rft_equations
-    eq = rft_equations()
+    eq = rft_equations() if energy is None else rft_equations(energy)
+    note = FILAMENT_NOTE if energy is None else FILAMENT_NOTE.replace(
+        "for the Kirchhoff energy", f"for the energy {energy.name!r}, density {energy.density}")
     order = {s: k for k, s in enumerate(eq.inputs)}
     params = {p.name: Input(p.name, p, "parameter", _FILAMENT_UNITS.get(p.name, ""),
                             _FILAMENT_DESCR.get(p.name, p.name)) for p in eq.parameters}
     porder = [p.name for p in eq.parameters]
 
-    def fn(name, outs, kind, summary, equation, tuple_name=""):
+    def fn(fname, outs, kind, summary, equation, tuple_name=""):
         free = set()
         for o in outs:
             free |= o.expr.free_symbols
         unknown_ = free - set(order) - set(eq.parameters)
         if unknown_:
-            raise SpecError(f"filament_rft.{name}: rft_equations() returned unexpected symbols "
+            raise SpecError(f"{name}.{fname}: rft_equations() returned unexpected symbols "
                             f"{', '.join(sorted(s.name for s in unknown_))}")
         ins = [_filament_jet_input(j) for j in sorted(free & set(order), key=order.get)]
         ins += [params[n] for n in porder if params[n].symbol in free]
-        return FunctionSpec(name, tuple(ins), tuple(outs), kind=kind, summary=summary, equation=equation,
-                            notes=FILAMENT_NOTE, tuple_name=tuple_name)
+        return FunctionSpec(fname, tuple(ins), tuple(outs), kind=kind, summary=summary, equation=equation,
+                            notes=note, tuple_name=tuple_name)
 
     f = [Output(f"f_{c}", eq.elastic_force[k], "force/length", f"elastic force per length f = F', {c} component")
          for k, c in enumerate("xyz")]
@@ -266,12 +278,18 @@ def filament_rft() -> ModuleSpec:
         fn("tension_coefficients", tens, "linear_operator",
            "Coefficients of the tension equation a2 Lambda'' + a1 Lambda' + a0 Lambda = rhs.", "LambdaEqn",
            "TensionCoefficients"),
-        fn("spin_rate", [spin], "rhs", "Spin rate omega_3 = C Omega3'/zeta_r.", "tanmbal"),
+        *([fn("spin_rate", [spin], "rhs", "Spin rate omega_3 = C Omega3'/zeta_r.", "tanmbal")]
+          if sp.sympify(eq.spin_rate) != 0 else []),
         fn("twist_rate", [twist], "rhs", "Twist rate d_t Omega_3 = omega_3' + r' x r'' . (d_t r)'.", "twisteqn"),
         fn("rft_rhs", v + [twist] + tens[1:], "rhs",
            "Velocity, twist rate and tension-equation coefficients at once (one common-subexpression "
            "elimination).", "reqn, twisteqn, LambdaEqn", "RFTRightHandSide"),
     )
+    if energy is not None:
+        return ModuleSpec(name, title or f"Resistive-force-theory filament equations for the energy {energy.name!r}.",
+                          funcs, section="Sec. III E, eqs. (F), (reqn), (LambdaEqn), (twisteqn)",
+                          description="Right-hand-side pieces of the equations of motion of an inextensible rod "
+                                      "under resistive force theory. " + note)
     return ModuleSpec("filament_rft", "Resistive-force-theory filament equations (generated from symgeom's "
                       "rod mechanics).", funcs,
                       section="Sec. III E, eqs. (F), (reqn), (LambdaEqn), (tanmbal), (twisteqn)",

@@ -91,66 +91,13 @@ def _bend_only_filament_spec():
     """ModuleSpec ``filament_rft_bend``: the RFT equations of the bend-only rod (no twist)."""
     import sympy as sp
 
-    from ..codegen.catalog import FILAMENT_NOTE
-    from ..codegen.spec import FunctionSpec, Input, ModuleSpec, Output
-    from ..errors import SpecError
+    from ..codegen.catalog import filament_rft
     from ..mechanics.rod import OMEGA, RodEnergy
-    from ..mechanics.rod_motion import rft_equations
 
     A = sp.Symbol("A", positive=True)
     energy = RodEnergy(A / 2 * (OMEGA[0] ** 2 + OMEGA[1] ** 2), (A,), "bend-only")
-    eq = rft_equations(energy)
-    units = {"A": "energy*length", "zeta_perp": "force*time/length^2", "zeta_par": "force*time/length^2",
-             "zeta_r": "force*time"}
-    order = {s: k for k, s in enumerate(eq.inputs)}
-    params = {p.name: Input(p.name, p, "parameter", units.get(p.name, ""), p.name) for p in eq.parameters}
-
-    def jet_input(j):
-        k = j.order
-        if j.function == "Lambda":
-            u = {0: "force", 1: "force/length", 2: "force/length^2"}[k]
-        elif j.function == "Omega3":
-            u = f"length^-{k + 1}"
-        else:
-            u = "1" if k == 1 else f"length^-{k - 1}"
-        return Input(j.name, j, "jet" if j.function in "xyz" else "field", u,
-                     j.function if k == 0 else f"d^{k} {j.function} / ds^{k}")
-
-    note = FILAMENT_NOTE.replace("for the Kirchhoff energy", "for the bend-only energy A/2 (Omega_1^2 + Omega_2^2)")
-
-    def fn(name, outs, kind, summary, equation, tuple_name=""):
-        free = set()
-        for o in outs:
-            free |= o.expr.free_symbols
-        extra = free - set(order) - set(eq.parameters)
-        if extra:
-            raise SpecError(f"filament_rft_bend.{name}: unexpected symbols {sorted(s.name for s in extra)}")
-        ins = [jet_input(j) for j in sorted(free & set(order), key=order.get)]
-        ins += [params[p.name] for p in eq.parameters if p in free]
-        return FunctionSpec(name, tuple(ins), tuple(outs), kind=kind, summary=summary, equation=equation,
-                            notes=note, tuple_name=tuple_name)
-
-    f = [Output(f"f_{c}", eq.elastic_force[k], "force/length", f"elastic force per length, {c}")
-         for k, c in enumerate("xyz")]
-    v = [Output(f"v_{c}", eq.velocity[k], "length/time", f"centerline velocity, {c}") for k, c in enumerate("xyz")]
-    T = eq.tension_ode
-    tens = [Output("a2", T.a2, "1", "coefficient of Lambda''"), Output("a1", T.a1, "length^-1", "of Lambda'"),
-            Output("a0", T.a0, "length^-2", "of Lambda"), Output("rhs", T.rhs, "force/length^2", "right-hand side")]
-    tw = Output("Omega3_t", eq.twist_rate, "1/(length*time)", "twist rate (kinematic part only)")
-    funcs = (
-        fn("elastic_force", f, "rhs", "Elastic force per length f = F', F = -A r''' + Lambda r'.", "F", "ElasticForce"),
-        fn("velocity", v, "rhs", "Centerline velocity d_t r = f_par/zeta_par + f_perp/zeta_perp.", "reqn", "Velocity"),
-        fn("tension_coefficients", tens, "linear_operator",
-           "Coefficients of the tension equation a2 Lambda'' + a1 Lambda' + a0 Lambda = rhs.", "LambdaEqn",
-           "TensionCoefficients"),
-        fn("twist_rate", [tw], "rhs", "Twist rate d_t Omega_3 = r' x r'' . (d_t r)' (no twist elasticity).",
-           "twisteqn"),
-    )
-    return ModuleSpec("filament_rft_bend", "Resistive-force-theory equations of a bend-only filament (twist "
-                      "dropped by the scene plan).", funcs,
-                      section="Sec. III E, eqs. (F), (reqn), (LambdaEqn), (twisteqn)",
-                      description="The equations of symgeom.mechanics.rod_motion.rft_equations for the "
-                                  "energy A/2 (Omega_1^2 + Omega_2^2). " + note)
+    return filament_rft(energy, "filament_rft_bend", "Resistive-force-theory equations of a bend-only filament "
+                        "(twist dropped by the scene plan).")
 
 
 @lru_cache(maxsize=None)

@@ -167,7 +167,7 @@ show(normal(film.force.tangential[0]), "f^x (tension field)")
 # With a pressure difference p = p_in - p_out across the membrane (n outward), force balance on a
 # patch is p + n . f = 0. On a sphere the bending force vanishes (2H^3 - 2HK = 0, H constant), and
 # the shape equation is Laplace's law p = 2 gamma / R. On a cylinder without tension it gives the
-# base pressure of the tube of Sec. IV F: p_0 = -kappa/(2a^3).
+# base pressure of the tube of Sec. IV E: p_0 = -kappa/(2a^3).
 
 # %%
 p = sp.Symbol("p")

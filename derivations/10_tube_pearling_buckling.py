@@ -13,7 +13,7 @@
 # ---
 
 # %% [markdown]
-# # 10 — Pearling and buckling of a tubular membrane (Sec. IV F)
+# # 10 — Pearling and buckling of a tubular membrane (Sec. IV E)
 #
 # What this notebook derives, for a tube of radius a, bending rigidity kappa, membrane viscosity mu,
 # solvent viscosity eta (l_SD = mu/eta) and inner pressure p (pbar = p a^3/kappa):

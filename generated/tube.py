@@ -1,6 +1,6 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template tube_module.j2
-# spec signature: f52b0f7ab752c8db5bce46f63ae7cafa5d9684a268c8cb84f4f5523a2df221ff
+# spec signature: 39a4afd3ea4fa67cdd1dbcf436ce6ce5a5aed5836c540fbc8c9bd53e6b7bb78e
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -8,7 +8,7 @@ vectorized, with lsd_over_a = numpy.inf allowed. The naive Bessel formula overfl
 ~700 and cancels for small qa: the evaluation uses scaled Bessel functions, the exact power
 series of N_I for qa <= 2 and the asymptotic series for qa >= 30.
 
-Review: T. R. Powers, Rev. Mod. Phys. 82, 1607 (2010), Sec. IV F, eq. (polygrowth).
+Review: T. R. Powers, Rev. Mod. Phys. 82, 1607 (2010), Sec. IV E, eq. (polygrowth).
 
 Functions
 ---------
@@ -37,7 +37,7 @@ from scipy import special
 
 __all__ = ["dynamical_factor", "growth_rate", "dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", ]
 
-SIGNATURE = "f52b0f7ab752c8db5bce46f63ae7cafa5d9684a268c8cb84f4f5523a2df221ff"
+SIGNATURE = "39a4afd3ea4fa67cdd1dbcf436ce6ce5a5aed5836c540fbc8c9bd53e6b7bb78e"
 
 
 def _broadcast_message(func, names, arrays):

@@ -1,4 +1,4 @@
-"""Linearization engine (symgeom.linearize) and the tube's first-order geometry (Sec. IV F)."""
+"""Linearization engine (symgeom.linearize) and the tube's first-order geometry (Sec. IV E)."""
 
 import pytest
 import sympy as sp

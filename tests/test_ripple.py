@@ -1,4 +1,4 @@
-"""Ripple on a flat membrane (Sec. IV E)."""
+"""Ripple on a flat membrane (Sec. IV D)."""
 
 import sympy as sp
 

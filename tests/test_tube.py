@@ -1,4 +1,4 @@
-"""Tubular polymersome (Sec. IV F): Stokes solution, dynamical factor, growth rate, thresholds."""
+"""Tubular polymersome (Sec. IV E): Stokes solution, dynamical factor, growth rate, thresholds."""
 
 import math
 

@@ -333,7 +333,7 @@ def _tube_parts():
 
 @lru_cache(maxsize=None)
 def tube() -> ModuleSpec:
-    """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV F)."""
+    """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV E)."""
     from ..stability import tube as numerics
     from ..stability.tube_linear import TubeLinearization
     x, (i0, i1, k0, k1), P = _tube_parts()
@@ -366,7 +366,7 @@ def tube() -> ModuleSpec:
         "by symgeom.stability.tube_linear.", equation="polygrowth")
     return ModuleSpec("tube", "Pearling and buckling of a tubular polymersome: dynamical factor and growth rate "
                       "(generated from symgeom's Stokes solution and linearization).", (parts, growth),
-                      section="Sec. IV F, eq. (polygrowth)", template="tube_module.j2", fast=False,
+                      section="Sec. IV E, eq. (polygrowth)", template="tube_module.j2", fast=False,
                       description="dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = "
                                   "lambda mu a^2/kappa, vectorized, with lsd_over_a = numpy.inf allowed. The "
                                   "naive Bessel formula overflows for qa > ~700 and cancels for small qa: the "

@@ -2,7 +2,7 @@
 
 Explicit charts (plane, sphere, cylinder, torus, catenoid, helicoid, ellipsoid) and charts with
 unknown functions represented by jet symbols (Monge patch z = h(x, y), surface of revolution with
-radius rho(z), the perturbed tube of Sec. IV F, the generic r(u, v) = (X, Y, Z)(u, v)).
+radius rho(z), the perturbed tube of Sec. IV E, the generic r(u, v) = (X, Y, Z)(u, v)).
 
 Examples
 --------
@@ -10,7 +10,7 @@ Examples
 >>> S.mean_curvature
 -1/(2*a)
 >>> monge().jets
-[h_x, h_y]
+[h]
 """
 
 from __future__ import annotations
@@ -111,7 +111,7 @@ def revolution() -> Surface:
 
 
 def perturbed_tube() -> Surface:
-    """The tube of Sec. IV F: r = rho_hat (a + h(z)) + (z + w(z)) z_hat, coordinates (phi, z)."""
+    """The tube of Sec. IV E: r = rho_hat (a + h(z)) + (z + w(z)) z_hat, coordinates (phi, z)."""
     ph, z = sp.symbols("phi z", real=True)
     a = sp.Symbol("a", positive=True)
     h = unknown("h", z, real=True)

@@ -1,4 +1,4 @@
-"""Linearization about a base state (Sec. III F, IV E-F of the review).
+"""Linearization about a base state (Sec. III F, IV D-E of the review).
 
 :mod:`~symgeom.linearize.perturb` scales jets by a small parameter epsilon and extracts the
 Taylor coefficients exactly (derivatives at epsilon = 0); :mod:`~symgeom.linearize.modes`

@@ -1,4 +1,4 @@
-"""Figures of Sec. IV F: dimensionless growth rate lambda mu a^2/kappa against q a for pearling
+"""Figures of Sec. IV E: dimensionless growth rate lambda mu a^2/kappa against q a for pearling
 (several pbar, l_SD/a = 1000, and pbar = 3 with l_SD/a = infinity) and buckling.
 
 matplotlib is optional (the ``plot`` extra) and imported only here.

@@ -462,7 +462,7 @@ def _tension_kept(plan):
 
 
 def run_ripple(plan, ctx) -> ModelOutput:
-    """Relaxation rate of a ripple h ~ e^{iqx} on a flat membrane (Sec. IV E, eq. ftot).
+    """Relaxation rate of a ripple h ~ e^{iqx} on a flat membrane (Sec. IV D, eq. ftot).
 
     The rate -(kappa q^3 + gamma q)/(4 eta) is the one derived by
     :class:`symgeom.stability.ripple.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
@@ -482,7 +482,7 @@ def run_ripple(plan, ctx) -> ModelOutput:
                   relaxation_times=[float(-1 / x) for x in rate], slowest_rate=float(rate.max()),
                   tension=tension, gamma=gamma,
                   q_crossover=math.sqrt(gamma / kappa) if gamma > 0 else "inf",
-                  note="hdot/h = -(kappa q^3 + gamma q)/(4 eta) (Sec. IV E); relaxation time -1/rate")
+                  note="hdot/h = -(kappa q^3 + gamma q)/(4 eta) (Sec. IV D); relaxation time -1/rate")
     arrays = {"q": q, "rate": rate}
 
     def fig(plt):
@@ -577,7 +577,7 @@ def _pbar(plan):
 
 
 def run_tube(plan, ctx) -> ModelOutput:
-    """Pearling (pbar > 0) or buckling (pbar < 0) of a membrane tube (Sec. IV F, eq. polygrowth).
+    """Pearling (pbar > 0) or buckling (pbar < 0) of a membrane tube (Sec. IV E, eq. polygrowth).
 
     Uses the cached generated tube module (dynamical factor Lambda/a and E(q) a^4/kappa).  In SI,
     lambda = -kappa E~/(2 mu a^2 + eta a^3/(Lambda/a)) with E~ = x^4 + pbar (x^2 - 1) + 1, x = q a, mu = eta_s

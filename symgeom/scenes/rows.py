@@ -7,7 +7,7 @@ so nothing is written), then compares a dimensionless number with the review's s
 * ``scenes.tether.force_ratio``: the tether force over 2 pi gamma R, "twice what it would be for a
   cylinder with no bending stiffness" (Sec. IV B);
 * ``scenes.ripple.rate``: the ripple rate of the SOPC scene with the tension set to zero, in units of
-  kappa q^3/eta: hdot = -kappa q^3 h/(4 eta) (Sec. IV E).
+  kappa q^3/eta: hdot = -kappa q^3 h/(4 eta) (Sec. IV D).
 
 >>> [r.id for r in ROWS]
 ['scenes.tether.force_ratio', 'scenes.ripple.rate']

@@ -14,9 +14,9 @@ Every decision compares a dimensionless ratio with a threshold, and says so in t
   second order, ratio (amplitude/L)^2;
 * **membrane viscosity** of a tube is kept when l_SD/a >= DROP (Sec. II C: surface viscosity
   dominates when l_SD q > 1, with q ~ 1/a); for a flat ripple it is dropped whatever l_SD q: with no
-  tangential flow at linear order it does not enter (Sec. IV E);
+  tangential flow at linear order it does not enter (Sec. IV D);
 * **solvent viscosity** is kept for tubes at every l_SD/a: the dynamical factor Lambda -> 0 as q -> 0
-  forces the rate to vanish at long wavelength (Sec. IV F);
+  forces the rate to vanish at long wavelength (Sec. IV E);
 * **tension** on a flat membrane is dropped when gamma/(kappa q^2) < DROP at the smallest q;
 * **inertia** is dropped when the (unsteady) Reynolds number rho l^2/(eta tau) < DROP (Sec. II B); no
   model carries inertia, so Re >= 1 is an error;
@@ -312,7 +312,7 @@ def _tube(c: _Ctx):
             "p a + kappa/(2 a^2) (eq. gispk, dimensions restored)")
     crit = 1.0 if pbar >= 0 else -2 * (1 + math.sqrt(2))
     c.scale("pressure over threshold", "pbar/pbar_c", pbar / crit, "",
-            "pearling pbar_c = 1; buckling pbar_c = -2(1+sqrt 2) (Sec. IV F)")
+            "pearling pbar_c = 1; buckling pbar_c = -2(1+sqrt 2) (Sec. IV E)")
     lsd = c.scale("Saffman-Delbrueck length", "l_SD", sc.saffman_delbruck_length(mu, eta).value, "m", "eta_s/eta")
     r = c.scale("l_SD over radius", "l_SD/a", lsd / a, "", "surface viscosity dominates when l_SD q > 1, q ~ 1/a")
     tau_mu = c.scale("bend time (surface viscosity)", "tau_b,mu", sc.tau_bend_membrane_surface(mu, a, kappa).value,
@@ -332,7 +332,7 @@ def _tube(c: _Ctx):
         c.terms.append(_dropped("membrane-viscosity", r, "l_SD/a"))
         c.options["membrane_viscosity"] = False
     c.term("solvent-viscosity", "kept", f"a/l_SD = {_f(1 / r)}; kept at any l_SD/a: Lambda -> 0 as q -> 0 makes the "
-           "solvent set the long-wave rate (Sec. IV F)", 1 / r, False)
+           "solvent set the long-wave rate (Sec. IV E)", 1 / r, False)
     c.options["pbar"] = pbar
     c.options["regime"] = ("pearling" if pbar > 1 else "buckling" if pbar < -2 * (1 + math.sqrt(2)) else "stable")
     if "q_range" not in s.options:
@@ -365,7 +365,7 @@ def _flat(c: _Ctx):
     qmin, qmax = min(qs), max(qs)
     Lbox = p.get("L", 2 * math.pi / qmin)
     tau_b = c.scale("ripple relaxation time (largest wavelength)", "tau_b", 4 * eta / (kappa * qmin**3), "s",
-                    "4 eta/(kappa q^3) (eq. bendrelaxtime with the factor 4 of Sec. IV E)")
+                    "4 eta/(kappa q^3) (eq. bendrelaxtime with the factor 4 of Sec. IV D)")
     c.scale("ripple relaxation time (shortest wavelength)", "tau_b,min", 4 * eta / (kappa * qmax**3), "s",
             "4 eta/(kappa q_max^3)")
     c.term("bend", "kept", f"-kappa q^4 h sets tau_b = {_f(tau_b)} s at q = {_f(qmin)} 1/m", None, False)
@@ -389,8 +389,8 @@ def _flat(c: _Ctx):
     if "eta_s" in p:
         r = c.scale("l_SD q", "l_SD q", p["eta_s"] / eta * qmax, "", "at the largest q")
         c.term("membrane-viscosity", "dropped", f"l_SD q = {_f(r)}, but with no tangential flow at linear order it "
-               f"does not enter (Sec. IV E)", r, False)
-    c.term("solvent-viscosity", "kept", "the normal stress jump -4 eta q hdot (Sec. IV E)", None, False)
+               f"does not enter (Sec. IV D)", r, False)
+    c.term("solvent-viscosity", "kept", "the normal stress jump -4 eta q hdot (Sec. IV D)", None, False)
     c.inertia((1 / qmax, 4 * eta / (kappa * qmax**3), "l = 1/q_max, tau = 4 eta/(kappa q_max^3)"))
     _membrane_thermal(c, Lbox)
     return model

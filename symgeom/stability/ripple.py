@@ -1,4 +1,4 @@
-"""Relaxation of a ripple on a flat membrane (Sec. IV E of the review).
+"""Relaxation of a ripple on a flat membrane (Sec. IV D of the review).
 
 The chain: the Monge chart r = (x, y, h) is linearized about the flat state (H to first order,
 n . f_bend = -2 kappa (nabla^2 H + 2H^3 - 2HK) and n . f_s = 2 gamma H with the geometry layer's

@@ -1,5 +1,5 @@
 """Axisymmetric Stokes flow inside and outside a tube with a wavy wall: the dynamical factor
-Lambda(q, a) of Sec. IV F.
+Lambda(q, a) of Sec. IV E.
 
 The flow is written with the Stokes stream function psi(rho, z) (u_rho = (1/rho) d_z psi,
 u_z = -(1/rho) d_rho psi, so div u = 0 identically).  Note: the review writes
@@ -64,7 +64,7 @@ def _bessel_symbols(expr, x):
 
 
 def review_dynamical_factor(x):
-    """The review's closed form of Lambda/a (Sec. IV F, unlabelled equation after gispk)."""
+    """The review's closed form of Lambda/a (Sec. IV E, unlabelled equation after gispk)."""
     I0, I1, K0, K1 = sp.besseli(0, x), sp.besseli(1, x), sp.besselk(0, x), sp.besselk(1, x)
     return -sp.Rational(1, 2) * (x * (I0**2 - I1**2) - 2 * I0 * I1) * (x * (K0**2 - K1**2) + 2 * K0 * K1) \
         / (I1 * K1 + I0 * K0 + x * (I1 * K0 - I0 * K1))

@@ -1,4 +1,4 @@
-"""Numerically robust tube functions (Sec. IV F): the dynamical factor Lambda/a and the growth rate.
+"""Numerically robust tube functions (Sec. IV E): the dynamical factor Lambda/a and the growth rate.
 
 These are the plain NumPy/SciPy bodies of ``generated/tube.py`` (see the report of issue 6 for the
 code-generation spec).  With x = q a and I_n, K_n modified Bessel functions at x,

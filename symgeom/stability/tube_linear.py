@@ -1,4 +1,4 @@
-"""Linear stability of a tubular membrane (Sec. IV F): the symbolic chain.
+"""Linear stability of a tubular membrane (Sec. IV E): the symbolic chain.
 
 The perturbed tube r = rho_hat (a + h(z)) + (z + w(z)) z_hat (``charts.perturbed_tube``) is
 linearized in (h, w) with :class:`~symgeom.linearize.Perturbation`:

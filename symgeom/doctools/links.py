@@ -1,0 +1,323 @@
+"""Checks of the Markdown documentation: relative links (file and ``#anchor``) and the
+``symgeom ...`` commands quoted in code spans and code blocks.
+
+Anchors follow GitHub's rule (:func:`slugify`): the heading text lower-cased, punctuation other
+than ``-`` and ``_`` dropped, spaces turned into ``-``, repeated headings numbered ``-1``, ``-2``.
+Commands are parsed with the real parser of :mod:`symgeom.cli` (never run); a usage synopsis such
+as ``symgeom bench [geometry|membrane] [--write FILE]`` is expanded into its variants first.
+
+Examples
+--------
+>>> slugify("Issue 7 — nonlinear dynamics (open)")
+'issue-7--nonlinear-dynamics-open'
+>>> [c.argv for c in quoted_commands("Run `symgeom verify --json` or `symgeom audit`.")]
+[('verify', '--json'), ('audit',)]
+>>> check_command(("verify", "--json")) is None
+True
+>>> print(check_command(("verify", "--no-such-flag")))
+unrecognized arguments: --no-such-flag
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import itertools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["slugify", "anchors", "Link", "relative_links", "check_links", "Command", "quoted_commands",
+           "expand_synopsis", "check_command", "check_commands", "markdown_files"]
+
+_FENCE = re.compile(r"^\s*(`{3,}|~{3,})(.*)$")
+_HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
+_HTML_ANCHOR = re.compile(r"<a\s+(?:name|id)\s*=\s*[\"']([^\"']+)[\"']", re.I)
+_LINK = re.compile(r"(?<!\!)\[(?:[^\[\]]|\[[^\]]*\])*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
+_IMAGE = re.compile(r"!\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
+_CODESPAN = re.compile(r"(`+)(.+?)\1")
+_CMD = re.compile(r"(?:^|(?<=[\s(/]))(?:python3?\s+-m\s+)?symgeom(?=\s+[-\w\[])\s+(.*)$")
+
+
+def slugify(heading: str) -> str:
+    """GitHub's anchor for a Markdown heading (without the duplicate suffix).
+
+    >>> slugify("`Surface.metric`"), slugify("Installing symgeom: extras [plot]")
+    ('surfacemetric', 'installing-symgeom-extras-plot')
+    """
+    text = re.sub(r"<[^>]+>", "", heading)                       # inline HTML
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)          # links keep their text
+    text = text.strip().lower()
+    text = re.sub(r"[^\w\- ]", "", text)
+    return text.replace(" ", "-")
+
+
+def _split_fences(text: str):
+    """Yield (line, in_code, fence_info) for every line of a Markdown text."""
+    fence = None
+    info = ""
+    for line in text.splitlines():
+        m = _FENCE.match(line)
+        if fence is None and m:
+            fence, info = m.group(1), m.group(2).strip()
+            yield line, True, info
+            continue
+        if fence is not None:
+            if m and m.group(1)[0] == fence[0] and len(m.group(1)) >= len(fence) and not m.group(2).strip():
+                fence = None
+            yield line, True, info
+            continue
+        yield line, False, ""
+
+
+def anchors(text: str) -> set[str]:
+    """Every anchor a Markdown text defines: heading slugs (duplicates numbered) and explicit
+    ``<a id=...>``/``<a name=...>`` anchors."""
+    seen: dict[str, int] = {}
+    out: set[str] = set()
+    for line, code, _ in _split_fences(text):
+        if code:
+            continue
+        out.update(_HTML_ANCHOR.findall(line))
+        m = _HEADING.match(line)
+        if m:
+            base = slugify(m.group(2))
+            k = seen.get(base, 0)
+            out.add(base if k == 0 else f"{base}-{k}")
+            seen[base] = k + 1
+    return out
+
+
+@dataclass(frozen=True)
+class Link:
+    """A relative link found in ``source`` at ``line``: ``target`` (path part) and ``anchor``."""
+
+    source: Path
+    line: int
+    target: str
+    anchor: str
+
+
+def relative_links(path) -> list[Link]:
+    """The relative links and images of a Markdown file (absolute URLs and mailto: skipped)."""
+    path = Path(path)
+    out = []
+    for no, (line, code, _) in enumerate(_split_fences(path.read_text(encoding="utf-8")), start=1):
+        if code:
+            continue
+        stripped = _CODESPAN.sub("", line)
+        for rx in (_LINK, _IMAGE):
+            for url in rx.findall(stripped):
+                if re.match(r"^[a-zA-Z][a-zA-Z0-9+.-]*:", url) or url.startswith("//"):
+                    continue
+                target, _, anchor = url.partition("#")
+                out.append(Link(path, no, target, anchor))
+    return out
+
+
+def check_links(paths) -> list[str]:
+    """Problems with the relative links of the given Markdown files ([] if all resolve).
+
+    A link resolves when its file exists (relative to the linking file) and, when it has an
+    ``#anchor`` into a Markdown file, that file defines the anchor.
+    """
+    problems = []
+    cache: dict[Path, set[str]] = {}
+    for p in paths:
+        p = Path(p)
+        for ln in relative_links(p):
+            target = (p.parent / ln.target).resolve() if ln.target else p.resolve()
+            where = f"{p}:{ln.line}: link {ln.target + ('#' + ln.anchor if ln.anchor else '')!r}"
+            if not target.exists():
+                problems.append(f"{where}: {target} does not exist")
+                continue
+            if ln.anchor and target.suffix == ".md":
+                if target not in cache:
+                    cache[target] = anchors(target.read_text(encoding="utf-8"))
+                if ln.anchor not in cache[target]:
+                    problems.append(f"{where}: no anchor #{ln.anchor} in {target.name}")
+    return problems
+
+
+@dataclass(frozen=True)
+class Command:
+    """A quoted ``symgeom`` command: the arguments after ``symgeom`` as written (``text``), its
+    tokens (``argv``) and where it was found."""
+
+    text: str
+    argv: tuple
+    source: str = ""
+    line: int = 0
+
+
+def _commands_in(fragment: str):
+    fragment = re.sub(r"(^|\s)#.*$", "", fragment)           # shell comment
+    for part in re.split(r"\s*(?:&&|\|\||;|\s\|\s)\s*", fragment):
+        m = _CMD.search(part.strip())
+        if not m:
+            continue
+        rest = m.group(1)
+        rest = re.sub(r"\s+#.*$", "", rest).strip()        # trailing shell comment
+        if not rest:
+            continue
+        yield rest
+
+
+def _tokens(rest: str):
+    import shlex
+    try:
+        return tuple(shlex.split(rest))
+    except ValueError:
+        return tuple(rest.split())
+
+
+def quoted_commands(text: str, source: str = "") -> list[Command]:
+    """``symgeom ...`` commands quoted in inline code spans and in non-Python code blocks.
+
+    Python code blocks are skipped (``import symgeom`` is not a command); in prose only code
+    spans count.
+    """
+    out = []
+    for no, (line, code, info) in enumerate(_split_fences(text), start=1):
+        if code:
+            if _FENCE.match(line) or info.lower() in ("python", "py", "pycon", "python3"):
+                continue
+            fragments = [line]
+        else:
+            fragments = [m.group(2) for m in _CODESPAN.finditer(line)]
+        for frag in fragments:
+            for rest in _commands_in(frag):
+                out.append(Command(rest, _tokens(rest), source, no))
+    return out
+
+
+def _split_alternatives(s: str) -> list[str]:
+    """Split on '|' outside brackets."""
+    parts, depth, cur = [], 0, ""
+    for ch in s:
+        if ch == "[":
+            depth += 1
+        elif ch == "]":
+            depth -= 1
+        if ch == "|" and depth == 0:
+            parts.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    parts.append(cur)
+    return parts
+
+
+def _expand(s: str, group: bool = False) -> list[str]:
+    """Expand a synopsis string: ``[x]`` optional, ``a|b`` alternatives (a whole bracket group or
+    one token), ``...`` dropped."""
+    s = s.replace("...", " ").replace("…", " ")
+    if group:
+        alts = _split_alternatives(s)
+        if len(alts) > 1:
+            return [v for a in alts for v in _expand(a)]
+    # find the first top-level bracket group
+    depth, start = 0, None
+    for i, ch in enumerate(s):
+        if ch == "[":
+            if depth == 0:
+                start = i
+            depth += 1
+        elif ch == "]" and depth:
+            depth -= 1
+            if depth == 0:
+                head, inner, tail = s[:start], s[start + 1:i], s[i + 1:]
+                inners = [""] + _expand(inner, group=True)
+                return [h + " " + x + " " + t for x in inners for h in [head] for t in _expand(tail)]
+    # a token like 'membrane|rod' glued inside words
+    toks = s.split()
+    choices = [_split_alternatives(t) if "|" in t else [t] for t in toks]
+    return [" ".join(c) for c in itertools.product(*choices)]
+
+
+def expand_synopsis(argv) -> list[tuple]:
+    """Concrete variants of a usage synopsis (at most 64); a plain command is returned as is.
+
+    >>> expand_synopsis(("bench", "[geometry|membrane]", "[--write", "docs/benchmarks.md]"))[:3]
+    [('bench',), ('bench', '--write', 'docs/benchmarks.md'), ('bench', 'geometry')]
+    """
+    text = " ".join(argv)
+    if not any(c in text for c in "[]|") and "..." not in text:
+        return [tuple(argv)]
+    variants = sorted({tuple(v.split()) for v in _expand(text)})
+    return variants[:64]
+
+
+def check_command(argv) -> str | None:
+    """Parse ``symgeom <argv>`` with the real parser (never run it); None if it parses, else
+    argparse's message.  Subcommand modules that do not exist yet are reported as such.  A bare
+    reference to a subcommand (``symgeom scene plan``: no options, only its required arguments
+    left out) counts as existing."""
+    import importlib
+
+    from .. import cli
+    argv = list(argv)
+    cmd = next((a for a in argv if not a.startswith("-")), None)
+    if cmd in cli.SUBCOMMANDS:
+        try:
+            importlib.import_module(cli.SUBCOMMANDS[cmd][0])
+        except ModuleNotFoundError as e:
+            return f"subcommand {cmd!r}: module {e.name} is missing"
+    parser = cli.build_parser(cmd if cmd in cli.SUBCOMMANDS else None)
+    err = io.StringIO()
+
+    def _error(message):                         # argparse calls this on bad input
+        raise _ParseError(message)
+
+    for p in _all_parsers(parser):
+        p.error = _error
+    try:
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+            parser.parse_args(argv)
+    except _ParseError as e:
+        if str(e).startswith("the following arguments are required") and not any(a.startswith("-") for a in argv):
+            return None                           # a reference to the (sub)command itself
+        return str(e)
+    except SystemExit as e:                       # --help / --version
+        return None if e.code in (0, None) else (err.getvalue().strip() or f"exit {e.code}")
+    return None
+
+
+class _ParseError(Exception):
+    pass
+
+
+def _all_parsers(parser):
+    import argparse
+    out = [parser]
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            for sp_ in a.choices.values():
+                out.extend(_all_parsers(sp_))
+    return out
+
+
+def check_commands(paths) -> list[str]:
+    """Problems with the quoted commands of the given Markdown files ([] if every variant of
+    every command parses)."""
+    problems = []
+    for p in paths:
+        p = Path(p)
+        for c in quoted_commands(p.read_text(encoding="utf-8"), str(p)):
+            for v in expand_synopsis(c.argv):
+                msg = check_command(v)
+                if msg:
+                    problems.append(f"{p}:{c.line}: `symgeom {' '.join(v)}` (from `symgeom {c.text}`): {msg}")
+    return problems
+
+
+def markdown_files(root, include_api: bool = True) -> list[Path]:
+    """The Markdown files checked under ``root``: docs/*.md, README.md, derivations/README.md and,
+    with ``include_api``, the generated docs/api/*.md (their links are checked; the commands of
+    docstring synopses, with placeholders such as ``N``, are not)."""
+    root = Path(root)
+    files = sorted((root / "docs").glob("*.md"))
+    if include_api:
+        files += sorted((root / "docs" / "api").glob("*.md"))
+    files += [f for f in (root / "README.md", root / "derivations" / "README.md") if f.exists()]
+    return files

@@ -260,11 +260,11 @@ def test_monge_module_has_no_powers():
 
 
 def test_write_os_error_becomes_write_error(tmp_path, monkeypatch):
-    import symgeom.codegen.render as R
+    import symgeom.atomic as A
 
     def boom(*a, **k):
         raise PermissionError(13, "Permission denied")
-    monkeypatch.setattr(R.tempfile, "mkstemp", boom)
+    monkeypatch.setattr(A.tempfile, "mkstemp", boom)
     with pytest.raises(WriteError, match="Permission denied"):
         write_atomic(tmp_path, "a.py", "x = 1\n")
 

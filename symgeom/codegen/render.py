@@ -23,7 +23,6 @@ True
 from __future__ import annotations
 
 import os
-import tempfile
 import textwrap
 from dataclasses import dataclass
 from functools import lru_cache
@@ -225,25 +224,12 @@ def write_atomic(root, relname: str, text: str) -> Path:
         raise WriteError(f"target {root} is not a directory")
     if not os.access(root, os.W_OK | os.X_OK):
         raise WriteError(f"target directory {root} is not writable")
+    from ..atomic import write_text
+
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+        return write_text(target, text, fsync=True)
     except OSError as e:
-        raise WriteError(f"cannot write into {target.parent}: {e.strerror or e}") from e
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, target)
-    except BaseException as e:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        if isinstance(e, OSError):
-            raise WriteError(f"cannot write {target}: {e.strerror or e}") from e
-        raise
-    return target
+        raise WriteError(f"cannot write {target}: {e.strerror or e}") from e
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,6 @@ import inspect
 import os
 import pkgutil
 import re
-import tempfile
 from dataclasses import dataclass, fields, is_dataclass
 from pathlib import Path, PurePath
 
@@ -554,16 +553,9 @@ def _generated_files(out: Path) -> list[Path]:
 
 
 def _atomic_write(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from ..atomic import write_text
+
+    write_text(path, text, parents=False)
 
 
 def check(out_dir, pages: dict | None = None, options: ApiOptions = ApiOptions()) -> list[str]:

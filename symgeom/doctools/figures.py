@@ -31,8 +31,6 @@ True
 from __future__ import annotations
 
 import io
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -220,16 +218,9 @@ def _png_bytes(fig, dpi: int) -> bytes:
 
 
 def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from ..atomic import write_bytes
+
+    write_bytes(path, data, parents=False)
 
 
 def write_figures(out_dir="docs/figures", names=None, options: FigureOptions = FigureOptions()) -> list[Path]:

@@ -30,7 +30,6 @@ Examples
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import platform
@@ -163,19 +162,9 @@ def _draw_figures(figures, directory: Path):
 
 def write_json_atomic(path, data) -> None:
     """Write ``data`` as JSON to ``path`` through a temporary file in the same directory."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(jsonable(data), fh, indent=1, sort_keys=True)
-            fh.write("\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from ..atomic import write_json
+
+    write_json(path, jsonable(data))
 
 
 def _write_outputs(out_dir: Path, record: dict, out, plan) -> tuple:

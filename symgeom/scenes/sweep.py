@@ -163,17 +163,9 @@ def _write_csv(path: Path, axes, points) -> None:
 
 
 def _write_text_atomic(path: Path, text: str) -> None:
-    import tempfile
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from ..atomic import write_text
+
+    write_text(path, text, parents=False)
 
 
 def _diagram(path: Path, axes, shape, points, model):

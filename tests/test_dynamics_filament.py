@@ -11,16 +11,16 @@ from symgeom.errors import SymgeomError
 P = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=24)
 
 
-def decay_rate(kind, base, steps=200):
+def decay_rate(kind, base, steps=100, order=3):
     """(measured, linear) decay rates of the lowest mode, via the reproduce row's helper."""
     from symgeom.dynamics.rows import filament_decay
-    return filament_decay(kind, steps)
+    return filament_decay(kind, steps, order)
 
 
 @pytest.mark.parametrize("kind,base", [("clamped-free", End("clamped")), ("free-free", End("free"))])
 def test_small_amplitude_decay_matches_beam_theory(kind, base):
     measured, linear = decay_rate(kind, base)
-    assert abs(measured / linear - 1) < 1e-4
+    assert abs(measured / linear - 1) < 1e-6
     rod = Filament(P, base=base, tip=End("free"))
     phi, beta = beam_mode(kind, rod.s, P.L)
     r0 = straight_state(P)
@@ -37,11 +37,30 @@ def test_beam_roots():
 
 
 def test_second_order_in_time():
-    m1, l1 = decay_rate("clamped-free", End("clamped"), 50)
+    m1, l1 = decay_rate("clamped-free", End("clamped"), 50, order=2)
     e1 = abs(m1 / l1 - 1)
-    m2, l2 = decay_rate("clamped-free", End("clamped"), 100)
+    m2, l2 = decay_rate("clamped-free", End("clamped"), 100, order=2)
     e2 = abs(m2 / l2 - 1)
     assert 3.0 < e1 / e2 < 5.0
+
+
+def test_third_order_scheme_reaches_1e6_in_few_steps():
+    """SBDF3 (with its sub-stepped start) gets the clamped-free decay rate to 1e-6 in 50 steps,
+    where SBDF2 is at ~1e-4; the explicit-tension variant gives the same rate (the implicit tension
+    changes nothing at linear order)."""
+    m3, l3 = decay_rate("clamped-free", End("clamped"), 50, order=3)
+    m2, _ = decay_rate("clamped-free", End("clamped"), 50, order=2)
+    assert abs(m3 / l3 - 1) < 1e-6 < abs(m2 / l3 - 1)
+    rod = Filament(P, base=End("clamped"), tip=End("free"))
+    phi, beta = beam_mode("clamped-free", rod.s, P.L)
+    r0 = straight_state(P)
+    r0[0] = 1e-6 * phi
+    T = 1.0 / beta**4
+    a = rod.solve(r0, None, T, T / 50, save_every=50, order=3)
+    b = rod.solve(r0, None, T, T / 50, save_every=50, order=3, implicit_tension=False)
+    assert np.abs(a.r[-1][0] - b.r[-1][0]).max() < 1e-6 * 1e-4
+    with pytest.raises(DynamicsError, match="order"):
+        rod.solve(r0, None, T, T / 50, order=4)
 
 
 def test_twist_diffuses_to_the_motor_profile():
@@ -62,16 +81,17 @@ def _large_run():
 
 def test_large_amplitude_free_relaxation_dissipates():
     rod, res = _large_run()
-    E = [rod.energy(res.r[i], res.Omega3[i]) for i in range(len(res.t))]
-    assert np.all(np.diff(E) < 0)
+    E = np.array([rod.energy(res.r[i], res.Omega3[i]) for i in range(len(res.t))])
+    assert np.all(np.diff(E) <= 1e-14 * E[0]) and E[-1] < 1e-6 * E[0]   # down to rounding
     assert res.length_drift[-1] < 1e-8  # the penalty brings |r'| back to 1
 
 
-@pytest.mark.xfail(strict=True, reason="known limitation: the explicit tension lets |r'| drift by ~1e-3 during "
-                                       "the fast initial transient of a large-amplitude run (target 1e-8)")
 def test_large_amplitude_inextensibility_during_transient():
+    """The implicit tension keeps |r'| = 1 at every point, and the length, to 1e-8 through the fast
+    initial transient (the explicit tension lets |r'| drift by ~2e-2 in the first steps)."""
     _, res = _large_run()
     assert res.length_drift.max() < 1e-8
+    assert np.abs(res.length_change).max() < 1e-8
 
 
 def test_results_saved_with_parameters(tmp_path):
@@ -131,3 +151,110 @@ def test_solver_object_is_reusable():
     r1[0] += 1.0
     res = rod.solve(r1, None, 0.01, 0.005)
     assert np.allclose(res.r[-1][:, 0], [1.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_implicit_tension_converges_at_second_order_at_large_amplitude():
+    """The drift-free scheme is consistent with the RFT dynamics at large amplitude: final states at
+    dt, dt/2, dt/4 (from a BC-compatible initial shape) converge at second order."""
+    rod = Filament(FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, n=16),
+                   base=End("clamped"), tip=End("free"))
+    p = rod.params
+    r0 = planar_from_angle(p, lambda s: 0.6 * (s / p.L) ** 2 * (1 - 2 * s / (3 * p.L)) * 3)   # theta'(L) = 0
+    finals = [rod.solve(r0, None, 0.02, dt, save_every=10**6).r[-1] for dt in (1e-3, 5e-4, 2.5e-4)]
+    e1 = np.abs(finals[0] - finals[1]).max()
+    e2 = np.abs(finals[1] - finals[2]).max()
+    assert 3.0 < e1 / e2 < 5.0
+
+
+def test_twist_false_freezes_the_twist_and_matches_twist_true():
+    """Filament(..., twist=False): Omega_3 stays at its initial profile; near onset (linear order)
+    the twirling growth and precession are the same as with the twist equation."""
+    from symgeom.dynamics.rows import twirl_growth
+    g1, w1, _, _ = twirl_growth(1.05, T=0.3, dt=4e-3)
+    g0, w0, _, _ = twirl_growth(1.05, T=0.3, dt=4e-3, twist=False)
+    assert abs(g0 / g1 - 1) < 1e-6 and abs(w0 / w1 - 1) < 1e-6
+    rod = Filament(P, base=End("clamped", omega=3.0), tip=End("free"), twist=False)
+    Om0 = 0.3 * np.sin(rod.s)
+    res = rod.solve(straight_state(P), Om0, 0.05, 0.01)
+    assert np.array_equal(res.Omega3[-1], Om0)
+
+
+def _rod_along(d, center, n=16):
+    p = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=n)
+    s = straight_state(p)[2]
+    d = np.asarray(d, float) / np.linalg.norm(d)
+    return p, np.asarray(center, float)[:, None] + (s - p.L / 2)[None, :] * d[:, None]
+
+
+def test_rod_in_rotational_flow_rotates_rigidly_with_the_fluid():
+    """u = w x x (G antisymmetric): a straight rod (off the axis, tilted) moves with the fluid,
+    r(t) = R(w t) r(0); the tension stays zero and no twist is generated."""
+    from symgeom.dynamics.flows import LinearFlow
+    W = 1.3
+    flow = LinearFlow(G=((0, -W, 0), (W, 0, 0), (0, 0, 0)), U=(0, 0, 0))
+    assert np.allclose(flow.angular_velocity, [0, 0, W])
+    p, r0 = _rod_along((1.0, 0.0, 1.0), (0.4, -0.2, 0.1))
+    rod = Filament(p, base=End("free"), tip=End("free"), flow=flow)
+    T = 1.0
+    res = rod.solve(r0, None, T, 0.005, save_every=200, order=3)
+    c, s_ = np.cos(W * T), np.sin(W * T)
+    Rz = np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]])
+    assert np.abs(res.r[-1] - Rz @ r0).max() < 1e-6
+    assert np.abs(res.Omega3[-1]).max() < 1e-10
+    _, Lam = rod.velocity(r0, np.zeros(p.n))
+    assert np.abs(Lam).max() < 1e-10
+
+
+def test_rod_in_straining_flow_keeps_its_length_and_carries_the_rft_tension():
+    """u = eps (-x/2, -y/2, z): a rod on the stretching axis cannot stretch; the tension balances the
+    flow, Lambda(s) = zeta_par eps (L^2/4 - (s - L/2)^2)/2, and the rod's centre moves with the fluid
+    there, z_c(t) = z_c(0) e^{eps t}, keeping its length."""
+    from symgeom.dynamics.flows import LinearFlow
+    eps = 0.7
+    flow = LinearFlow(G=((-eps / 2, 0, 0), (0, -eps / 2, 0), (0, 0, eps)))
+    p, r0 = _rod_along((0.0, 0.0, 1.0), (0.0, 0.0, 0.3))
+    rod = Filament(p, base=End("free"), tip=End("free"), flow=flow)
+    _, Lam = rod.velocity(r0, np.zeros(p.n))
+    exact = p.zeta_par * eps * (p.L**2 / 4 - (rod.s - p.L / 2) ** 2) / 2
+    assert np.abs(Lam - exact).max() < 1e-10
+    T = 0.5
+    res = rod.solve(r0, None, T, 0.01, save_every=50, order=3)
+    zc = 0.3 * np.exp(eps * T)
+    assert np.abs(res.r[-1][2] - (zc + rod.s - p.L / 2)).max() < 1e-6
+    assert np.abs(res.r[-1][:2]).max() < 1e-12
+    assert np.abs(res.length_change).max() < 1e-10
+
+
+def test_blow_up_and_inconsistent_ends_raise_and_keep_the_last_good_state(tmp_path):
+    """A step that blows up (explicit tension, dt far too large at large amplitude) raises
+    DynamicsError with the last good state attached and written to the checkpoint; boundary data
+    that contradict the initial state raise before the first step."""
+    rod = Filament(P, base=End("free"), tip=End("free"))
+    r0 = planar_from_angle(P, lambda s: 0.8 * np.sin(2.0 * s) + 0.3 * s**2)
+    ck = str(tmp_path / "last")
+    with pytest.raises(DynamicsError, match="last good state") as info:
+        rod.solve(r0, None, 1.0, 5e-2, implicit_tension=False, checkpoint=ck)
+    r_good, Om_good, t_good = info.value.state
+    assert np.all(np.isfinite(r_good)) and t_good < 1.0
+    saved = np.load(ck + ".npz")
+    assert np.array_equal(saved["r"][0], r_good) and '"success": false' in open(ck + ".json").read()
+    bad_dir = Filament(P, base=End("clamped", direction=(0.0, 0.0, 2.0)), tip=End("free"))
+    with pytest.raises(DynamicsError, match="inconsistent boundary data.*unit"):
+        bad_dir.solve(straight_state(P), None, 0.1, 0.01)
+    bad_pos = Filament(P, base=End("hinged", position=(0.5, 0.0, 0.0)), tip=End("free"))
+    with pytest.raises(DynamicsError, match="inconsistent boundary data.*position"):
+        bad_pos.solve(straight_state(P), None, 0.1, 0.01)
+
+
+def test_fun_gives_the_closed_form_rates_in_a_straining_flow():
+    """fun(t, y) (scipy interface): a straight rod on the stretching axis of u = eps (-x/2, -y/2, z)
+    moves rigidly with the fluid at its centre, d_t r = (0, 0, eps z_c), and its twist stays put."""
+    from symgeom.dynamics.flows import LinearFlow
+    eps = 0.7
+    p, r0 = _rod_along((0.0, 0.0, 1.0), (0.0, 0.0, 0.3))
+    rod = Filament(p, base=End("free"), tip=End("free"),
+                   flow=LinearFlow(G=((-eps / 2, 0, 0), (0, -eps / 2, 0), (0, 0, eps))))
+    f = rod.fun(0.0, np.concatenate([r0.ravel(), np.zeros(p.n)]))
+    v, tw = f[:3 * p.n].reshape(3, p.n), f[3 * p.n:]
+    assert np.abs(v[:2]).max() < 1e-10 and np.abs(v[2] - eps * 0.3).max() < 1e-7
+    assert np.abs(tw).max() < 1e-9

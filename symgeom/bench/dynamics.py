@@ -5,8 +5,8 @@ Problem: small-amplitude relaxation of a clamped-free filament (A = zeta_perp = 
 lowest bending mode; the exact decay rate is beta^4 with cos(beta) cosh(beta) = -1.  Error =
 relative error of the measured rate at t = 1/beta^4.
 
-* symgeom: the nonlinear SBDF2 solver on the generated RFT module (Chebyshev, integral
-  formulation, implicit bending), for several n and dt;
+* symgeom: the nonlinear SBDF2 and SBDF3 solver on the generated RFT module (Chebyshev,
+  integral formulation, implicit bending, twist coupling and tension), for several n and dt;
 * baseline: explicit forward Euler on the linear beam equation zeta_perp xi_t = -A xi''''
   with second-order finite differences on a uniform grid, at 0.9 of its stability limit
   dt_max = 2/|lambda_max| (~ ds^4 zeta_perp/(8A)).
@@ -69,7 +69,7 @@ def explicit_baseline(m: int):
             "dt_over_explicit_limit": dt / dt_max, "error": abs(rate / beta**4 - 1), "seconds": wall}
 
 
-def ours(n: int, steps: int):
+def ours(n: int, steps: int, order: int = 2):
     from ..dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
     p = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=n)
     rod = Filament(p, base=End("clamped"), tip=End("free"))
@@ -78,37 +78,50 @@ def ours(n: int, steps: int):
     r0[0] = 1e-6 * phi
     T = 1.0 / beta**4
     t0 = time.perf_counter()
-    res = rod.solve(r0, None, T, T / steps, save_every=steps)
+    res = rod.solve(r0, None, T, T / steps, save_every=steps, order=order)
     wall = time.perf_counter() - t0
     w = rod._weights()
     rate = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
     # the explicit limit of the same problem on a uniform grid with the same number of points
     Lfd, _ = _fd_operator(n)
     dt_lim = 2.0 / np.max(np.abs(np.linalg.eigvals(Lfd).real))
-    return {"method": "symgeom SBDF2 (implicit bending)", "n": n, "dt": T / steps, "steps": steps,
+    return {"method": f"symgeom SBDF{order} (implicit)", "n": n, "dt": T / steps, "steps": steps,
             "dt_over_explicit_limit": (T / steps) / dt_lim, "error": abs(rate / beta**4 - 1),
-            "seconds": wall, "drift": float(res.length_drift.max())}
+            "seconds": wall, "drift": float(res.length_drift.max()),
+            "length_change": float(np.abs(res.length_change).max())}
 
 
 def run(quick: bool = False) -> dict:
     rows = []
-    for n, steps in ([(16, 100), (16, 400), (24, 200), (24, 800)] if quick else
-                     [(12, 100), (16, 100), (16, 400), (16, 1000), (24, 200), (24, 800), (32, 800)]):
-        rows.append(ours(n, steps))
+    sweep = ([(16, 100, 2), (24, 400, 2), (16, 25, 3), (24, 50, 3)] if quick else
+             [(12, 100, 2), (16, 100, 2), (16, 400, 2), (24, 200, 2), (24, 800, 2), (32, 200, 2),
+              (12, 25, 3), (16, 25, 3), (16, 50, 3), (24, 50, 3), (24, 100, 3), (32, 100, 3)])
+    for n, steps, order in sweep:
+        rows.append(ours(n, steps, order))
     for m in ([20] if quick else [20, 40]):
         rows.append(explicit_baseline(m))
     lines = ["## Dynamics: clamped-free relaxation, error of the decay rate against wall time", "",
-             "| method | n | steps | dt / explicit limit | rel. error | seconds | max drift |",
-             "|---|---|---|---|---|---|---|"]
+             "Implicit: bending, twist-bend coupling, twist diffusion and tension (|r'| = 1 enforced at the new "
+             "time), SBDF2 or SBDF3 (sub-stepped start).", "",
+             "| method | n | steps | dt / explicit limit | rel. error | seconds | max drift | max length change |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['method']} | {r['n']} | {r['steps']} | {r['dt_over_explicit_limit']:.3g} | "
-                     f"{r['error']:.2e} | {r['seconds']:.3f} | {r.get('drift', float('nan')):.1e} |")
-    best = [r for r in rows if r["method"].startswith("symgeom") and r["error"] <= 1e-6]
+                     f"{r['error']:.2e} | {r['seconds']:.3f} | {r.get('drift', float('nan')):.1e} | "
+                     f"{r.get('length_change', float('nan')):.1e} |")
+    ours_rows = [r for r in rows if r["method"].startswith("symgeom")]
+    base = [r for r in rows if not r["method"].startswith("symgeom")]
+    best = [r for r in ours_rows if r["error"] <= 1e-6]
     if best:
         b = min(best, key=lambda r: r["seconds"])
-        lines += ["", f"Fastest symgeom run with error <= 1e-6: n = {b['n']}, {b['steps']} steps, "
-                      f"{b['seconds']:.2f} s (dt = {b['dt_over_explicit_limit']:.0f} x the explicit limit)."]
+        lines += ["", f"Fastest symgeom run with error <= 1e-6: {b['method']}, n = {b['n']}, {b['steps']} steps, "
+                      f"{b['seconds']:.3f} s (dt = {b['dt_over_explicit_limit']:.0f} x the explicit limit)."]
+        for e in base:
+            lines.append(f"Explicit baseline n = {e['n']}: error {e['error']:.1e} in {e['seconds']:.3f} s; "
+                         f"wall-time ratio baseline / fastest symgeom run = {e['seconds'] / b['seconds']:.2f} "
+                         f"at an error {e['error'] / b['error']:.0f} x larger.")
     lines += ["", "The explicit limit is that of second-order finite differences with the same number of points "
                   "(2/|lambda_max| ~ ds^4 zeta_perp/(8A)); the Chebyshev grid of symgeom would be far stiffer "
-                  "explicitly (its smallest spacing ~ L/n^2)."]
+                  "explicitly (its smallest spacing ~ L/n^2).  The baseline's error is its O(ds^2) spatial error: "
+                  "reaching 1e-6 explicitly would need ~40x more points and ~40^4 x smaller steps."]
     return {"title": "dynamics", "rows": rows, "text": "\n".join(lines)}

@@ -60,12 +60,12 @@ def nonlinear_force(Sp: float, eps: float = 1e-3, zeta_ratio: float = 0.5, n: in
     r0[0] += eps * np.real(H(np.array([0.0])))[0]
     period = 2 * np.pi / omega
     dt = period / steps_per_period
-    res = rod.solve(r0, None, periods * period, dt, save_every=1)
+    res = rod.solve(r0, None, periods * period + dt, dt, save_every=1)   # one step past the last period
     w = rod._weights()
     k0 = (periods - 1) * steps_per_period   # average over the last period
     Fz = []
-    for k in range(k0, len(res.t)):
-        v, _ = rod.velocity(res.r[k], res.Omega3[k], res.t[k], dt)  # as in the run (penalty included)
+    for k in range(k0, k0 + steps_per_period + 1):
+        v = (res.r[k + 1] - res.r[k - 1]) / (2 * dt)      # the run's own velocity (second order)
         J = rod.jets(res.r[k])
         t = np.array([J["x_s"], J["y_s"], J["z_s"]])
         t = t / np.linalg.norm(t, axis=0)

@@ -22,7 +22,7 @@ def _params(**kw):
     return FilamentParams(**base)
 
 
-def filament_decay(kind: str, steps: int = 200) -> tuple[float, float]:
+def filament_decay(kind: str, steps: int = 100, order: int = 3) -> tuple[float, float]:
     """(measured, linear) decay rate of the lowest bending mode, units A/(zeta_perp L^4)."""
     from .filament import End, Filament, beam_mode, straight_state
     p = _params()
@@ -31,13 +31,14 @@ def filament_decay(kind: str, steps: int = 200) -> tuple[float, float]:
     r0 = straight_state(p)
     r0[0] = 1e-6 * phi
     T = 1.0 / beta**4
-    res = rod.solve(r0, None, T, T / steps, save_every=steps)
+    res = rod.solve(r0, None, T, T / steps, save_every=steps, order=order)
     w = rod._weights()
     measured = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
     return float(measured), float(beta**4)
 
 
-def twirl_growth(frac: float, dt: float = 2e-4, T: float = 0.6) -> tuple[float, float, float, float]:
+def twirl_growth(frac: float, dt: float = 2e-3, T: float = 0.6, order: int = 3,
+                 twist: bool = True) -> tuple[float, float, float, float]:
     """Nonlinear twirling run at omega_0 = frac * omega_c (zeta_par/zeta_perp = 1/2).
 
     Returns (growth, precession, linear growth, linear precession) in units A/(zeta_perp L^4), with
@@ -49,12 +50,12 @@ def twirl_growth(frac: float, dt: float = 2e-4, T: float = 0.6) -> tuple[float, 
     W = frac * onset.omega_c
     sig = tw._least_stable(W, 48, "clamped")
     p = _params(n=20)
-    rod = Filament(p, base=End("clamped", omega=W), tip=End("free"))
+    rod = Filament(p, base=End("clamped", omega=W), tip=End("free"), twist=twist)
     phi, _ = beam_mode("clamped-free", rod.s, p.L)
     r0 = straight_state(p)
     r0[0] = 1e-6 * phi
     Om0 = p.zeta_r * W * (rod.s - p.L) / p.C   # the steady twist profile (eq. ExTwistProfile)
-    res = rod.solve(r0, Om0, T, dt, save_every=max(1, int(round(0.01 / dt))))
+    res = rod.solve(r0, Om0, T, dt, save_every=max(1, int(round(0.01 / dt))), order=order)
     xi = res.r[:, 0, -1] + 1j * res.r[:, 1, -1]
     k = len(res.t) // 2
     growth = np.polyfit(res.t[k:], np.log(np.abs(xi[k:])), 1)[0]
@@ -84,7 +85,7 @@ def membrane_mode_rate() -> float:
 def _decay(kind):
     def f(ctx):
         m, lin = filament_decay(kind)
-        return Computed(m, f"nonlinear SBDF2 run, n = 24; linear theory beta^4 = {lin:.10g} "
+        return Computed(m, f"nonlinear SBDF3 run, n = 24, 100 steps; linear theory beta^4 = {lin:.10g} "
                            f"(rel. diff {abs(m / lin - 1):.1e})")
     return f
 
@@ -92,7 +93,7 @@ def _decay(kind):
 def _twirl(frac):
     def f(ctx):
         g, w, gl, wl = twirl_growth(frac)
-        return Computed(g, f"nonlinear run at omega_0 = {frac} omega_c, zeta_par/zeta_perp = 1/2, n = 20, dt = 2e-4; "
+        return Computed(g, f"nonlinear run at omega_0 = {frac} omega_c, zeta_par/zeta_perp = 1/2, n = 20, SBDF3, dt = 2e-3; "
                            f"linear eigenproblem -Im sigma = {gl:.6g} (rel. diff {abs(g / gl - 1):.1e}); precession "
                            f"{w:.6g} vs Re sigma = {wl:.6g}")
     return f

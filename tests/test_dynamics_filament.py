@@ -129,7 +129,7 @@ def test_hinged_base_decay_matches_beam_theory():
     r0[0] = 1e-6 * phi
     T = 1.0 / b**4
     res = rod.solve(r0, None, T, T / 200, save_every=200)
-    w = rod._weights()
+    w = rod.weights
     measured = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
     assert abs(measured / b**4 - 1) < 1e-4
 

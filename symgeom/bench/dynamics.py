@@ -80,7 +80,7 @@ def ours(n: int, steps: int, order: int = 2):
     t0 = time.perf_counter()
     res = rod.solve(r0, None, T, T / steps, save_every=steps, order=order)
     wall = time.perf_counter() - t0
-    w = rod._weights()
+    w = rod.weights
     rate = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
     # the explicit limit of the same problem on a uniform grid with the same number of points
     Lfd, _ = _fd_operator(n)

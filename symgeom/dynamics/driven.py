@@ -61,7 +61,7 @@ def nonlinear_force(Sp: float, eps: float = 1e-3, zeta_ratio: float = 0.5, n: in
     period = 2 * np.pi / omega
     dt = period / steps_per_period
     res = rod.solve(r0, None, periods * period + dt, dt, save_every=1)   # one step past the last period
-    w = rod._weights()
+    w = rod.weights
     k0 = (periods - 1) * steps_per_period   # average over the last period
     Fz = []
     for k in range(k0, k0 + steps_per_period + 1):

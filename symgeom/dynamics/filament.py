@@ -49,10 +49,9 @@ Examples
 
 from __future__ import annotations
 
-import json
+import io
 import os
 import sys
-import tempfile
 from dataclasses import asdict, dataclass
 from typing import Callable
 
@@ -150,21 +149,15 @@ class FilamentResult:
     def save(self, path: str) -> tuple[str, str]:
         """Write ``path.npz`` (arrays) and ``path.json`` (parameters, provenance) atomically."""
         from .._version import __version__
+        from ..atomic import write_bytes, write_json
         base = os.fspath(path)
-        d = os.path.dirname(os.path.abspath(base)) or "."
-        fd, tmp = tempfile.mkstemp(dir=d, suffix=".npz")
-        os.close(fd)
+        buf = io.BytesIO()
         extra = {} if self.length_change is None else {"length_change": self.length_change}
-        np.savez(tmp, t=self.t, r=self.r, Omega3=self.Omega3, s=self.s, length_drift=self.length_drift, **extra)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, base + ".npz")
+        np.savez(buf, t=self.t, r=self.r, Omega3=self.Omega3, s=self.s, length_drift=self.length_drift, **extra)
+        write_bytes(base + ".npz", buf.getvalue(), parents=False)
         meta = {"params": asdict(self.params), "nsteps": self.nsteps, "success": self.success,
                 "message": self.message, "symgeom": __version__}
-        fd, tmp = tempfile.mkstemp(dir=d, suffix=".json")
-        with os.fdopen(fd, "w") as f:
-            json.dump(meta, f, indent=1, sort_keys=True)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, base + ".json")
+        write_json(base + ".json", meta)
         return base + ".npz", base + ".json"
 
 
@@ -190,10 +183,14 @@ class Filament:
         stays at that profile, in particular for small deflections of a straight rod whose twist is
         the steady motor profile (the shape feedback r' x r'' . (d_t r)' is quadratic in the
         deflection, so twist decouples from shape at linear order).
+    kernel : module-like, optional
+        The generated RFT kernel (functions ``velocity``, ``tension_coefficients``, ``twist_rate``,
+        ... as in ``generated/filament_rft.py``); default ``symgeom.codegen.load("filament_rft")``.
+        A scene plan passes a cached, reduced kernel here (e.g. the bend-only one).
     """
 
     def __init__(self, params: FilamentParams, *, base: End = End("clamped"), tip: End = End("free"),
-                 flow: Callable | None = None, twist: bool = True):
+                 flow: Callable | None = None, twist: bool = True, kernel=None):
         self.params = params
         self._ends0 = (base, tip)       # as given; solve() resolves positions from each initial state
         self.base, self.tip = base, tip
@@ -213,7 +210,7 @@ class Filament:
             self._P.append(np.stack([(sv ** (k - m) / _fact(k - m) if k >= m else 0 * sv) for k in range(4)], axis=1))
         # R[k]: (c, u) of one component -> its k-th derivative at the points (n x (n + 4))
         self._R = [np.concatenate([self._P[k], self.Q[4 - k]], axis=1) for k in range(5)]
-        self._k = _kernel()
+        self._k = _kernel() if kernel is None else kernel
         self._pars = dict(A=params.A, C=params.C, zeta_perp=params.zeta_perp, zeta_par=params.zeta_par)
 
     # ------------------------------------------------------------------ pieces
@@ -446,15 +443,17 @@ class Filament:
         """E = int [ A/2 |r''|^2 + C/2 Omega_3^2 ] ds (eq. st_rodE), by Clenshaw-Curtis quadrature."""
         J = self.jets(r)
         k2 = J["x_ss"] ** 2 + J["y_ss"] ** 2 + J["z_ss"] ** 2
-        return float(self._weights() @ (self.params.A / 2 * k2 + self.params.C / 2 * Om**2))
+        return float(self.weights @ (self.params.A / 2 * k2 + self.params.C / 2 * Om**2))
 
-    def _weights(self):
+    @property
+    def weights(self) -> np.ndarray:
+        """Clenshaw-Curtis quadrature weights of the solver's Chebyshev points (int f ds = w @ f)."""
         return clenshaw_curtis(self.params.n, self.params.L)
 
     def length(self, rep) -> float:
         """Length int |r'| ds of a state (values or representation), Clenshaw-Curtis quadrature."""
         J = self.jets(rep)
-        return float(self._weights() @ np.sqrt(J["x_s"] ** 2 + J["y_s"] ** 2 + J["z_s"] ** 2))
+        return float(self.weights @ np.sqrt(J["x_s"] ** 2 + J["y_s"] ** 2 + J["z_s"] ** 2))
 
     # ------------------------------------------------------------------ implicit operators
     def _bc_rows(self):

@@ -88,9 +88,18 @@ def _kernel():
 
 
 class MongeMembrane:
-    """Spectral Monge-patch membrane on a periodic box (see the module docstring)."""
+    """Spectral Monge-patch membrane on a periodic box (see the module docstring).
 
-    def __init__(self, params: MongeParams):
+    Parameters
+    ----------
+    params : MongeParams
+    kernel : module-like, optional
+        The generated Monge kernel (a ``membrane_forces`` function as in
+        ``generated/membrane_monge.py``); default ``symgeom.codegen.load("membrane_monge")``.
+        A scene plan passes a cached, reduced kernel here (e.g. without film tension).
+    """
+
+    def __init__(self, params: MongeParams, *, kernel=None):
         self.params = params
         p = params
         kx = 2 * np.pi * np.fft.fftfreq(p.nx, d=p.lx / p.nx)
@@ -104,7 +113,7 @@ class MongeMembrane:
         self._mob = np.zeros_like(self.q)
         nz = self.q > 0
         self._mob[nz] = 1.0 / (4 * p.eta * self.q[nz])
-        self._kern = _kernel()
+        self._kern = _kernel() if kernel is None else kernel
 
     # ------------------------------------------------------------------ physics
     def linear_rate(self, q):

@@ -32,7 +32,7 @@ def filament_decay(kind: str, steps: int = 100, order: int = 3) -> tuple[float, 
     r0[0] = 1e-6 * phi
     T = 1.0 / beta**4
     res = rod.solve(r0, None, T, T / steps, save_every=steps, order=order)
-    w = rod._weights()
+    w = rod.weights
     measured = -np.log((w @ (res.r[-1, 0] * phi)) / (w @ (res.r[0, 0] * phi))) / T
     return float(measured), float(beta**4)
 

@@ -359,7 +359,7 @@ def run_relaxation(plan, ctx) -> ModelOutput:
     r0 = straight_state(p)
     r0[0] = amp * phi
     res = _solve(rod, r0, None, T, dt, ctx, save_every=max(1, int(round(T / dt / 20))))
-    w = rod._weights()                  # Clenshaw-Curtis weights of the solver's grid
+    w = rod.weights                  # Clenshaw-Curtis weights of the solver's grid
     proj = np.array([w @ (r[0] * phi) for r in res.r])
     measured = -np.log(proj[-1] / proj[0]) / res.t[-1]
     energy = np.array([rod.energy(r, Om) for r, Om in zip(res.r, res.Omega3)])
@@ -406,7 +406,7 @@ def run_driven(plan, ctx) -> ModelOutput:
     # as symgeom.dynamics.driven.nonlinear_force: one step past the last period, and the run's own
     # velocity (central differences of the saved states) in the drag of the last period
     res = _solve(rod, r0, None, periods * period + dt, dt, ctx, save_every=1)
-    wq = rod._weights()
+    wq = rod.weights
     k0 = (periods - 1) * spp
     Fz = []
     for k in range(k0, k0 + spp + 1):
@@ -536,13 +536,25 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
         dt = _num(plan, "dt", T / steps * tscale) / tscale
         res = m.solve(h0, T, dt)
         bar.advance()
+    # the energy includes gamma x (flat box area), the same for every shape: the relaxation is in the excess
+    flat = gamma * (2 * np.pi) ** 2
+    excess = np.asarray(res.energy) - flat
+    # linear theory of the excess: mode m (equal amplitudes) holds (kappa q^4 + gamma q^2) h^2 ~ q |rate| and
+    # decays as exp(2 rate t)
+    e_lin = np.array([sum(np.exp(2 * r[3] * tscale * t) * math.hypot(r[0], r[1]) * (-r[3] * tscale) for r in rows)
+                      for t in res.t])
+    e_lin = excess[0] * e_lin / e_lin[0]
     summary = _kv(modes=[[r[0], r[1]] for r in rows], measured_rates=[r[2] for r in rows],
                   linear_rates=[r[3] for r in rows], max_rel_diff=max(_rel(r[2], r[3]) for r in rows),
-                  tension=tension, n=n, box=Lb, time_unit=tscale, steps=res.steps,
-                  energy_ratio=float(res.energy[-1] / res.energy[0]), kernel=kern.name)
-    arrays = {"t": res.t * tscale, "energy": res.energy * kappa, "h_final": res.h[-1] * ell,
-              "h_initial": res.h[0] * ell}
-    return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "energy (J)", "energy", log=False),))
+                  tension=tension, n=n, box=Lb, time_unit=tscale, steps=res.steps, t_end=T * tscale,
+                  excess_energy_ratio=float(excess[-1] / excess[0]) if excess[0] else "nan",
+                  linear_excess_energy_ratio=float(e_lin[-1] / e_lin[0]),
+                  flat_energy=flat * kappa, kernel=kern.name,
+                  note="excess energy = E - gamma (box area), E = int (kappa/2 (2H)^2 + gamma) dS; its linear "
+                       "theory sum_m E_m exp(2 rate_m t), E_m ~ -q_m rate_m (equal amplitudes)")
+    arrays = {"t": res.t * tscale, "energy": res.energy * kappa, "excess_energy": excess * kappa,
+              "linear_excess_energy": e_lin * kappa, "h_final": res.h[-1] * ell, "h_initial": res.h[0] * ell}
+    return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "E - gamma (box area) (J)", "excess_energy"),))
 
 
 def _no_tension_forces(module):
@@ -616,13 +628,17 @@ def run_tube(plan, ctx) -> ModelOutput:
     k = int(np.argmax(lam))
     unstable = x[lam > 0]
     lsd = mu / eta if eta > 0 else float("inf")
+    p_all = plan.scene.parameters
+    lsd_scene = (p_all["eta_s"] / p_all["eta"]) if ("eta_s" in p_all and p_all.get("eta", 0) > 0) else lsd
     check = None
     if eta > 0 and mu > 0:        # cross-check against the generated growth_rate (units kappa/(mu a^2))
         ref = np.asarray(kern.growth_rate(x, pbar, lsd / a)) * kappa / (mu * a**2)
         check = float(np.max(np.abs(ref - lam)) / max(np.max(np.abs(ref)), 1e-300))
-    summary = _kv(pbar=pbar, lsd_over_a=lsd / a, fastest_qa=float(x[k]), fastest_rate=float(lam[k]),
+    summary = _kv(pbar=pbar, lsd_over_a=lsd_scene / a, membrane_viscosity=bool(mu > 0), solvent_viscosity=bool(eta > 0),
+                  fastest_qa=float(x[k]), fastest_rate=float(lam[k]),
                   unstable=bool(lam[k] > 0), unstable_band=[float(unstable.min()), float(unstable.max())]
                   if unstable.size else [], eta=eta, eta_s=mu, generated_rel_check=check,
+                  note="eta, eta_s: the viscosities the rate uses (0 when the plan drops them); lsd_over_a: the scene's",
                   instability="pearling" if pbar > 0 else "buckling",
                   pearling_threshold="pbar > 1", buckling_threshold="pbar < -2(1 + sqrt 2) = -4.828",
                   rate_unit=kappa / (mu * a**2) if mu > 0 else kappa / (eta * a**3))

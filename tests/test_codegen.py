@@ -14,7 +14,7 @@ from symgeom.codegen import load
 from symgeom.codegen.catalog import azimuth_free, entries, membrane_monge
 from symgeom.codegen.printer import NumPyCodePrinter, count_flops, cse
 from symgeom.codegen.render import WriteError, generate, render_module, write_atomic
-from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
+from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs, jet_symbols, jet_units
 from symgeom.errors import SpecError, SymgeomError
 from symgeom.jets import InverseSymbol, RootSymbol, jet, unknown
 
@@ -289,3 +289,32 @@ def test_reduce_powers_rules():
     assert P.reduce_powers(sq**4 * gi) == g
     Q = Prepared((), (), (), ((sq, g, gi, rho**2),))
     assert Q.reduce_powers(1 / sq) == sq * rho**2 * gi
+
+
+# ------------------------------------------------------------------ jet inputs
+def test_jet_inputs_sees_inside_roots_and_inverses_and_sorts():
+    h = unknown("h", x, y)
+    hx, hy, hxx = jet(h, x), jet(h, y), jet(h, x, x)
+    w = RootSymbol("sqrtg", 1 + hx**2 + hy**2)
+    g = InverseSymbol("ginv", 1 + hx**2 + hy**2)
+    ins = jet_inputs([hxx * w, g * z])
+    assert [i.name for i in ins] == ["h_x", "h_y", "h_xx"] and all(i.role == "jet" for i in ins)
+    assert [i.units for i in ins] == ["1", "1", "length^-1"]
+    assert ins[2].description == "d^2 h / dx dx" and jet_units(h) == "length"
+    assert [i.units for i in jet_inputs([hxx], units=0)] == ["length^-2"]
+    assert jet_inputs([hxx], units="m")[0].units == "m" and jet_inputs([hxx], units=None)[0].units == ""
+    assert jet_inputs([hxx], description="jet {name} of {function}")[0].description == "jet h_xx of h"
+    assert jet_inputs([hxx], description=lambda j: j.order)[0].description == "2"
+    assert jet_symbols([hxx + w]) == (hx, hy, hxx) and jet_inputs([x + 1]) == ()
+    with pytest.raises(SpecError, match="units"):
+        jet_inputs([hxx], units=1.5)
+    with pytest.raises(SpecError, match="description"):
+        jet_inputs([hxx], description=3)
+
+
+def test_catalog_jet_inputs_are_the_public_helper():
+    """The Monge module's jet inputs are exactly jet_inputs of its outputs (h in length units)."""
+    f = next(fn for fn in membrane_monge().functions if fn.name == "bending_force_normal")
+    jets = tuple(i for i in f.inputs if i.role == "jet")
+    assert jets and jets == jet_inputs([o.expr for o in f.outputs], units=1)
+

@@ -324,3 +324,15 @@ def test_random_polynomial_curves_satisfy_frenet_serret(cs):
     for res in C.frenet_serret_residuals.values():
         assert z(res)
     assert z(C.frame_residuals)
+
+
+def test_numerical_frames_moved_to_reconstruct_and_reexported():
+    from symgeom.geometry import reconstruct as rc
+    for name in ("reconstruct", "bishop_transport", "constant_strain_solution", "precessing_strain_solution",
+                 "circlehelix_paths", "helix_parameters", "ReconstructionOptions", "Reconstruction", "Transport"):
+        assert getattr(fr, name) is getattr(rc, name) and name in fr.__all__
+    s = sp.Symbol("s", real=True)
+    E = fr.euler_frame("ZYZ", time=sp.Symbol("t", real=True))
+    assert E.t is not None and fr.rotated_about_d3(E, s).time == E.time
+    with pytest.raises(FrameError, match="time"):
+        fr.DirectorFrame([1, 0, 0], [0, 1, 0], [0, 0, 1], s, time="t")

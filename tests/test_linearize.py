@@ -36,6 +36,54 @@ def test_first_order_fast_path_matches_differentiation_through_atoms():
     assert not prove_zero(sp.cancel(wrong) - fast).proved
 
 
+def test_term_pass_equals_derivatives_with_atoms_eps_and_nonpolynomial_factors():
+    h, g = unknown("h", z), unknown("g", z)
+    hz = h.shift(z)
+    eps = sp.Symbol("epsilon")
+    w = RootSymbol("w", a**2 + 2 * a * h + hz**2)          # base value a, first order h
+    u = InverseSymbol("u", 1 + h + g)                       # g is not perturbed: base 1/(1 + g)
+    F = (w**3 * u * hz + w * u**2 * (g + h.shift(z, 2)) + eps * w * g + h**2 * w + 1 / (a + h) * w
+         + sp.sin(hz) * u + eps * hz + (1 + hz) ** 2 * g)
+    P = Perturbation(("h",))
+    for norm in (sp.cancel, None):
+        fast = P.first_order(F, normalise=norm)
+        ref = P.first_order(F, normalise=norm, method="derivatives")
+        assert prove_zero(fast - ref).proved
+    assert P.first_order(F) == P.first_order(F, method="derivatives")
+    assert prove_zero(P.first_order(F) - P.orders(F, 1)[1]).proved
+    # mutations: a wrong atom first order (w_1 = (square)_1 instead of (square)_1/(2 w_0)) is caught
+    wrong = Perturbation(("h",))
+    object.__setattr__(wrong, "_atom_orders", lambda at, cache: (
+        sp.sqrt(a**2), {h: 2 * a}) if at == w else Perturbation._atom_orders(wrong, at, cache))
+    assert not prove_zero(wrong.first_order(F) - P.first_order(F)).proved
+    with pytest.raises(PerturbationError, match="method"):
+        P.first_order(F, method="series")
+    with pytest.raises(PerturbationError, match="vanishes at the base"):
+        P.first_order(RootSymbol("r", h**2 + hz**2) * hz)
+
+
+@pytest.fixture(scope="module")
+def monge_forces():
+    from symgeom.geometry import charts
+    from symgeom.mechanics.energies import helfrich, spontaneous_curvature
+    from symgeom.mechanics.membrane import normal_force
+    M = charts.monge()
+    return {"helfrich": normal_force(M, helfrich(kappabar=0)), "spontaneous": normal_force(M, spontaneous_curvature())}
+
+
+def test_term_pass_equals_derivatives_on_the_monge_spontaneous_force(monge_forces):
+    """The motivating case: n . f of (kappa/2)(2H - c_0)^2 on a Monge patch (431 terms)."""
+    F = monge_forces["spontaneous"]
+    P = Perturbation(("h",))
+    fast, ref = P.first_order(F), P.first_order(F, method="derivatives")
+    assert fast == ref and prove_zero(fast - ref).proved
+    jets = {sym.name: sym for sym in F.free_symbols}
+    j = lambda nx, ny: jets["h_" + "x" * nx + "y" * ny]
+    k, c0 = sp.Symbol("kappa"), sp.Symbol("c_0")
+    expect = -k * (j(4, 0) + 2 * j(2, 2) + j(0, 4)) + k * c0**2 / 2 * (j(2, 0) + j(0, 2))
+    assert prove_zero(fast - expect).proved
+
+
 def test_expand_atoms_and_errors():
     x = sp.Symbol("x")
     w = RootSymbol("w", 1 + x**2)
@@ -116,13 +164,10 @@ def test_tube_bending_force_from_guven_stress_matches(tube):
     assert prove_zero(f0 - g0).proved and prove_zero(f1 - g1).proved
 
 
-def test_ripple_force_from_mechanics_matches_geometry():
-    from symgeom.geometry import charts
-    from symgeom.mechanics.energies import helfrich
-    from symgeom.mechanics.membrane import normal_force
+def test_ripple_force_from_mechanics_matches_geometry(monge_forces):
     from symgeom.stability.ripple import RippleDerivation
     R = RippleDerivation()
     P = Perturbation(("h",))
-    fb = P.first_order(normal_force(charts.monge(), helfrich(kappabar=0))).subs(sp.Symbol("kappa"), R.kappa)
+    fb = P.first_order(monge_forces["helfrich"]).subs(sp.Symbol("kappa"), R.kappa)
     expected = R.normal_force_first_order.subs(R.gamma, 0)
     assert prove_zero(fb - expected).proved

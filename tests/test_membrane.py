@@ -310,3 +310,15 @@ def test_tensor_covariant_derivative_route_agrees(name):
 def test_generic_chart_identities(check):
     """The generic r(u, v) chart (f-bend and the shape equation take minutes there: symgeom verify only)."""
     assert proved(check("generic"))
+
+
+def test_scalar_frames_live_in_the_geometry_layer():
+    """JetRingFrame/ExprFrame/frame moved to symgeom.geometry.ringframe; the old names still work."""
+    from symgeom.geometry import ringframe
+    from symgeom.mechanics import membrane
+    assert membrane.JetRingFrame is ringframe.JetRingFrame and membrane.ExprFrame is ringframe.ExprFrame
+    assert membrane.frame is ringframe.frame
+    assert type(ringframe.frame(charts.sphere())) is ringframe.ExprFrame
+    with pytest.raises(ChartError, match="polynomial mode"):
+        ringframe.JetRingFrame(charts.sphere())
+

@@ -59,3 +59,27 @@ def test_mutated_identity_fails_on_random_curved_charts(p1, p2, p3):
     if S is None or not nonzero_somewhere(S.gaussian_curvature):
         return
     assert not prove_zero(S.intrinsic_gaussian_curvature - 2 * S.gaussian_curvature).proved
+
+
+# ------------------------------------------------------------------ linearization
+small = st.integers(min_value=-2, max_value=2)
+
+
+@SETTINGS
+@given(st.lists(st.tuples(small, st.integers(0, 2), st.integers(0, 2), st.integers(-1, 2), st.integers(0, 1)),
+                min_size=1, max_size=6))
+def test_first_order_term_pass_equals_derivatives(terms):
+    """For random sums c h^i h_x^j w^k eps^l (w = sqrt(1 + h + h_x^2)) both first-order methods agree
+    exactly, and with the Taylor coefficient of the eps-scaled expansion."""
+    from symgeom.jets import RootSymbol, unknown
+    from symgeom.linearize import Perturbation
+    x = sp.Symbol("x")
+    h = unknown("h", x)
+    hx = h.shift(x)
+    w = RootSymbol("w", 1 + h + hx**2)
+    P = Perturbation(("h",))
+    F = sum(c * h**i * hx**j * w**k * P.eps**e for c, i, j, k, e in terms)
+    fast = P.first_order(F)
+    assert fast == P.first_order(F, method="derivatives")
+    assert prove_zero(fast - P.orders(F, 1)[1]).proved
+

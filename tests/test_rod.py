@@ -57,13 +57,30 @@ def test_left_handed_frame_and_bad_shape_raise():
     with pytest.raises(FrameError, match="right-handed"):
         frame_from_matrix(sp.diag(1, 1, -1))
     with pytest.raises(FrameError, match="3x3"):
-        DirectorFrame(sp.eye(2), S, None)
+        DirectorFrame.from_matrix(sp.eye(2), S, None)
     assert issubclass(FrameError, SymgeomError)
 
 
 def test_checked_euler_frame_is_accepted():
     fr = euler_frame(S, None, check=True)
     assert proved(fr.matrix.T * fr.matrix - sp.eye(3))
+
+
+def test_one_director_frame_class():
+    """The rod layer re-exports the geometry layer's frame: one class, both constructors agree."""
+    from symgeom.geometry import frames
+    assert DirectorFrame is frames.DirectorFrame and euler_frame is frames.euler_rod_frame
+    fr = euler_frame(S, T)
+    by_matrix = DirectorFrame.from_matrix(fr.matrix, S, T, check=False)
+    assert by_matrix == fr and hash(by_matrix) == hash(fr) and by_matrix.t == T and fr.s == S
+    assert by_matrix.strains == fr.strains and fr.matrix_s == total_diff(fr.matrix, S)
+    # the two strain vectors (1/2 sum d_a x d_a' and Omega_a d_a) agree exactly
+    assert proved(fr.strain_vector - fr.darboux)
+    assert proved([fr.curvature_squared - fr.strains[0] ** 2 - fr.strains[1] ** 2])
+    static = euler_frame(S, None)
+    assert static != fr and static.t is None
+    with pytest.raises(FrameError, match="static"):
+        static.angular_velocity
 
 
 def test_energy_with_undeclared_symbol_raises():
@@ -181,7 +198,7 @@ def test_general_statics_balance():
 def test_straight_twisted_rod():
     theta = unknown("theta", S, T)
     c, n = sp.cos(theta), sp.sin(theta)
-    fr = DirectorFrame(sp.Matrix([[c, -n, 0], [n, c, 0], [0, 0, 1]]), S, T)
+    fr = DirectorFrame.from_matrix(sp.Matrix([[c, -n, 0], [n, c, 0], [0, 0, 1]]), S, T)
     assert [sp.simplify(w) for w in fr.strains] == [0, 0, theta.shift(S)]
     assert sp.simplify(fr.angular_velocity_components[2] - theta.shift(T)) == 0
     A, C = sp.symbols("A C", positive=True)

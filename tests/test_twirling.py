@@ -119,3 +119,59 @@ def test_filament_layer_velocity_agrees(D):
         xt = sp.solve(E[i], jt)[0]
         assert prove_zero(v[i] - xt).proved
     assert v[2] == 0
+
+
+def _beam_mode(base):
+    """First nonzero Wr = 0 mode f_0 of the beam (clamped-free or hinged-free) and f_0'."""
+    if base == "clamped":
+        k = brentq(lambda k: np.cos(k) * np.cosh(k) + 1, 1.0, 2.5, xtol=1e-15)
+        c = (np.cos(k) + np.cosh(k)) / (np.sin(k) + np.sinh(k))
+        f = lambda u: np.cosh(k * u) - np.cos(k * u) - c * (np.sinh(k * u) - np.sin(k * u))
+        fp = lambda u: k * (np.sinh(k * u) + np.sin(k * u)) - c * k * (np.cosh(k * u) - np.cos(k * u))
+    else:
+        k = brentq(lambda k: np.tan(k) - np.tanh(k), 3.5, 4.5, xtol=1e-15)
+        b = np.sin(k) / np.sinh(k)
+        f = lambda u: np.sin(k * u) + b * np.sinh(k * u)
+        fp = lambda u: k * np.cos(k * u) + b * k * np.cosh(k * u)
+    return k, f, fp
+
+
+@pytest.mark.parametrize("base", ["clamped", "hinged"])
+def test_whirl_sense_from_first_order_theory_and_mirror_symmetry(base):
+    """sigma_1 = (int f0'^2/2 - f0'(0)^2/2) / int f0^2: > 0 clamped, < 0 hinged (base term wins)."""
+    from scipy.integrate import quad
+    k, f, fp = _beam_mode(base)
+    s1 = (0.5 * quad(lambda u: fp(u) ** 2, 0, 1, epsabs=1e-13)[0] - 0.5 * fp(0) ** 2) / \
+        quad(lambda u: f(u) ** 2, 0, 1, epsabs=1e-13)[0]
+    W = 1e-4
+    ev = T._least_stable(W, 48, base)
+    assert abs(ev.imag - k**4) < 1e-3 * k**4
+    assert abs(ev.real / W - s1) < 1e-4 * abs(s1)
+    assert (s1 > 0) == (base == "clamped")
+    # mirror: sigma(-Wr) = -conj(sigma(Wr)), so the sign of chi/Wr is physical
+    a, b = T.spectrum(7.0, 32, base), T.spectrum(-7.0, 32, base)
+    a, b = np.sort_complex(a[np.abs(a) < 1e4]), np.sort_complex(-np.conj(b[np.abs(b) < 1e4]))
+    assert len(a) == len(b) and np.max(np.abs(a - b)) < 1e-6
+
+
+def test_hinged_whirl_is_opposite_and_collocation_agrees():
+    o = T.onset(32, "hinged")
+    assert abs(o.omega_c - 12.6917899561) < 1e-8 and abs(o.chi + 65.555843032) < 1e-6
+    c = T.collocation_onset(24, "hinged")
+    assert abs(c.omega_c - o.omega_c) < 1e-6 * o.omega_c and abs(c.chi - o.chi) < 1e-5 * abs(o.chi)
+    # the branch is continuous from the Wr = 0 hinged-free mode, Re sigma < 0 all the way
+    br = T.branches("hinged", np.linspace(0.5, o.omega_c, 60), n=32, count=1)[:, 0]
+    assert np.all(br.real < 0) and abs(br[-1].real - o.chi) < 1e-6 * abs(o.chi)
+
+
+def test_marginal_curve_kink_is_another_mode_taking_over():
+    W = np.linspace(15.0, 15.5, 51)
+    br = T.branches("clamped", W, n=32, count=2)
+    _, im, re = T.marginal_curve("clamped", 32, W)
+    assert np.min(np.abs(br[:, 0] - br[:, 1])) > 50        # no collision: two distinct modes
+    d = br[:, 0].imag - br[:, 1].imag
+    i = int(np.nonzero(np.diff(np.sign(d)))[0][0])
+    assert 15.25 <= W[i] <= 15.26                           # equal growth rates at Wr = 15.2566
+    assert np.allclose(im, np.minimum(br[:, 0].imag, br[:, 1].imag), atol=1e-8)
+    assert re[i] < 110 and re[i + 1] > 200                   # Re sigma_min jumps there
+    assert br[0, 1].imag > 0 > br[-1, 1].imag and br[0, 0].imag < 0 < br[-1, 0].imag

@@ -31,7 +31,7 @@ from typing import Callable
 import sympy as sp
 
 from ..errors import SpecError
-from .spec import FunctionSpec, Input, ModuleSpec, Output
+from .spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
 
 __all__ = ["Entry", "entries", "get", "membrane_monge", "membrane_axisymmetric", "filament_rft", "tube",
            "membrane_expressions",
@@ -71,34 +71,6 @@ def azimuth_free(expr, phi):
     out = sp.expand(out)
     if out.has(s) or out.has(c):
         raise SpecError(f"azimuth_free: the expression depends on {phi}; it is not axisymmetric")
-    return out
-
-
-def _jet_key(j):
-    return (j.order, tuple(-k for k in j.orders), j.name)
-
-
-def _jet_units(j, length_dim: int) -> str:
-    d = length_dim - j.order  # h has units of length (1), derivatives lose one length each
-    return {1: "length", 0: "1"}.get(d, f"length^{d}")
-
-
-def _jet_inputs(exprs, unit_dim: int = 1) -> list:
-    from ..jets import JetSymbol
-    syms = set()
-    for e in exprs:
-        for s in sp.sympify(e).free_symbols:
-            if isinstance(s, JetSymbol):
-                syms.add(s)
-            for attr in ("square", "of"):
-                if hasattr(s, attr):
-                    syms |= {t for t in getattr(s, attr).free_symbols if isinstance(t, JetSymbol)}
-    jets = sorted(syms, key=_jet_key)
-    out = []
-    for j in jets:
-        what = j.function if j.order == 0 else \
-            "d^%d %s / %s" % (j.order, j.function, " ".join(f"d{c}" for c, k in zip(j.coords, j.orders) for _ in range(k)))
-        out.append(Input(j.name, j, "jet", _jet_units(j, unit_dim), what))
     return out
 
 
@@ -148,7 +120,7 @@ def _membrane_module(name: str, S, reduce, *, chart_text: str, sqrt_g_units: str
 
     def fn(fname, out_names, params, summary, equation, notes="", kind="pointwise"):
         os_ = [outs[n] for n in out_names]
-        ins = _jet_inputs([o.expr for o in os_], jet_units) + list(params)
+        ins = list(jet_inputs([o.expr for o in os_], jet_units)) + list(params)
         return FunctionSpec(fname, tuple(ins), tuple(os_), kind=kind, summary=summary, equation=equation,
                             notes=notes, tuple_name="MembraneForces" if len(os_) > 1 else "")
 

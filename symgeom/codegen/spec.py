@@ -39,9 +39,10 @@ import sympy as sp
 
 from .._version import __version__
 from ..errors import SpecError
-from ..jets import InverseSymbol, RootSymbol
+from ..jets import InverseSymbol, JetSymbol, RootSymbol
 
-__all__ = ["Input", "Output", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES", "DEFAULT_TEMPLATE"]
+__all__ = ["Input", "Output", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES", "DEFAULT_TEMPLATE",
+           "jet_symbols", "jet_units", "jet_inputs"]
 
 KINDS = ("pointwise", "rhs", "linear_operator")
 ROLES = ("jet", "field", "parameter")
@@ -78,6 +79,88 @@ class Input:
             raise SpecError(f"input {self.name!r}: {self.symbol} is a derived quantity, not an input")
         if self.role not in ROLES:
             raise SpecError(f"input {self.name!r}: role must be one of {ROLES}, got {self.role!r}")
+
+
+def _jet_key(j):
+    return (j.order, tuple(-k for k in j.orders), j.name)
+
+
+def jet_symbols(exprs) -> tuple:
+    """The jet symbols of ``exprs``, also those inside the square of a RootSymbol (``sqrtg``) and
+    the denominator of an InverseSymbol (``ginv``), by increasing order (then h_x before h_y).
+
+    >>> from symgeom.geometry import charts
+    >>> [j.name for j in jet_symbols([charts.monge().mean_curvature])]
+    ['h_x', 'h_y', 'h_xx', 'h_xy', 'h_yy']
+    """
+    syms = set()
+    for e in exprs:
+        for s in sp.sympify(e).free_symbols:
+            if isinstance(s, JetSymbol):
+                syms.add(s)
+            for attr in ("square", "of"):
+                if hasattr(s, attr):
+                    syms |= {t for t in getattr(s, attr).free_symbols if isinstance(t, JetSymbol)}
+    return tuple(sorted(syms, key=_jet_key))
+
+
+def jet_units(jet, length_dim: int = 1) -> str:
+    """Units of a jet of a function with units length^length_dim: each derivative loses one length.
+
+    >>> from symgeom.jets import JetSymbol
+    >>> x = sp.Symbol('x')
+    >>> [jet_units(JetSymbol('h', (x,), (k,))) for k in range(4)]
+    ['length', '1', 'length^-1', 'length^-2']
+    """
+    d = length_dim - jet.order
+    return {1: "length", 0: "1"}.get(d, f"length^{d}")
+
+
+def _jet_description(j) -> str:
+    if j.order == 0:
+        return j.function
+    dens = " ".join(f"d{c}" for c, k in zip(j.coords, j.orders) for _ in range(k))
+    return "d^%d %s / %s" % (j.order, j.function, dens)
+
+
+def jet_inputs(exprs, units=1, description=None) -> tuple:
+    """The :class:`Input` (role ``'jet'``) of every jet symbol of ``exprs`` (see :func:`jet_symbols`).
+
+    Parameters
+    ----------
+    exprs : iterable of expressions
+        Outputs (or any expressions) whose jets become inputs, named as the jets (``h_xy``).
+    units : int or str or None
+        An int n: the unknown function has units length^n and each jet the units of
+        :func:`jet_units`; a str: the same units for every jet; None: no units.
+    description : None, str or callable
+        None: ``'h'``, ``'d^2 h / dx dy'``...; a str is formatted with ``name``, ``function``
+        and ``order``; a callable maps the jet to its description.
+
+    Examples
+    --------
+    >>> from symgeom.geometry import charts
+    >>> ins = jet_inputs([charts.monge().mean_curvature])
+    >>> [(i.name, i.units, i.description) for i in ins[2:4]]
+    [('h_xx', 'length^-1', 'd^2 h / dx dx'), ('h_xy', 'length^-1', 'd^2 h / dx dy')]
+    >>> jet_inputs([charts.monge().mean_curvature], None, "jet {name} of {function}")[0]
+    Input(name='h_x', symbol=h_x, role='jet', units='', description='jet h_x of h')
+    """
+    if units is not None and not isinstance(units, (int, str)) or isinstance(units, bool):
+        raise SpecError(f"jet_inputs: units must be an int (length dimension), a str or None, got {units!r}")
+    if description is not None and not (isinstance(description, str) or callable(description)):
+        raise SpecError(f"jet_inputs: description must be None, a str or a callable, got {description!r}")
+    out = []
+    for j in jet_symbols(exprs):
+        u = "" if units is None else units if isinstance(units, str) else jet_units(j, units)
+        if description is None:
+            what = _jet_description(j)
+        elif isinstance(description, str):
+            what = description.format(name=j.name, function=j.function, order=j.order)
+        else:
+            what = str(description(j))
+        out.append(Input(j.name, j, "jet", u, what))
+    return tuple(out)
 
 
 @dataclass(frozen=True)

@@ -1,19 +1,28 @@
-"""Director frames of a rod: strains, Frenet comparison, Bishop frame (Sec. III A of the review).
+"""Director frames of a rod: strains, angular velocity, Frenet comparison, Bishop frame (Sec. III A).
 
 A :class:`DirectorFrame` is an immutable orthonormal, right-handed triad (d_1, d_2, d_3) along a
 rod, given as functions of a parameter xi with arclength derivative ``' = (1/v) d/dxi``
-(v = ds/dxi; v = 1 when xi is arclength).  The centerline is unshearable, d_3 = r'.  Cached:
+(v = ds/dxi; v = 1 when xi is arclength) and, for a moving rod, of the time t.  The centerline is
+unshearable, d_3 = r'.  It is the one frame class of symgeom: the geometry layer builds it from
+three directors, the rod mechanics (:mod:`symgeom.mechanics.rod`, which re-exports it) from the
+rotation matrix whose columns are the directors (:meth:`DirectorFrame.from_matrix`).  Cached:
 
 * strains Omega_1 = d_2' . d_3, Omega_2 = d_3' . d_1, Omega_3 = d_1' . d_2 (eq. Omstrain and the
-  cyclic definitions after it), Omega = Omega_a d_a;
-* ``strain_residuals``: d_a' - Omega x d_a (eq. Omstrain), zero for any orthonormal frame;
-* ``orthonormality_residuals``: d_a . d_b - delta_ab and d_1 x d_2 - d_3.
+  cyclic definitions after it), Omega = Omega_a d_a (``darboux``), and the same vector as
+  (1/2) sum_a d_a x d_a' (``strain_vector``);
+* ``strain_residuals``: d_a' - Omega x d_a (eq. Omstrain), zero for any orthonormal frame, and
+  ``omstrain_residuals`` (the same with Omega = ``strain_vector``, and Omega . d_a - Omega_a);
+* ``orthonormality_residuals``: d_a . d_b - delta_ab and d_1 x d_2 - d_3;
+* for a moving frame (``time`` given): the angular velocity omega with d_t d_a = omega x d_a
+  (eq. ddt) and its components omega_a.
 
 Constructors:
 
 * :func:`euler_frame`: d_a = columns of R = R_z(phi) R_y(theta) R_z(psi) (``'ZYZ'``) or
   R_z(phi) R_x(theta) R_z(psi) (``'ZXZ'``) with three unknown angle functions of arclength;
-  :func:`euler_strains` gives the closed form of Omega_a in the angles.
+  :func:`euler_strains` gives the closed form of Omega_a in the angles.  :func:`euler_rod_frame`
+  is the ZYZ frame of a moving rod, angles unknown functions of (s, t) (the rod layer's
+  ``euler_frame``).
 * :func:`frenet_frame`: the material frame of a curve obtained by rotating (N, B) by psi about T,
 
   .. math:: d_1 = \\sin\\psi\\,N - \\cos\\psi\\,B,\\quad d_2 = \\cos\\psi\\,N + \\sin\\psi\\,B,\\quad d_3 = T,
@@ -24,11 +33,9 @@ Constructors:
 * :func:`bishop_frame`: the same with psi' = -tau imposed, i.e. Omega_3 = 0: the twist-free
   (natural, parallel-transport) frame, d_1' and d_2' have no component along each other.
 
-Numerical counterparts, at the end of this module: :func:`reconstruct` integrates
-d_a' = Omega x d_a, r' = d_3 from given strains Omega_a(s) (a fourth-order Magnus integrator on
-SE(3), so the frame stays orthonormal to rounding), :func:`constant_strain_solution` and
-:func:`precessing_strain_solution` are closed forms for the review's examples, and
-:func:`bishop_transport` carries a twist-free frame along a curve, through straight segments.
+The numerical counterparts (:func:`reconstruct` from strains, closed-form helices,
+:func:`bishop_transport`, :func:`circlehelix_paths`) live in :mod:`symgeom.geometry.reconstruct`
+and are re-exported here.
 
 Examples
 --------
@@ -43,7 +50,6 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import cached_property
 
 import sympy as sp
@@ -52,12 +58,18 @@ from ..algebra import prove_zero
 from ..errors import FrameError
 from ..jets import total_diff, unknown
 from .curve import Curve
+from .reconstruct import (Reconstruction, ReconstructionOptions, Transport, bishop_transport,  # noqa: F401
+                          circlehelix_paths, constant_strain_solution, helix_parameters,
+                          precessing_strain_solution, reconstruct)
 from .surface import cross, dot
 
-__all__ = ["DirectorFrame", "euler_frame", "euler_strains", "rotation_z", "frenet_frame", "bishop_frame",
-           "rotated_about_d3", "ReconstructionOptions", "Reconstruction", "reconstruct",
-           "constant_strain_solution", "precessing_strain_solution", "helix_parameters", "Transport",
-           "bishop_transport", "circlehelix_paths"]
+__all__ = ["S", "T", "DirectorFrame", "frame_from_matrix", "strain_vector_of", "strains_of", "euler_frame",
+           "euler_rod_frame", "euler_strains", "rotation_z", "frenet_frame", "bishop_frame", "rotated_about_d3",
+           "ReconstructionOptions", "Reconstruction", "reconstruct", "constant_strain_solution",
+           "precessing_strain_solution", "helix_parameters", "Transport", "bishop_transport", "circlehelix_paths"]
+
+S, T = sp.symbols("s t", real=True)
+"""Arclength s (a material coordinate for an inextensible rod) and time t."""
 
 
 def _vec(v):
@@ -70,6 +82,25 @@ def _vec(v):
     return sp.ImmutableMatrix(comps)
 
 
+def strain_vector_of(matrix, s, matrix_s=None) -> sp.Matrix:
+    """Omega = (1/2) sum_a d_a x d_a' for the frame whose columns are the d_a (eq. Omstrain).
+
+    For an orthonormal frame d_a' = Omega x d_a implies sum_a d_a x (Omega x d_a) = 2 Omega.
+    ``matrix_s`` is d(matrix)/ds when already known.
+    """
+    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
+    out = sp.zeros(3, 1)
+    for a in range(3):
+        out += sp.Matrix(cross(matrix[:, a], Rs[:, a]))
+    return out / 2
+
+
+def strains_of(matrix, s, matrix_s=None) -> tuple:
+    """(Omega_1, Omega_2, Omega_3) with Omega_1 = d_2' . d_3 and cyclic permutations (Sec. III A)."""
+    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
+    return tuple(dot(Rs[:, (a + 1) % 3], matrix[:, (a + 2) % 3]) for a in range(3))
+
+
 class DirectorFrame:
     """An orthonormal right-handed director triad (d_1, d_2, d_3) along a rod.
 
@@ -78,7 +109,7 @@ class DirectorFrame:
     d1, d2, d3 : 3-vectors
         The directors as functions of ``parameter`` (jets, trig functions, roots).
     parameter : Symbol
-        The parameter xi.
+        The parameter xi (the arclength s of a rod).
     speed : expression, optional
         v = ds/dxi, so that ' = (1/v) d/dxi (default 1: xi is arclength).
     rules : dict, optional
@@ -86,6 +117,8 @@ class DirectorFrame:
     check : bool
         Prove orthonormality and right-handedness exactly at construction (default True).
     name : str, optional
+    time : Symbol, optional
+        The time t of a moving frame (None: static; :meth:`dt` and the angular velocity need it).
 
     Raises
     ------
@@ -111,13 +144,16 @@ class DirectorFrame:
                "(d_1 x d_2 - d_3)_x", "(d_1 x d_2 - d_3)_y", "(d_1 x d_2 - d_3)_z")
 
     def __init__(self, d1, d2, d3, parameter, *, speed=1, rules=None, check: bool = True,
-                 name: str | None = None):
+                 name: str | None = None, time=None):
         name = name or "frame"
         if not isinstance(parameter, sp.Symbol):
             raise FrameError(f"frame {name!r}: the parameter must be a sympy Symbol, got {parameter!r}")
+        if time is not None and not isinstance(time, sp.Symbol):
+            raise FrameError(f"frame {name!r}: the time must be a sympy Symbol or None, got {time!r}")
         object.__setattr__(self, "name", name)
         object.__setattr__(self, "directors", (_vec(d1), _vec(d2), _vec(d3)))
         object.__setattr__(self, "parameter", parameter)
+        object.__setattr__(self, "time", time)
         object.__setattr__(self, "speed", sp.sympify(speed))
         object.__setattr__(self, "rules", dict(rules or {}))
         if check:
@@ -127,11 +163,47 @@ class DirectorFrame:
                     raise FrameError(f"frame {name!r}: the directors are not orthonormal and right-handed "
                                      f"({lab} = {val}, not 0)")
 
+    @classmethod
+    def from_matrix(cls, matrix, s=S, t=T, check: bool = True, name: str | None = None) -> "DirectorFrame":
+        """The frame whose directors are the columns of the 3x3 rotation ``matrix``.
+
+        ``s`` is the arclength, ``t`` the time (None for a static frame).
+
+        Examples
+        --------
+        >>> R = sp.Symbol('R', positive=True)
+        >>> c, n = sp.cos(S / R), sp.sin(S / R)
+        >>> fr = DirectorFrame.from_matrix(sp.Matrix([[-n, 0, c], [c, 0, n], [0, 1, 0]]), S, None)
+        >>> [sp.simplify(w) for w in fr.strains]
+        [0, 1/R, 0]
+        """
+        try:
+            m = sp.ImmutableMatrix(matrix)
+        except Exception as e:  # pragma: no cover - sympy conversion errors
+            raise FrameError(f"director frame must be a 3x3 matrix: {e}") from e
+        if m.shape != (3, 3):
+            raise FrameError(f"director frame must be a 3x3 matrix, got shape {m.shape}")
+        F = cls(m[:, 0], m[:, 1], m[:, 2], s, check=check, name=name, time=t)
+        F.__dict__["matrix"] = m
+        return F
+
     def __setattr__(self, key, value):
         raise AttributeError(f"DirectorFrame is immutable (cannot set {key!r})")
 
+    def _key(self):
+        return (self.directors, self.parameter, self.time, self.speed)
+
+    def __eq__(self, other):
+        if not isinstance(other, DirectorFrame):
+            return NotImplemented
+        return self._key() == other._key() and self.rules == other.rules
+
+    def __hash__(self):
+        return hash(self._key())
+
     def __repr__(self):
-        return f"DirectorFrame({self.name!r}, parameter={self.parameter})"
+        t = "" if self.time is None else f", time={self.time}"
+        return f"DirectorFrame({self.name!r}, parameter={self.parameter}{t})"
 
     @property
     def d1(self):
@@ -143,7 +215,23 @@ class DirectorFrame:
 
     @property
     def d3(self):
+        """The tangent d_3 = r' (unshearable rod)."""
         return self.directors[2]
+
+    @property
+    def s(self):
+        """The arclength parameter (alias of ``parameter``)."""
+        return self.parameter
+
+    @property
+    def t(self):
+        """The time (alias of ``time``; None for a static frame)."""
+        return self.time
+
+    @cached_property
+    def matrix(self) -> sp.ImmutableMatrix:
+        """The rotation matrix R with columns d_1, d_2, d_3."""
+        return sp.ImmutableMatrix.hstack(*self.directors)
 
     def prime(self, expr):
         """Arclength derivative ' = (1/v) d/dxi, then the frame's ``rules``."""
@@ -153,6 +241,27 @@ class DirectorFrame:
         if self.rules:
             d = d.xreplace(self.rules)
         return d
+
+    def ds(self, expr):
+        """Total derivative along arclength, ' (the same as :meth:`prime`)."""
+        return self.prime(expr)
+
+    def dt(self, expr):
+        """Total derivative along time (at fixed material point s)."""
+        if self.time is None:
+            raise FrameError("this frame is static (t=None)")
+        return total_diff(expr, self.time)
+
+    def components(self, v) -> tuple:
+        """Body-frame components (v . d_1, v . d_2, v . d_3)."""
+        return tuple(dot(v, d) for d in self.directors)
+
+    def vector(self, comps) -> sp.Matrix:
+        """sum_a comps[a] d_a."""
+        out = sp.zeros(3, 1)
+        for c, d in zip(comps, self.directors):
+            out += c * sp.Matrix(d)
+        return out
 
     @cached_property
     def orthonormality_residuals(self) -> list:
@@ -167,6 +276,11 @@ class DirectorFrame:
     def derivatives(self) -> tuple:
         """(d_1', d_2', d_3')."""
         return tuple(sp.ImmutableMatrix(self.prime(v)) for v in self.directors)
+
+    @cached_property
+    def matrix_s(self) -> sp.ImmutableMatrix:
+        """R' (columns d_a')."""
+        return sp.ImmutableMatrix.hstack(*self.derivatives)
 
     @cached_property
     def strains(self) -> tuple:
@@ -195,6 +309,11 @@ class DirectorFrame:
         return sp.ImmutableMatrix(O[0] * d[0] + O[1] * d[1] + O[2] * d[2])
 
     @cached_property
+    def strain_vector(self) -> sp.Matrix:
+        """Omega (eq. Omstrain) as (1/2) sum_a d_a x d_a' (equal to :attr:`darboux` on an orthonormal frame)."""
+        return strain_vector_of(self.matrix, self.parameter, self.matrix_s)
+
+    @cached_property
     def strain_residuals(self) -> list:
         """Components of d_a' - Omega x d_a for a = 1, 2, 3 (eq. Omstrain)."""
         W = self.darboux
@@ -204,15 +323,46 @@ class DirectorFrame:
         return out
 
     @cached_property
+    def omstrain_residuals(self) -> list:
+        """d_a' - Omega x d_a and Omega . d_a - Omega_a with Omega = :attr:`strain_vector` (eq. Omstrain
+        and the definition of Omega_a)."""
+        out = []
+        W = self.strain_vector
+        for a, d in enumerate(self.directors):
+            out.extend(list(self.ds(d) - cross(W, d)))
+            out.append(dot(W, d) - self.strains[a])
+        return out
+
+    @cached_property
     def curvature_squared(self):
-        """kappa^2 = |d_3'|^2 = |r''|^2 of the centerline r' = d_3."""
+        """kappa^2 = |d_3'|^2 = |r''|^2 of the centerline r' = d_3 (= Omega_1^2 + Omega_2^2)."""
         t = self.derivatives[2]
         return dot(t, t)
+
+    @cached_property
+    def angular_velocity(self) -> sp.Matrix:
+        """omega with d_t d_a = omega x d_a (eq. ddt), as (1/2) sum_a d_a x d_t d_a."""
+        if self.time is None:
+            raise FrameError("this frame is static (t=None): no angular velocity")
+        out = sp.zeros(3, 1)
+        for d in self.directors:
+            out += sp.Matrix(cross(d, self.dt(d)))
+        return out / 2
+
+    @cached_property
+    def angular_velocity_components(self) -> tuple:
+        """(omega_1, omega_2, omega_3) = omega . d_a."""
+        return self.components(self.angular_velocity)
 
     @cached_property
     def centerline(self) -> Curve:
         """The centerline as a :class:`~symgeom.geometry.curve.Curve` known through r_xi = v d_3."""
         return Curve.from_velocity(self.speed * self.d3, self.parameter, name=f"{self.name}-centerline")
+
+
+def frame_from_matrix(matrix, s=S, t=None) -> DirectorFrame:
+    """A checked frame from its rotation matrix (raises FrameError unless orthonormal and right-handed)."""
+    return DirectorFrame.from_matrix(matrix, s, t, check=True)
 
 
 # ---------------------------------------------------------------- Euler angles
@@ -239,21 +389,45 @@ def _euler_matrix(phi, theta, psi, convention):
     return rotation_z(phi) * mid(theta) * rotation_z(psi)
 
 
-def euler_frame(convention: str = "ZYZ", angles=None, parameter=None) -> DirectorFrame:
+def euler_frame(convention: str = "ZYZ", angles=None, parameter=None, *, time=None,
+                check: bool = False) -> DirectorFrame:
     """Directors = columns of the Euler rotation R_z(phi) R_{y|x}(theta) R_z(psi).
 
     By default the angles are three unknown functions phi(s), theta(s), psi(s) of arclength s
     (jets), so this is the generic director frame of an unshearable rod (any rotation).  The
-    frame carries ``angles`` for :func:`euler_strains`.
+    frame carries ``angles`` and ``convention`` for :func:`euler_strains`.  ``time`` makes it a
+    moving frame (give angles depending on it, see :func:`euler_rod_frame`); ``check=True``
+    proves orthonormality again (it holds by construction).
+
+    >>> euler_frame().d3.T
+    Matrix([[sin(theta)*cos(phi), sin(phi)*sin(theta), cos(theta)]])
     """
     s = parameter if parameter is not None else sp.Symbol("s", real=True)
     if angles is None:
         angles = tuple(unknown(n, s, real=True) for n in ("phi", "theta", "psi"))
     R = _euler_matrix(*angles, convention)
-    F = DirectorFrame(R[:, 0], R[:, 1], R[:, 2], s, check=False, name=f"euler-{convention.lower()}")
+    F = DirectorFrame(R[:, 0], R[:, 1], R[:, 2], s, check=check, name=f"euler-{convention.lower()}", time=time)
     object.__setattr__(F, "angles", tuple(angles))
     object.__setattr__(F, "convention", convention)
     return F
+
+
+def euler_rod_frame(s=S, t=T, names=("phi", "theta", "psi"), check: bool = False) -> DirectorFrame:
+    """The generic frame R = R_z(phi) R_y(theta) R_z(psi) (z-y-z Euler angles) of a moving rod.
+
+    phi, theta, psi are unknown jet functions of (s, t) (of s alone when ``t`` is None), named
+    ``names``; this is ``symgeom.mechanics.rod.euler_frame``.  The matrix is orthonormal exactly
+    (``check=True`` proves it again).
+
+    >>> fr = euler_rod_frame()
+    >>> fr.d3.T
+    Matrix([[sin(theta)*cos(phi), sin(phi)*sin(theta), cos(theta)]])
+    >>> fr.t, fr.angles[0].coords
+    (t, (s, t))
+    """
+    coords = (s,) if t is None else (s, t)
+    angles = tuple(unknown(n, *coords) for n in names)
+    return euler_frame("ZYZ", angles, s, time=t, check=check)
 
 
 def euler_strains(phi, theta, psi, convention: str = "ZYZ", parameter=None) -> tuple:
@@ -284,7 +458,7 @@ def rotated_about_d3(frame: DirectorFrame, chi) -> DirectorFrame:
     """
     D = sp.Matrix.hstack(*frame.directors) * rotation_z(chi)
     return DirectorFrame(D[:, 0], D[:, 1], D[:, 2], frame.parameter, speed=frame.speed, rules=frame.rules,
-                         check=False, name=f"{frame.name}-rotated")
+                         check=False, name=f"{frame.name}-rotated", time=frame.time)
 
 
 # ---------------------------------------------------------------- Frenet and Bishop frames
@@ -321,349 +495,3 @@ def bishop_frame(curve: Curve, theta=None) -> DirectorFrame:
     F = frenet_frame(curve, theta, rules=rules, name=f"bishop-{curve.name}")
     return F
 
-
-# ================================================================ numerical reconstruction
-# (NumPy/SciPy; imported lazily so that importing the symbolic frames stays cheap)
-
-_GAUSS = (0.5 - 3**0.5 / 6, 0.5 + 3**0.5 / 6)
-
-
-@dataclass(frozen=True)
-class ReconstructionOptions:
-    """Options of :func:`reconstruct` and :func:`bishop_transport`.
-
-    ``method``: ``'magnus4'`` (default: fourth-order Magnus integrator with Gauss-Legendre nodes
-    and the closed-form exponential of SE(3)/SO(3); the frame is orthonormal to rounding and
-    constant strains are integrated exactly) or ``'dop853'`` (scipy ``solve_ivp`` on the 12
-    components, ``rtol``/``atol``; orthonormality drifts at the level of the tolerance).
-    ``step``: arclength step of ``magnus4`` (default ``step_factor / max|Omega|``, capped so that
-    there are at least 16 steps).
-    """
-
-    method: str = "magnus4"
-    step: float | None = None
-    step_factor: float = 0.002
-    rtol: float = 1e-12
-    atol: float = 1e-13
-
-
-@dataclass(frozen=True)
-class Reconstruction:
-    """Centerline and directors at the arclengths ``s``.
-
-    ``r[i]`` is r(s_i); ``d[i, a]`` is the director d_{a+1}(s_i) (Cartesian components).
-    """
-
-    s: "object"
-    r: "object"
-    d: "object"
-    method: str
-
-    @property
-    def orthonormality_error(self) -> float:
-        """max_i |D_i^T D_i - 1| + |det D_i - 1|."""
-        import numpy as np
-        D = np.transpose(self.d, (0, 2, 1))  # columns d_a
-        e1 = np.abs(np.einsum("nia,nib->nab", D, D) - np.eye(3)).max()
-        return float(e1 + np.abs(np.linalg.det(D) - 1).max())
-
-    def tip_path(self, scale: float = 1.0, director: int = 1):
-        """Path r(s) + scale d_a(s) of the tip of a director (default d_1; Fig. circlehelix), shape (n, 3)."""
-        if director not in (1, 2, 3):
-            raise FrameError(f"director must be 1, 2 or 3, got {director!r}")
-        return self.r + scale * self.d[:, director - 1, :]
-
-
-def _strain_function(strains, parameter=None):
-    """Vectorised s -> (n, 3) body strains from a callable or three expressions/callables/numbers."""
-    import numpy as np
-    if callable(strains) and not isinstance(strains, (sp.Basic, sp.MatrixBase)):
-        def f(s):
-            s = np.atleast_1d(np.asarray(s, dtype=float))
-            out = np.array([np.asarray(strains(x), dtype=float).reshape(3) for x in s])
-            return out
-        return f
-    try:
-        comps = list(strains)
-    except TypeError:
-        raise FrameError(f"strains must be a callable or three components, got {strains!r}") from None
-    if len(comps) != 3:
-        raise FrameError(f"strains need 3 components (Omega_1, Omega_2, Omega_3), got {len(comps)}")
-    fs = []
-    for c in comps:
-        if callable(c) and not isinstance(c, sp.Basic):
-            fs.append(lambda s, c=c: np.broadcast_to(np.asarray(c(s), dtype=float), np.shape(s)))
-            continue
-        e = sp.sympify(c)
-        free = e.free_symbols
-        if parameter is None and len(free) > 1:
-            raise FrameError(f"strain {e} has free symbols {sorted(map(str, free))}; give numbers for constants")
-        var = parameter if parameter is not None else (next(iter(free)) if free else sp.Symbol("s"))
-        extra = free - {var}
-        if extra:
-            raise FrameError(f"strain {e} has undetermined symbols {sorted(map(str, extra))}")
-        g = sp.lambdify(var, e, "numpy")
-        fs.append(lambda s, g=g: np.broadcast_to(np.asarray(g(s), dtype=float), np.shape(s)))
-    return lambda s: np.stack([f(np.atleast_1d(np.asarray(s, dtype=float))) for f in fs], axis=-1)
-
-
-def _hat(w):
-    import numpy as np
-    z = np.zeros(w.shape[:-1])
-    return np.stack([np.stack([z, -w[..., 2], w[..., 1]], -1),
-                     np.stack([w[..., 2], z, -w[..., 0]], -1),
-                     np.stack([-w[..., 1], w[..., 0], z], -1)], -2)
-
-
-def _exp_coeffs(th):
-    """sin(th)/th, (1-cos th)/th^2, (th - sin th)/th^3 with series for small th."""
-    import numpy as np
-    small = th < 1e-3
-    t = np.where(small, 1.0, th)
-    t2 = th * th
-    A = np.where(small, 1 - t2 / 6 + t2 * t2 / 120, np.sin(t) / t)
-    B = np.where(small, 0.5 - t2 / 24 + t2 * t2 / 720, (1 - np.cos(t)) / t**2)
-    C = np.where(small, 1 / 6 - t2 / 120 + t2 * t2 / 5040, (t - np.sin(t)) / t**3)
-    return A, B, C
-
-
-def _exp_se3(w, v):
-    """Batch exponential of se(3) elements (w, v): returns rotations (n,3,3) and translations (n,3)."""
-    import numpy as np
-    th = np.linalg.norm(w, axis=-1)
-    A, B, C = _exp_coeffs(th)
-    W = _hat(w)
-    W2 = W @ W
-    I = np.eye(3)
-    R = I + A[:, None, None] * W + B[:, None, None] * W2
-    J = I + B[:, None, None] * W + C[:, None, None] * W2
-    return R, np.einsum("nij,nj->ni", J, v)
-
-
-def _grid(length, omega, opts, s0):
-    import numpy as np
-    if opts.step is not None:
-        h = float(opts.step)
-    else:
-        probe = np.linspace(s0, s0 + length, 257)
-        wmax = float(np.linalg.norm(omega(probe), axis=-1).max())
-        h = opts.step_factor / wmax if wmax > 0 else length
-    n = max(16, int(np.ceil(abs(length) / h)))
-    return np.linspace(s0, s0 + length, n + 1)
-
-
-def reconstruct(strains, length: float, *, s0: float = 0.0, d0=None, r0=None, parameter=None,
-                options: ReconstructionOptions = ReconstructionOptions()) -> Reconstruction:
-    """Integrate d_a' = Omega x d_a (eq. Omstrain) and r' = d_3 from body strains Omega_a(s).
-
-    Parameters
-    ----------
-    strains : callable or 3 components
-        ``strains(s) -> (Omega_1, Omega_2, Omega_3)``, or three sympy expressions of ``parameter``
-        (or callables, or numbers).
-    length : float
-        Arclength to integrate over, from ``s0``.
-    d0 : (3, 3) array, optional
-        Initial directors as rows (``d0[a]`` = d_{a+1}(s0)); default the identity.
-    r0 : 3-array, optional
-        Initial position (default the origin).
-    options : ReconstructionOptions
-
-    Returns
-    -------
-    Reconstruction
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> rec = reconstruct([0, 1, 0], np.pi)        # Omega = d_2: a half circle of radius 1
-    >>> bool(np.allclose(rec.r[-1], [2, 0, 0], atol=1e-12))
-    True
-    """
-    import numpy as np
-    omega = _strain_function(strains, parameter)
-    D0 = np.eye(3) if d0 is None else np.asarray(d0, dtype=float).T  # columns d_a
-    if D0.shape != (3, 3) or np.abs(D0.T @ D0 - np.eye(3)).max() > 1e-12 or np.linalg.det(D0) < 0:
-        raise FrameError("initial directors d0 must be an orthonormal right-handed triad (rows d_1, d_2, d_3)")
-    R0 = np.zeros(3) if r0 is None else np.asarray(r0, dtype=float).reshape(3)
-    s = _grid(length, omega, options, s0)
-    e3 = np.array([0.0, 0.0, 1.0])
-    if options.method == "magnus4":
-        h = np.diff(s)
-        w1 = omega(s[:-1] + _GAUSS[0] * h)
-        w2 = omega(s[:-1] + _GAUSS[1] * h)
-        c = (3**0.5 / 12) * h**2
-        # right-multiplied g' = g xi(s), xi = (w, e3): Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A1, A2]
-        w = 0.5 * h[:, None] * (w1 + w2) + c[:, None] * np.cross(w1, w2)
-        v = h[:, None] * e3 + c[:, None] * (np.cross(w1, e3) - np.cross(w2, e3))
-        Rs, ts = _exp_se3(w, v)
-        D = np.empty((len(s), 3, 3))
-        r = np.empty((len(s), 3))
-        D[0], r[0] = D0, R0
-        for i in range(len(h)):
-            r[i + 1] = r[i] + D[i] @ ts[i]
-            D[i + 1] = D[i] @ Rs[i]
-    elif options.method == "dop853":
-        from scipy.integrate import solve_ivp
-
-        def rhs(x, y):
-            Dm = y[3:].reshape(3, 3)
-            W = _hat(omega(np.array([x]))[0])
-            return np.concatenate([Dm[:, 2], (Dm @ W).ravel()])
-        sol = solve_ivp(rhs, (s[0], s[-1]), np.concatenate([R0, D0.ravel()]), method="DOP853",
-                        t_eval=s, rtol=options.rtol, atol=options.atol)
-        if not sol.success:  # pragma: no cover - reported, not hidden
-            raise FrameError(f"reconstruction failed: {sol.message}")
-        r = sol.y[:3].T
-        D = sol.y[3:].T.reshape(-1, 3, 3)
-    else:
-        raise FrameError(f"unknown reconstruction method {options.method!r}; use 'magnus4' or 'dop853'")
-    return Reconstruction(s, r, np.transpose(D, (0, 2, 1)), options.method)
-
-
-def constant_strain_solution(omega, s, *, d0=None, r0=None) -> Reconstruction:
-    """Closed form for constant body strains Omega = (k_1, k_2, t): a helix (circle, line).
-
-    The Darboux vector Omega_a d_a is then constant in space, along n = D0 omega/|omega|; the
-    frame turns about n at rate L = |omega| and the centerline is
-    r(s) = r0 + (e.n) n s + sin(L s)/L p + (1 - cos(L s))/L (n x p), e = d_3(0), p = e - (e.n) n:
-    a helix of axis n, radius sqrt(k_1^2+k_2^2)/L^2, pitch 2 pi t/L^2, curvature
-    sqrt(k_1^2+k_2^2) and torsion t (see :func:`helix_parameters`).
-    """
-    import numpy as np
-    s = np.asarray(s, dtype=float)
-    D0 = np.eye(3) if d0 is None else np.asarray(d0, dtype=float).T
-    R0 = np.zeros(3) if r0 is None else np.asarray(r0, dtype=float).reshape(3)
-    w = D0 @ np.asarray(omega, dtype=float).reshape(3)
-    L = float(np.linalg.norm(w))
-    if L == 0:
-        d = np.broadcast_to(D0.T, (len(s), 3, 3)).copy()
-        return Reconstruction(s, R0 + np.outer(s, D0[:, 2]), d, "closed form")
-    n = w / L
-
-    def rot(x):  # Rodrigues rotation of the vector x about n by angle L s
-        par = np.dot(x, n) * n
-        perp = x - par
-        return (par[None, :] + np.cos(L * s)[:, None] * perp[None, :]
-                + np.sin(L * s)[:, None] * np.cross(n, perp)[None, :])
-    d = np.stack([rot(D0[:, a]) for a in range(3)], axis=1)
-    e = D0[:, 2]
-    p = e - np.dot(e, n) * n
-    r = (R0 + np.outer(s, np.dot(e, n) * n) + (np.sin(L * s) / L)[:, None] * p
-         + ((1 - np.cos(L * s)) / L)[:, None] * np.cross(n, p))
-    return Reconstruction(s, r, d, "closed form")
-
-
-def precessing_strain_solution(k: float, c: float, t: float, s, *, phase: float = 0.0) -> Reconstruction:
-    """Closed form for Omega = k cos(c s + phase) d_1 + k sin(c s + phase) d_2 + t d_3 (d(0) = identity).
-
-    Turning d_1, d_2 by chi = -(c s + phase) about d_3 (:func:`rotated_about_d3`) gives a frame
-    with constant strains (k, 0, t + c), so the centerline is a helix of curvature |k| and
-    torsion t + c; D(s) = F(s) R_z(-(c s + phase)) with F the constant-strain solution started
-    at R_z(phase).  The review's Omega_circle (k = c = t = 1/R) is therefore a helix of torsion
-    2/R, radius R/5 and pitch 4 pi R / 5; Omega = (1/R)(cos(s/R), -sin(s/R), 1) (c = -1/R) is
-    the circle of radius R.
-    """
-    import numpy as np
-    s = np.asarray(s, dtype=float)
-    Rz = lambda a: np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
-    F = constant_strain_solution((k, 0.0, t + c), s, d0=Rz(phase).T)
-    Fcols = np.transpose(F.d, (0, 2, 1))
-    Q = np.stack([Rz(-(c * x + phase)) for x in s])
-    D = Fcols @ Q
-    return Reconstruction(s, F.r, np.transpose(D, (0, 2, 1)), "closed form")
-
-
-def helix_parameters(kappa: float, tau: float) -> dict:
-    """Radius kappa/(kappa^2+tau^2), pitch (rise per turn) 2 pi tau/(kappa^2+tau^2) and period of a
-    helix of curvature kappa and torsion tau (a circle of radius 1/kappa when tau = 0)."""
-    import math
-    L2 = kappa**2 + tau**2
-    if L2 == 0:
-        raise FrameError("a straight line (kappa = tau = 0) is not a helix")
-    return {"radius": abs(kappa) / L2, "pitch": 2 * math.pi * tau / L2,
-            "arclength_per_turn": 2 * math.pi / math.sqrt(L2)}
-
-
-@dataclass(frozen=True)
-class Transport:
-    """A frame carried along a given curve: ``d[i, a]`` = d_{a+1}(s_i); ``tangent_error`` =
-    max |d_3 - T| over the samples (a measure of the integration accuracy)."""
-
-    s: "object"
-    d: "object"
-    tangent_error: float
-
-
-def bishop_transport(tangent, dtangent, s_span, d1_0, *,
-                     options: ReconstructionOptions = ReconstructionOptions()) -> Transport:
-    """The Bishop (natural, parallel-transport) frame along a curve with unit tangent T(s).
-
-    Integrates d_a' = (T x T') x d_a: the angular velocity T x T' has no component along T, so
-    Omega_3 = d_1' . d_2 = 0 (twist free) and d_1, d_2 are constant where kappa = |T'| = 0 (straight
-    segments), where the Frenet frame is undefined.  ``tangent(s)`` and ``dtangent(s)`` (= dT/ds)
-    are vectorised callables returning (n, 3); ``d1_0`` is a unit vector normal to T(s_0).
-    Magnus-4 on SO(3) (left multiplication), or ``dop853``.
-    """
-    import numpy as np
-    a, b = map(float, s_span)
-    T0 = np.asarray(tangent(np.array([a])), dtype=float).reshape(3)
-    m1 = np.asarray(d1_0, dtype=float).reshape(3)
-    if abs(np.dot(m1, T0)) > 1e-12 or abs(np.linalg.norm(m1) - 1) > 1e-12:
-        raise FrameError("d1_0 must be a unit vector normal to the tangent at s_0")
-    M0 = np.column_stack([m1, np.cross(T0, m1), T0])
-
-    def omega(x):
-        x = np.atleast_1d(x)
-        return np.cross(np.asarray(tangent(x), dtype=float).reshape(-1, 3),
-                        np.asarray(dtangent(x), dtype=float).reshape(-1, 3))
-    s = _grid(b - a, omega, options, a)
-    if options.method == "magnus4":
-        h = np.diff(s)
-        w1 = omega(s[:-1] + _GAUSS[0] * h)
-        w2 = omega(s[:-1] + _GAUSS[1] * h)
-        # left-multiplied M' = W(s) M: Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1]
-        w = 0.5 * h[:, None] * (w1 + w2) + ((3**0.5 / 12) * h**2)[:, None] * np.cross(w2, w1)
-        Rs, _ = _exp_se3(w, np.zeros_like(w))
-        M = np.empty((len(s), 3, 3))
-        M[0] = M0
-        for i in range(len(h)):
-            M[i + 1] = Rs[i] @ M[i]
-    elif options.method == "dop853":
-        from scipy.integrate import solve_ivp
-        sol = solve_ivp(lambda x, y: (_hat(omega(x)[0]) @ y.reshape(3, 3)).ravel(), (a, b), M0.ravel(),
-                        method="DOP853", t_eval=s, rtol=options.rtol, atol=options.atol)
-        M = sol.y.T.reshape(-1, 3, 3)
-    else:
-        raise FrameError(f"unknown transport method {options.method!r}; use 'magnus4' or 'dop853'")
-    T = np.asarray(tangent(s), dtype=float).reshape(-1, 3)
-    err = float(np.abs(M[:, :, 2] - T).max())
-    return Transport(s, np.transpose(M, (0, 2, 1)), err)
-
-
-def circlehelix_paths(R: float = 1.0, *, scale: float | None = None, turns: float = 1.0,
-                      corrected: bool = False) -> dict:
-    """Centerlines and d_1-tip paths of the two rods of the review's Fig. circlehelix.
-
-    ``'circle'``: Omega_circle = (1/R)(cos(s/R) d_1 + sin(s/R) d_2 + d_3) as printed (under
-    eq. Omstrain a helix of radius R/5, pitch 4 pi R/5, not closed), or with ``corrected=True``
-    (1/R)(cos(s/R) d_1 - sin(s/R) d_2 + d_3), the closed circle of radius R;
-    ``'helix'``: Omega_helix = (1/R)(d_2 + d_3), radius R/2, pitch pi R.  Both are integrated over
-    ``turns`` x 2 pi R of arclength.  Returns ``{name: {'s', 'r', 'tip'}}`` with NumPy arrays
-    (``tip = r + scale d_1``, ``scale`` default R/4).
-
-    >>> p = circlehelix_paths(1.0, corrected=True)
-    >>> bool(abs(p['circle']['r'][-1]).max() < 1e-10), p['helix']['tip'].shape[1]
-    (True, 3)
-    """
-    import numpy as np
-    s = sp.Symbol("s", real=True)
-    scale = R / 4 if scale is None else scale
-    sign = -1 if corrected else 1
-    L = 2 * np.pi * R * turns
-    out = {}
-    for name, om in (("circle", [sp.cos(s / R) / R, sign * sp.sin(s / R) / R, 1 / R]),
-                     ("helix", [0, 1 / R, 1 / R])):
-        rec = reconstruct(om, L, parameter=s)
-        out[name] = {"s": rec.s, "r": rec.r, "tip": rec.tip_path(scale)}
-    return out

@@ -127,26 +127,69 @@ class Perturbation:
             base[a] = sp.sqrt(inner) if isinstance(a, RootSymbol) else 1 / inner
         return base
 
-    def first_order(self, expr, *, normalise=sp.cancel):
+    def first_order(self, expr, *, normalise=sp.cancel, method: str = "terms"):
         """The O(eps) part of ``expr``: sum_J (dF/du_J)|_base u_J + (dF/d eps)|_base.
 
-        The fast exact way for large expressions: one partial derivative per perturbation jet,
-        with the chain rule through root/inverse atoms (d w = d square/(2 w),
-        d u = -u^2 d of), then the base-state substitution -- no expansion of the atoms and no
-        series in eps.
+        Two exact ways, giving the same result (the tests prove it):
+
+        * ``method='terms'`` (default, fast): one pass over the terms of ``expr`` (an expanded
+          polynomial in the jets, the root/inverse atoms and anything else, as the
+          polynomial-mode charts produce), with the product rule per term: a perturbation jet
+          factor u_J has base value 0 and first order u_J, a power u_J^k (k >= 2) contributes
+          nothing, an atom power w^k has base value w_0^k and first order k w_0^(k-1) w_1 with
+          w_1 = (square)_1 / (2 w_0) (root) or -w_0^2 (of)_1 (inverse), from the first order of
+          what the atom stands for; a term with two factors vanishing at the base is dropped
+          without being differentiated.  A factor that is none of these (e.g. 1/(a + h) or
+          sin(h)) is linearized by ``method='derivatives'``.
+        * ``method='derivatives'``: one partial derivative of the whole expression per
+          perturbation jet, with the chain rule through root/inverse atoms (d w = d square/(2 w),
+          d u = -u^2 d of), then the base-state substitution.
+
+        Neither expands the atoms nor forms a series in eps.  The coefficient of each jet is
+        normalised with ``normalise`` (default ``cancel``), then the sum.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgeom.jets import unknown
+        >>> x = sp.Symbol('x'); h = unknown('h', x)
+        >>> P = Perturbation(('h',))
+        >>> P.first_order((1 + h.shift(x)) ** 2 * h + h.shift(x) ** 3 + 1 / (1 + h.shift(x)))
+        h - h_x
         """
         if isinstance(expr, sp.MatrixBase):
-            return sp.ImmutableMatrix(expr.rows, expr.cols, [self.first_order(e, normalise=normalise) for e in expr])
+            return sp.ImmutableMatrix(expr.rows, expr.cols, [self.first_order(e, normalise=normalise, method=method)
+                                                             for e in expr])
         e = sp.sympify(expr)
+        if method == "terms":
+            parts = self._term_parts(e, {})
+        elif method == "derivatives":
+            parts = self._derivative_parts(e)
+        else:
+            raise PerturbationError(f"unknown first-order method {method!r}; use 'terms' or 'derivatives'")
+        out = parts.pop(self.eps, sp.S.Zero)
+        for j in sorted(parts, key=sp.default_sort_key):
+            c = parts[j]
+            c = normalise(c) if normalise else c
+            out += c * j
+        return normalise(out) if normalise else out
+
+    def _is_pert(self, s) -> bool:
+        return isinstance(s, JetSymbol) and s.function in self.functions
+
+    def _derivative_parts(self, e) -> dict:
+        """{u_J: (dF/du_J)|_base (chain rule through the atoms), eps: (dF/deps)|_base}, unnormalised."""
         atoms = self._atoms(e)
         base = self.base_values(e)
-        jets = set(s for s in e.free_symbols if isinstance(s, JetSymbol) and s.function in self.functions)
+        jets = set(s for s in e.free_symbols if self._is_pert(s))
         for a in atoms:
             inner = a.square if isinstance(a, RootSymbol) else a.of
-            jets |= {s for s in inner.free_symbols if isinstance(s, JetSymbol) and s.function in self.functions}
+            jets |= {s for s in inner.free_symbols if self._is_pert(s)}
         datom = {a: sp.diff(e, a) for a in atoms}
-        out = sp.diff(e, self.eps).xreplace(base) if e.has(self.eps) else sp.S.Zero
-        for j in sorted(jets, key=sp.default_sort_key):
+        out = {}
+        if e.has(self.eps):
+            out[self.eps] = sp.diff(e, self.eps).xreplace(base)
+        for j in jets:
             d = sp.diff(e, j)
             for a in atoms:
                 if isinstance(a, RootSymbol):
@@ -155,10 +198,69 @@ class Perturbation:
                     da = -a**2 * sp.diff(a.of, j)
                 if da != 0:
                     d = d + datom[a] * da
-            c = d.xreplace(base)
-            c = normalise(c) if normalise else c
-            out += c * j
-        return normalise(out) if normalise else out
+            out[j] = d.xreplace(base)
+        return out
+
+    def _atom_orders(self, a, cache) -> tuple:
+        """(w_0, {key: coefficient of w_1}) of a root or inverse atom, from what it stands for."""
+        if a not in cache:
+            inner = a.square if isinstance(a, RootSymbol) else a.of
+            i0 = self._term_base(inner, cache)
+            i1 = self._term_parts(inner, cache)
+            if isinstance(a, RootSymbol):
+                a0 = sp.sqrt(i0)
+                if a0 == 0:
+                    raise PerturbationError(f"{a} = sqrt({a.square}) vanishes at the base state: not analytic")
+                cache[a] = (a0, {k: c / (2 * a0) for k, c in i1.items()})
+            else:
+                if i0 == 0:
+                    raise PerturbationError(f"{a} = 1/({a.of}) is singular at the base state")
+                a0 = 1 / i0
+                cache[a] = (a0, {k: -a0**2 * c for k, c in i1.items()})
+        return cache[a]
+
+    def _term_base(self, e, cache):
+        """Base value of ``e`` (perturbation jets and eps -> 0, atoms -> their base values)."""
+        reps = {s: sp.S.Zero for s in e.free_symbols if self._is_pert(s)}
+        reps[self.eps] = sp.S.Zero
+        for a in self._atoms(e):
+            reps[a] = self._atom_orders(a, cache)[0]
+        return e.xreplace(reps)
+
+    def _factor_orders(self, f, cache) -> tuple:
+        """(f_0, {key: coefficient}) of one factor of a term."""
+        b, k = f.as_base_exp()
+        if self._is_pert(b) or b == self.eps:
+            if k == 1:
+                return sp.S.Zero, {b: sp.S.One}
+            if k.is_Integer and k > 1:
+                return sp.S.Zero, {}
+        elif isinstance(b, (RootSymbol, InverseSymbol)) and k.is_Integer:
+            a0, a1 = self._atom_orders(b, cache)
+            return a0**k, {key: k * a0 ** (k - 1) * c for key, c in a1.items()}
+        free = f.free_symbols
+        if self.eps not in free and not any(self._is_pert(s) or isinstance(s, (RootSymbol, InverseSymbol))
+                                            for s in free):
+            return f, {}
+        return self._term_base(f, cache), self._derivative_parts(f)
+
+    def _term_parts(self, e, cache) -> dict:
+        """{key: coefficient} of the O(eps) part of ``e``, term by term (product rule)."""
+        acc: dict = {}
+        for term in sp.Add.make_args(e):
+            orders = [self._factor_orders(f, cache) for f in sp.Mul.make_args(term)]
+            zeros = [i for i, (f0, _) in enumerate(orders) if f0 == 0]
+            if len(zeros) > 1:
+                continue
+            idx = zeros if zeros else range(len(orders))
+            for i in idx:
+                f1 = orders[i][1]
+                if not f1:
+                    continue
+                rest = sp.Mul(*[f0 for k, (f0, _) in enumerate(orders) if k != i])
+                for key, c in f1.items():
+                    acc.setdefault(key, []).append(rest * c)
+        return {key: sp.Add(*cs) for key, cs in acc.items()}
 
     def base(self, expr, *, normalise=sp.cancel):
         """The O(1) part (base-state value) of ``expr``."""

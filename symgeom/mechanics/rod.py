@@ -1,10 +1,13 @@
 """Inextensible, unshearable elastic rods: director frames, energies, moments and forces (Sec. III A, B).
 
 The configuration of a rod is an orthonormal, right-handed frame of directors d_1, d_2, d_3 at each
-arclength s (and time t), with d_3 = r' (unshearable, inextensible).  A :class:`DirectorFrame` is
-the rotation matrix whose columns are the directors; :func:`euler_frame` builds a generic one from
-three unknown Euler-angle jet functions phi, theta, psi of (s, t), so that every identity proved on
-it holds for every (sufficiently smooth) rod configuration.
+arclength s (and time t), with d_3 = r' (unshearable, inextensible).  The frame is the geometry
+layer's :class:`~symgeom.geometry.frames.DirectorFrame` (re-exported here, with ``S``, ``T``,
+``frame_from_matrix``, ``strain_vector_of`` and ``strains_of``); ``DirectorFrame.from_matrix``
+builds it from the rotation matrix whose columns are the directors, and :func:`euler_frame`
+(:func:`symgeom.geometry.frames.euler_rod_frame`) a generic one from three unknown Euler-angle
+jet functions phi, theta, psi of (s, t), so that every identity proved on it holds for every
+(sufficiently smooth) rod configuration.
 
 * strains: d_a' = Omega x d_a (eq. Omstrain), Omega = (1/2) sum_a d_a x d_a', and
   Omega_1 = d_2' . d_3 with the other two by cyclic permutation;
@@ -32,24 +35,22 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import sympy as sp
 
-from ..algebra import prove_zero
-from ..errors import EnergyError, FrameError
+from ..errors import EnergyError
+from ..geometry.frames import S, T, DirectorFrame, frame_from_matrix, strain_vector_of, strains_of
+from ..geometry.frames import euler_rod_frame as euler_frame
 from ..geometry.surface import cross, dot
-from ..jets import total_diff, unknown
+from ..jets import unknown
 
 __all__ = [
     "S", "T", "OMEGA", "DirectorFrame", "euler_frame", "frame_from_matrix", "strain_vector_of",
     "strains_of", "reduce_trig", "skew", "RodEnergy", "kirchhoff", "curved_rod", "RodStatics",
     "kirchhoff_moment", "kirchhoff_force", "vec",
 ]
-
-S, T = sp.symbols("s t", real=True)
-"""Arclength s (a material coordinate for an inextensible rod) and time t."""
 
 OMEGA = sp.symbols("Omega1 Omega2 Omega3", real=True)
 """The strain symbols Omega_1, Omega_2, Omega_3 in which a :class:`RodEnergy` is written."""
@@ -63,29 +64,6 @@ def vec(components) -> sp.ImmutableMatrix:
 def skew(v) -> sp.ImmutableMatrix:
     """The matrix [v]_x with [v]_x w = v x w."""
     return sp.ImmutableMatrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
-
-
-def _zero3():
-    return sp.zeros(3, 1)
-
-
-def strain_vector_of(matrix, s, matrix_s=None) -> sp.Matrix:
-    """Omega = (1/2) sum_a d_a x d_a' for the frame whose columns are the d_a (eq. Omstrain).
-
-    For an orthonormal frame d_a' = Omega x d_a implies sum_a d_a x (Omega x d_a) = 2 Omega.
-    ``matrix_s`` is d(matrix)/ds when already known.
-    """
-    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
-    out = _zero3()
-    for a in range(3):
-        out += sp.Matrix(cross(matrix[:, a], Rs[:, a]))
-    return out / 2
-
-
-def strains_of(matrix, s, matrix_s=None) -> tuple:
-    """(Omega_1, Omega_2, Omega_3) with Omega_1 = d_2' . d_3 and cyclic permutations (Sec. III A)."""
-    Rs = total_diff(matrix, s) if matrix_s is None else matrix_s
-    return tuple(dot(Rs[:, (a + 1) % 3], matrix[:, (a + 2) % 3]) for a in range(3))
 
 
 def reduce_trig(expr):
@@ -146,167 +124,6 @@ def reduce_trig(expr):
             pe += R.from_dict(d) * (one_minus ** q if q else R.one)
     out = pe.as_expr().xreplace(back) if pe != 0 else sp.S.Zero
     return out / den if out != 0 else sp.S.Zero
-
-
-@dataclass(frozen=True)
-class DirectorFrame:
-    """An orthonormal right-handed frame of directors d_1, d_2, d_3 (columns of ``matrix``).
-
-    Parameters
-    ----------
-    matrix : 3x3 sympy matrix
-        Columns d_1, d_2, d_3, functions (through jets or explicitly) of ``s`` and ``t``.
-    s, t : Symbol
-        Arclength and time.  ``t`` may be None for a static frame.
-    check : bool
-        Prove R^T R = 1 and d_1 x d_2 = d_3 exactly; a frame failing either raises FrameError.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> R = sp.Symbol('R', positive=True)
-    >>> c, n = sp.cos(S / R), sp.sin(S / R)
-    >>> fr = DirectorFrame(sp.Matrix([[-n, 0, c], [c, 0, n], [0, 1, 0]]), S, None)
-    >>> [sp.simplify(w) for w in fr.strains]
-    [0, 1/R, 0]
-    """
-
-    matrix: sp.ImmutableMatrix
-    s: sp.Symbol = S
-    t: sp.Symbol | None = T
-    check: bool = field(default=True, compare=False)
-
-    def __post_init__(self):
-        try:
-            m = sp.ImmutableMatrix(self.matrix)
-        except Exception as e:  # pragma: no cover - sympy conversion errors
-            raise FrameError(f"director frame must be a 3x3 matrix: {e}") from e
-        if m.shape != (3, 3):
-            raise FrameError(f"director frame must be a 3x3 matrix, got shape {m.shape}")
-        object.__setattr__(self, "matrix", m)
-        if self.check:
-            gram = m.T * m - sp.eye(3)
-            z = prove_zero(gram)
-            if not z.proved:
-                raise FrameError(f"director frame is not orthonormal (R^T R - 1 {z.status}: {z.detail})")
-            hand = cross(m[:, 0], m[:, 1]) - m[:, 2]
-            z = prove_zero(hand)
-            if not z.proved:
-                raise FrameError("director frame is not right-handed: d_1 x d_2 != d_3")
-
-    # -- directors ---------------------------------------------------------------------------
-    @cached_property
-    def directors(self) -> tuple:
-        """(d_1, d_2, d_3) as 3x1 matrices."""
-        return tuple(sp.ImmutableMatrix(self.matrix[:, a]) for a in range(3))
-
-    @property
-    def d1(self):
-        return self.directors[0]
-
-    @property
-    def d2(self):
-        return self.directors[1]
-
-    @property
-    def d3(self):
-        """The tangent d_3 = r' (unshearable rod)."""
-        return self.directors[2]
-
-    def ds(self, expr):
-        """Total derivative along arclength, ' = d/ds."""
-        return total_diff(expr, self.s)
-
-    def dt(self, expr):
-        """Total derivative along time (at fixed material point s)."""
-        if self.t is None:
-            raise FrameError("this frame is static (t=None)")
-        return total_diff(expr, self.t)
-
-    def components(self, v) -> tuple:
-        """Body-frame components (v . d_1, v . d_2, v . d_3)."""
-        return tuple(dot(v, d) for d in self.directors)
-
-    def vector(self, comps) -> sp.Matrix:
-        """sum_a comps[a] d_a."""
-        out = _zero3()
-        for c, d in zip(comps, self.directors):
-            out += c * sp.Matrix(d)
-        return out
-
-    # -- strains and angular velocity --------------------------------------------------------
-    @cached_property
-    def matrix_s(self) -> sp.ImmutableMatrix:
-        """dR/ds (columns d_a')."""
-        return sp.ImmutableMatrix(total_diff(self.matrix, self.s))
-
-    @cached_property
-    def strain_vector(self) -> sp.Matrix:
-        """Omega = Omega_a d_a (eq. Omstrain), as (1/2) sum_a d_a x d_a'."""
-        return strain_vector_of(self.matrix, self.s, self.matrix_s)
-
-    @cached_property
-    def strains(self) -> tuple:
-        """(Omega_1, Omega_2, Omega_3), Omega_1 = d_2' . d_3 and cyclic."""
-        return strains_of(self.matrix, self.s, self.matrix_s)
-
-    @cached_property
-    def curvature_squared(self):
-        """kappa^2 = Omega_1^2 + Omega_2^2 = |d_3'|^2."""
-        return self.strains[0] ** 2 + self.strains[1] ** 2
-
-    @cached_property
-    def angular_velocity(self) -> sp.Matrix:
-        """omega with d_t d_a = omega x d_a (eq. ddt), as (1/2) sum_a d_a x d_t d_a."""
-        if self.t is None:
-            raise FrameError("this frame is static (t=None): no angular velocity")
-        out = _zero3()
-        for d in self.directors:
-            out += sp.Matrix(cross(d, self.dt(d)))
-        return out / 2
-
-    @cached_property
-    def angular_velocity_components(self) -> tuple:
-        """(omega_1, omega_2, omega_3) = omega . d_a."""
-        return self.components(self.angular_velocity)
-
-    @cached_property
-    def omstrain_residuals(self) -> list:
-        """d_a' - Omega x d_a and Omega . d_a - Omega_a (eq. Omstrain and the definition of Omega_a)."""
-        out = []
-        W = self.strain_vector
-        for a, d in enumerate(self.directors):
-            out.extend(list(self.ds(d) - cross(W, d)))
-            out.append(dot(W, d) - self.strains[a])
-        return out
-
-
-def euler_frame(s=S, t=T, names=("phi", "theta", "psi"), check: bool = False) -> DirectorFrame:
-    """A generic director frame R = R_z(phi) R_y(theta) R_z(psi) (z-y-z Euler angles).
-
-    phi, theta, psi are unknown jet functions of (s, t) (of s alone when ``t`` is None).  The
-    matrix is orthonormal exactly (``check=True`` proves it again).
-
-    >>> euler_frame().d3.T
-    Matrix([[sin(theta)*cos(phi), sin(phi)*sin(theta), cos(theta)]])
-    """
-    coords = (s,) if t is None else (s, t)
-    phi, th, psi = (unknown(n, *coords) for n in names)
-
-    def rz(a):
-        c, n = sp.cos(a), sp.sin(a)
-        return sp.Matrix([[c, -n, 0], [n, c, 0], [0, 0, 1]])
-
-    def ry(a):
-        c, n = sp.cos(a), sp.sin(a)
-        return sp.Matrix([[c, 0, n], [0, 1, 0], [-n, 0, c]])
-
-    return DirectorFrame(sp.ImmutableMatrix(rz(phi) * ry(th) * rz(psi)), s, t, check=check)
-
-
-def frame_from_matrix(matrix, s=S, t=None) -> DirectorFrame:
-    """A checked frame (raises FrameError unless orthonormal and right-handed)."""
-    return DirectorFrame(sp.ImmutableMatrix(matrix), s, t, check=True)
 
 
 # ------------------------------------------------------------------------------------- energies

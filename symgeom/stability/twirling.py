@@ -13,6 +13,42 @@ solved by the ultraspherical method (:mod:`symgeom.solvers.evp`).  The onset is 
 rate Wr = omega_c zeta_r L^2 / A at which the least-stable eigenvalue is real (Im sigma = 0); the
 whirl rate chi = Re sigma there.
 
+Sense of the whirl.  Since xi = x + i y ~ f(u) e^{i sigma t}, chi = Re sigma > 0 is a whirl in
+the sense of the imposed rotation omega_0 > 0 (counterclockwise seen from +z), chi < 0 the
+opposite sense.  The sign is physical, not a convention: complex conjugation of the equation
+maps (Wr, sigma) to (-Wr, -conj(sigma)) (the mirror image of the rod), so the spectrum of -Wr is
+minus the conjugate of that of Wr (checked to 1e-8) and the sign of chi / Wr is invariant.
+At onset
+
+* clamped base (xi = xi' = 0): Wr_c = 8.86514, chi = +22.8456 (whirl with the rotation);
+* hinged base (xi = xi'' = 0): Wr_c = 12.69179, chi = -65.5558 (whirl against the rotation),
+
+confirmed by an independent method (the shooting determinant of the derived ODE, scipy DOP853,
+:func:`shooting_onset`, agreeing to 1e-9; and plain collocation, :func:`collocation_onset`).
+The reason is already visible at small Wr.  At Wr = 0 the modes are the real beam modes f_0
+(sigma = i k^4); to first order sigma = i k^4 + Wr sigma_1 with, integrating by parts
+(f_0(0) = 0 and the twist profile vanishes at the free end u = 1),
+
+.. math:: \\sigma_1 = \\frac{\\int_0^1 f_0 [(u-1) f_0'']' du}{\\int_0^1 f_0^2 du}
+          = \\frac{\\tfrac12 \\int_0^1 f_0'^2 du - \\tfrac12 f_0'(0)^2}{\\int_0^1 f_0^2 du}.
+
+A clamped base has f_0'(0) = 0, so sigma_1 > 0 (2.32389 for the first mode).  A hinged base
+lets the rod pivot: its first nonzero mode f_0 = sin ku + (sin k / sinh k) sinh ku
+(tan k = tanh k, k = 3.92660) has f_0'(0)^2 = 14.571 > int f_0'^2 = 13.605, so the base term,
+where the twist Omega_0 is largest, wins and sigma_1 = -0.96638 < 0.  The spectrum's slope at
+Wr -> 0 agrees (-0.96640, 2.32389), and the branch keeps Re sigma < 0 continuously up to the
+onset.  (The hinged base also has the exact neutral pivot mode f = u, sigma = 0, for every Wr;
+it is excluded from the onset criterion.)
+
+The marginal curve.  Im sigma_min(Wr) (:func:`marginal_curve`, clamped base) has a kink at
+Wr = 15.2566: it is another eigenvalue taking over, not a collision.  Tracking the branches by
+continuation (:func:`branches`), the first mode (the one that went unstable at 8.865) and the
+second (Re sigma ~ 200) keep a distance |sigma_1 - sigma_2| > 90; the second goes unstable at
+Wr = 15.2081 (Re sigma = 201.27), their growth rates are equal at Wr = 15.2566
+(sigma = 107.75 - 8.05 i and 201.83 - 8.05 i), and the first restabilises at Wr = 15.3795
+(Re sigma = 107.62; it goes unstable again at Wr = 21.35).  So Im sigma_min has a corner and
+Re sigma_min jumps from ~108 to ~202 there.  The hinged curve has no such switch for Wr <= 20.
+
 Examples
 --------
 >>> from symgeom.stability.twirling import onset
@@ -38,7 +74,7 @@ from ..solvers.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
            "onset", "onset_by", "collocation_onset", "shooting_onset", "Onset", "OnsetError", "marginal_curve",
-           "eigenfunction", "SIGMA_MAX"]
+           "branches", "eigenfunction", "SIGMA_MAX"]
 
 
 class OnsetError(SymgeomError, RuntimeError):
@@ -308,6 +344,10 @@ SHIFTS = {"clamped": 0.0, "hinged": 0.37 - 0.29j}
 #: (sigma = 0, f = u); they are excluded from the onset criterion.
 NEUTRAL_TOL = 1e-7
 
+#: the same for plain collocation, whose pivot eigenvalue is only zero to ~1e-8..1e-5 (it grows
+#: with n with the conditioning); the physical modes have |sigma~| > 10 for Wr < 30.
+COLLOCATION_NEUTRAL_TOL = 1e-2
+
 
 def spectrum(Wr: float, n: int = 48, base: str = "clamped", sigma_max: float = SIGMA_MAX) -> np.ndarray:
     """Eigenvalues sigma~ (sorted by Im; Im < 0 is growth since xi ~ e^{i sigma t}).
@@ -388,7 +428,7 @@ def collocation_onset(n: int, base: str = "clamped", xtol: float = 1e-14) -> Ons
     """The same onset with plain Chebyshev collocation (baseline; ill conditioned as n grows)."""
     def ls(W):
         ev = eigenproblem(W, base).collocation_eigenvalues(n)
-        ev = ev[(np.abs(ev) < SIGMA_MAX) & (np.abs(ev) > NEUTRAL_TOL)]
+        ev = ev[(np.abs(ev) < SIGMA_MAX) & (np.abs(ev) > COLLOCATION_NEUTRAL_TOL)]
         return ev[np.argmin(ev.imag)]
     return onset_by(ls, base, xtol=xtol, n=n)
 
@@ -427,3 +467,28 @@ def marginal_curve(base: str = "clamped", n: int = 48, W_values=None):
     W_values = np.linspace(0.5, 20.0, 40) if W_values is None else np.asarray(W_values)
     ev = np.array([_least_stable(W, n, base) for W in W_values])
     return W_values, ev.imag, ev.real
+
+
+def branches(base: str = "clamped", W_values=None, n: int = 48, count: int = 2) -> np.ndarray:
+    """Eigenvalue branches sigma_k(Wr) followed by continuation, shape (len(W_values), count).
+
+    Starts from the ``count`` least-stable eigenvalues (pivot mode excluded) at ``W_values[0]``
+    and at each next Wr takes, for every branch, the eigenvalue nearest to its previous value
+    (so the steps must be small against the spacing of the spectrum).  Unlike
+    :func:`marginal_curve`, which takes the least-stable eigenvalue at each Wr, a branch is one
+    mode: it shows where another eigenvalue takes over.
+
+    >>> b = branches("clamped", [15.0, 15.1, 15.2, 15.3], n=32)
+    >>> bool(b[0, 0].imag < b[0, 1].imag and b[-1, 1].imag < b[-1, 0].imag)   # the modes swap
+    True
+    """
+    W_values = np.linspace(14.0, 16.5, 101) if W_values is None else np.asarray(W_values, dtype=float)
+    if count < 1 or len(W_values) == 0:
+        raise SymgeomError("branches needs count >= 1 and at least one rotation rate")
+    cur = _nonneutral(spectrum(W_values[0], n, base))[:count]
+    out = [cur]
+    for W in W_values[1:]:
+        ev = _nonneutral(spectrum(W, n, base))
+        cur = np.array([ev[np.argmin(np.abs(ev - c))] for c in cur])
+        out.append(cur)
+    return np.array(out)

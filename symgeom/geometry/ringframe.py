@@ -1,0 +1,369 @@
+"""Scalar frames: the exact arithmetic backends of a chart's geometry (Sec. IV A of the review).
+
+A scalar frame holds the metric g_ab, its inverse g^ab, the second form K_ab, the shape operator
+K^a_b, the Christoffel symbols Gamma^c_ab, H and K of a :class:`~symgeom.geometry.surface.Surface`
+as scalars of one exact arithmetic, with the total derivative ``d(p, a)`` along a coordinate, a
+normal form ``simp(p)`` and an exact zero test ``residual(p)``:
+
+* :class:`ExprFrame`: sympy expressions (explicit charts: sphere, cylinder, torus, ...);
+* :class:`JetRingFrame`: elements of the sparse polynomial ring QQ[jets, sqrtg, ginv, sin, cos]
+  of a polynomial-mode chart (Monge, generic, surface of revolution, tube), where every step is a
+  ring operation and zero testing is exact and fast;
+* :func:`frame` picks the fastest of the two for a chart.
+
+The membrane mechanics (:mod:`symgeom.mechanics.membrane`, which re-exports these names) and the
+variational calculus (:mod:`symgeom.mechanics.variation`) compute in them.
+
+Examples
+--------
+>>> from symgeom.geometry import charts
+>>> Fr = frame(charts.monge())
+>>> type(Fr).__name__
+'JetRingFrame'
+>>> Fr.residual(Fr.H - Fr.lift(charts.monge().mean_curvature))
+0
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..algebra import prove_zero
+from ..errors import ChartError
+from .surface import Surface
+
+__all__ = ["ExprFrame", "JetRingFrame", "frame"]
+
+
+class ExprFrame:
+    """Scalar geometry of a chart as sympy expressions (used on explicit charts).
+
+    The frame protocol: ``g, gi, K, Kmix`` (2x2 nested lists: g_ab, g^ab, K_ab, K^a_b),
+    ``Gam[c][a][b]`` = Gamma^c_ab, ``H``, ``KG``, ``d(p, a)``, ``simp(p)``, ``lift(expr)``,
+    ``expr(p)``, ``residual(p)`` (an expression that is identically zero iff p is) and
+    ``inv_det`` (1/g).
+    """
+
+    def __init__(self, S: Surface):
+        self.S = S
+        self.g = [[S.metric[a, b] for b in range(2)] for a in range(2)]
+        self.gi = [[S.inverse_metric[a, b] for b in range(2)] for a in range(2)]
+        self.K = [[S.second_form[a, b] for b in range(2)] for a in range(2)]
+        self.Kmix = [[S.shape_operator[a, b] for b in range(2)] for a in range(2)]
+        self.Gam = S.christoffel
+        self.H = S.mean_curvature
+        self.KG = S.gaussian_curvature
+        self.inv_det = S.inv_det_metric
+
+    def d(self, p, a):
+        return self.S.d(p, a)
+
+    def simp(self, p):
+        return self.S.simp(p)
+
+    def lift(self, expr):
+        return self.S.simp(sp.sympify(expr))
+
+    def expr(self, p):
+        """For display: a component that is provably zero is returned as 0."""
+        p = sp.sympify(p)
+        if p != 0 and sp.count_ops(p) < 400 and prove_zero(p).proved:
+            return sp.S.Zero
+        return p
+
+    def residual(self, p):
+        return p
+
+    def lap(self, f):
+        """nabla^2 f = g^ab (d_a d_b f - Gamma^c_ab d_c f)."""
+        df = [self.d(f, c) for c in range(2)]
+        out = 0
+        for a in range(2):
+            for b in range(2):
+                if self.gi[a][b] == 0:
+                    continue
+                out += self.gi[a][b] * (self.d(df[b], a) - sum(self.Gam[c][a][b] * df[c] for c in range(2)))
+        return self.simp(out)
+
+
+class JetRingFrame(ExprFrame):
+    """Scalar geometry of a polynomial-mode chart in the sparse ring QQ[jets, sqrtg, ginv, ...].
+
+    Every quantity is a :class:`sympy.polys.rings.PolyElement`; the total derivative is a ring
+    operation, D(sqrtg) = sqrtg ginv Dg / 2 and D(ginv) = -ginv^2 Dg (g = det g_ab) stay
+    polynomial, and after each step sqrtg^2 is reduced to its square (and sin^2 to 1 - cos^2).
+    :meth:`residual` clears ginv by multiplying through by g^m (nonzero) and returns the reduced
+    numerator as an expression: it is the zero polynomial exactly when the quantity vanishes
+    identically (sqrtg is not a polynomial, so the sqrtg^0 and sqrtg^1 parts vanish separately).
+
+    Parameters
+    ----------
+    S : Surface in polynomial mode
+    exprs : iterable of expressions
+        Further expressions (field values) whose jets and symbols must be generators.
+    max_order : int
+        Highest derivative order of every unknown function kept as a generator.
+    params : tuple of Symbol
+        Symbols forming the coefficient field QQ(params) (so that 1/phi_0 is allowed).
+    symbols : tuple of Symbol
+        Further symbols to make ring generators.
+
+    Raises
+    ------
+    ChartError
+        If the chart is not in polynomial mode, an expression is not polynomial in the
+        generators, or a derivative exceeds ``max_order``.
+
+    Examples
+    --------
+    On the Monge patch z = h(x, y) the ring's K = det K_ab / det g_ab is the chart's Gaussian
+    curvature, and the ring derivative of sqrtg is D g / (2 sqrtg) (a factor 2 off is caught):
+
+    >>> from symgeom.geometry import charts
+    >>> from symgeom.jets import total_diff
+    >>> M = charts.monge()
+    >>> Fr = JetRingFrame(M, max_order=3)
+    >>> Fr.is_zero(Fr.KG - Fr.lift(M.gaussian_curvature))
+    True
+    >>> Dg = Fr.lift(total_diff(Fr.w.square, M.coords[0]))
+    >>> Fr.is_zero(Fr.d(Fr.lift(M.sqrt_g), 0) - Dg * Fr.lift(M.inv_sqrt_g) / 2)
+    True
+    >>> Fr.is_zero(Fr.d(Fr.lift(M.sqrt_g), 0) - Dg * Fr.lift(M.inv_sqrt_g))
+    False
+    """
+
+    def __init__(self, S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+        from sympy.polys.domains import QQ as _QQ
+        from sympy.polys.rings import ring
+        from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of
+        import itertools
+
+        if not S.polynomial_mode:
+            raise ChartError(f"chart {S.name!r}: the jet ring needs a chart in polynomial mode (no closed-form sqrt g)")
+        self.S = S
+        base = [S.metric, S.second_form, sp.ImmutableMatrix(
+            [S.christoffel[c][a][b] for c in range(2) for a in range(2) for b in range(2)])]
+        exprs = [sp.sympify(e) for e in exprs]
+        funcs = {}
+        for e in base + exprs + [S.position]:
+            for j in jets_of(e):
+                funcs.setdefault((j.function, j.coords), j.assumptions0)
+        gens, self._jet_ix = [], {}
+        for (fn, coords), assum in sorted(funcs.items(), key=lambda kv: kv[0][0]):
+            for orders in itertools.product(range(max_order + 1), repeat=len(coords)):
+                if sum(orders) <= max_order:
+                    j = JetSymbol(fn, coords, orders, **assum)
+                    self._jet_ix[j] = len(gens)
+                    gens.append(j)
+        self._w = S.sqrt_g.free_symbols
+        self.w = next(s for s in sp.sympify(S.sqrt_g).free_symbols if isinstance(s, RootSymbol))
+        self.u = S.inv_det_metric
+        trig, self._back = {}, {}
+        others = set()
+        for e in base + exprs + [self.w.square, self.u.of, S.position]:
+            for f in e.atoms(sp.sin, sp.cos):
+                if f not in trig:
+                    trig[f] = sp.Dummy(("s_" if f.func == sp.sin else "c_") + str(f.args[0]))
+            others |= {s for s in e.free_symbols if not isinstance(s, (JetSymbol, RootSymbol, InverseSymbol))}
+        params = tuple(params)
+        others |= set(symbols)
+        others -= set(params)
+        QQ = _QQ.frac_field(*params) if params else _QQ
+        self._trig = trig
+        for f, dmy in trig.items():
+            self._back[dmy] = f
+        rest = sorted(others, key=sp.default_sort_key)
+        gens += rest + [self.w, self.u] + list(trig.values())
+        self.gens = tuple(gens)
+        self.R = ring(self.gens, QQ)[0]
+        R = self.R
+        self._gen = dict(zip(self.gens, R.gens))
+        self._iw, self._iu = self.gens.index(self.w), self.gens.index(self.u)
+        self._G = R.from_expr(sp.expand(self.w.square))
+        self._detg = R.from_expr(sp.expand(self.u.of))
+        self._sin = {}  # index of s_x -> (index of c_x)
+        for f, dmy in trig.items():
+            if f.func == sp.sin:
+                c = trig.get(sp.cos(f.args[0]))
+                if c is not None:
+                    self._sin[self.gens.index(dmy)] = self.gens.index(c)
+        self._coord_ix = {c: (self.gens.index(c) if c in self.gens else None) for c in S.coords}
+        self._dcache = {}
+        self.g = [[self.lift(S.metric[a, b]) for b in range(2)] for a in range(2)]
+        self.gi = [[self.lift(S.inverse_metric[a, b]) for b in range(2)] for a in range(2)]
+        self.K = [[self.lift(S.second_form[a, b]) for b in range(2)] for a in range(2)]
+        self.Kmix = [[self.simp(sum(self.gi[a][c] * self.K[c][b] for c in range(2))) for b in range(2)]
+                     for a in range(2)]
+        self.Gam = [[[self.lift(S.christoffel[c][a][b]) for b in range(2)] for a in range(2)] for c in range(2)]
+        self.H = self.simp((self.Kmix[0][0] + self.Kmix[1][1]) * R(sp.Rational(1, 2)))
+        self.KG = self.simp((self.K[0][0] * self.K[1][1] - self.K[0][1] * self.K[1][0]) * R.gens[self._iu])
+        self.inv_det = R.gens[self._iu]
+
+    # ---------------------------------------------------------------- conversion
+    def lift(self, expr):
+        """An expression (polynomial in the generators) as a reduced ring element."""
+        expr = sp.sympify(expr)
+        if self._trig:
+            expr = expr.xreplace(self._trig)
+        try:
+            return self.simp(self.R.from_expr(sp.expand(expr) if not expr.is_Atom else expr))
+        except Exception as e:  # a symbol outside the ring or a denominator
+            raise ChartError(f"chart {self.S.name!r}: cannot put {str(expr)[:80]}... in the jet ring ({e})") from None
+
+    def expr(self, p):
+        out = p.as_expr()
+        return out.xreplace(self._back) if self._back else out
+
+    # ---------------------------------------------------------------- reduction and derivative
+    def simp(self, p):
+        """Reduce sqrtg^k (k >= 2) with sqrtg^2 = G and sin^2 = 1 - cos^2."""
+        R = self.R
+        if not isinstance(p, type(R.zero)):
+            p = R(p)
+        iw = self._iw
+        if p.degree(R.gens[iw]) >= 2:
+            p = self._reduce_gen(p, iw, self._G)
+        for i_s, i_c in self._sin.items():
+            if p.degree(R.gens[i_s]) >= 2:
+                p = self._reduce_gen(p, i_s, 1 - R.gens[i_c] ** 2)
+        return p
+
+    def _reduce_gen(self, p, i, sq):
+        R = self.R
+        groups = {}
+        for monom, coeff in p.terms():
+            e = monom[i]
+            m2 = monom[:i] + (e % 2,) + monom[i + 1:]
+            groups.setdefault(e // 2, {})
+            d = groups[e // 2]
+            d[m2] = d.get(m2, 0) + coeff
+        out = R.zero
+        pw = {0: R.one}
+        for q in sorted(groups):
+            if q not in pw:
+                pw[q] = sq ** q
+            out += R.from_dict(groups[q]) * pw[q]
+        return out
+
+    def _dgen(self, i, a):
+        key = (i, a)
+        if key in self._dcache:
+            return self._dcache[key]
+        R, s = self.R, self.gens[i]
+        c = self.S.coords[a]
+        from ..jets import JetSymbol
+        if i == self._iw:
+            out = self.d(self._G, a) * R.gens[self._iw] * R.gens[self._iu] * R(sp.Rational(1, 2))
+            out = out * self._detg_over_G()
+        elif i == self._iu:
+            out = -self.d(self._detg, a) * R.gens[self._iu] ** 2
+        elif isinstance(s, JetSymbol):
+            if c not in s.coords:
+                out = R.zero
+            else:
+                t = s.shift(c)
+                if t not in self._jet_ix:
+                    raise ChartError(f"jet ring of chart {self.S.name!r}: {t} exceeds the maximal derivative order")
+                out = R.gens[self._jet_ix[t]]
+        elif s == c:
+            out = R.one
+        elif s in self._back:
+            f = self._back[s]
+            if f.args[0] != c:
+                out = self.lift(sp.diff(f, c)) if f.args[0].has(c) else R.zero
+            else:
+                out = self.lift(sp.diff(f, c))
+        else:
+            out = R.zero
+        self._dcache[key] = out
+        return out
+
+    def _detg_over_G(self):
+        """det g / sqrtg.square (the square factor taken out of the root), as a ring element."""
+        if not hasattr(self, "_ratio"):
+            q, r = self._detg.div(self._G)
+            if r != 0:
+                raise ChartError(f"chart {self.S.name!r}: sqrtg.square does not divide det g")
+            self._ratio = q
+        return self._ratio
+
+    def _shift_table(self, a):
+        """For coordinate ``a``: gen index -> index of its shifted jet (jets only), and the other gens."""
+        key = ("shift", a)
+        if key not in self._dcache:
+            from ..jets import JetSymbol
+            c = self.S.coords[a]
+            shift, special = {}, []
+            for i, s in enumerate(self.gens):
+                if isinstance(s, JetSymbol):
+                    if c in s.coords:
+                        t = s.shift(c)
+                        shift[i] = self._jet_ix.get(t, -1)
+                else:
+                    special.append(i)
+            self._dcache[key] = (shift, special)
+        return self._dcache[key]
+
+    def d(self, p, a):
+        """Total derivative along coordinate ``a``: one pass over the terms for the jets
+        (u_J -> u_{J+a}), ring products for sqrtg, ginv, coordinates and trigonometric generators."""
+        R = self.R
+        if not isinstance(p, type(R.zero)):
+            p = R(p)
+        if p == 0:
+            return R.zero
+        shift, special = self._shift_table(a)
+        acc = {}
+        for monom, coeff in p.items():
+            for i, j in shift.items():
+                e = monom[i]
+                if not e:
+                    continue
+                if j < 0:
+                    raise ChartError(f"jet ring of chart {self.S.name!r}: {self.gens[i]} differentiated beyond "
+                                     f"the maximal derivative order")
+                m = list(monom)
+                m[i] -= 1
+                m[j] += 1
+                m = tuple(m)
+                acc[m] = acc.get(m, 0) + coeff * e
+        out = R.from_dict({m: c for m, c in acc.items() if c}) if acc else R.zero
+        degs = p.degrees()
+        for i in special:
+            if degs[i] <= 0:
+                continue
+            Dg = self._dgen(i, a)
+            if Dg != 0:
+                out += p.diff(R.gens[i]) * Dg
+        return self.simp(out)
+
+    # ---------------------------------------------------------------- exact zero
+    def residual(self, p):
+        """The numerator of ``p`` with ginv cleared (times g^m) as an expression; 0 iff p vanishes."""
+        p = self.simp(p)
+        if p == 0:
+            return sp.S.Zero
+        i = self._iu
+        groups = {}
+        for monom, coeff in p.terms():
+            e = monom[i]
+            m2 = monom[:i] + (0,) + monom[i + 1:]
+            groups.setdefault(e, {})[m2] = coeff
+        m = max(groups)
+        out = self.R.zero
+        for e, dct in groups.items():
+            out += self.R.from_dict(dct) * self._detg ** (m - e)
+        return self.expr(self.simp(out))
+
+    def is_zero(self, p) -> bool:
+        return self.residual(p) == 0
+
+
+def frame(S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+    """The fastest exact scalar frame of ``S``: the jet ring in polynomial mode, expressions otherwise.
+
+    ``params`` form the coefficient field QQ(params) of the ring (so 1/phi_0 is allowed).
+    """
+    if S.polynomial_mode:
+        return JetRingFrame(S, exprs, max_order, params, symbols)
+    return ExprFrame(S)

@@ -28,7 +28,7 @@
 #   SOPC numbers and the Saffman–Delbrück length;
 # * a plot of all the time scales against the size L.
 #
-# Expected runtime: about 3 s on a laptop.
+# Expected runtime: about 2 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/01_timescales.py` (from the repository root, with
 # symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -43,27 +43,10 @@ import sympy as sp
 
 from symgeom.mechanics import scales
 from symgeom.mechanics.rod_motion import zeta_perp_slender, zeta_rot
+from symgeom.notebook import pyplot, show
 from symgeom.units import check_homogeneous, default_registry
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Display ``expr`` as LaTeX in a notebook, as a pretty-printed formula in a terminal."""
-    if _NOTEBOOK:
-        display(Math((r"\text{%s} = " % label if label else "") + sp.latex(expr)))
-    else:
-        print((label + " =\n" if label else "") + sp.pretty(expr, use_unicode=False), end="\n\n")
-
+plt = pyplot()
 
 kT = scales.K_B * 300.0   # k_B T at room temperature, J
 

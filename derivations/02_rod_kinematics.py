@@ -25,13 +25,13 @@
 # * the comparison with the Frenet frame: κ² = Ω_1² + Ω_2² and Ω_3 = ψ' + τ; the twist-free
 #   Bishop frame;
 # * the variation of the strains under a rotation of the frame, δΩ = ε' + ε × Ω (eq. vecdOm) and
-#   its components (eqs. dO1–dO3), with the one ordering that is *not* true;
+#   its components (eqs. dO1–dO3), from Sec. III B, with the one ordering that is *not* true;
 # * the review's circle-and-helix example (Fig. circlehelix, paths of the tip of d_1) and
 #   symgeom's finding that the printed Ω_circle is a helix, not a circle; a 3-D plot.
 #
 # Every "proved" is an exact symbolic zero (`symgeom.algebra.prove_zero`).
 #
-# Expected runtime: about 6 s on a laptop.
+# Expected runtime: about 6 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/02_rod_kinematics.py` (from the repository root, with
 # symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -50,25 +50,9 @@ from symgeom.jets import unknown
 from symgeom.mechanics.rod import euler_frame as rod_euler_frame
 from symgeom.mechanics.rod import reduce_trig
 from symgeom.mechanics.rod_variation import DirectorVariation
+from symgeom.notebook import pyplot, show
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Display ``expr`` as LaTeX in a notebook, as a pretty-printed formula in a terminal."""
-    if _NOTEBOOK:
-        display(Math((r"\text{%s} = " % label if label else "") + sp.latex(expr)))
-    else:
-        print((label + " =\n" if label else "") + sp.pretty(expr, use_unicode=False), end="\n\n")
+plt = pyplot()
 
 
 def proved(residuals):

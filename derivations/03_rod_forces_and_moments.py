@@ -32,7 +32,7 @@
 # Every identity is proved as an exact symbolic zero (`symgeom.algebra.prove_zero`) on a generic
 # director frame: the columns of R_z(φ) R_y(θ) R_z(ψ) with three unknown Euler angles of s (and t).
 #
-# Expected runtime: about 8 s on a laptop.
+# Expected runtime: about 7 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/03_rod_forces_and_moments.py` (from the repository root,
 # with symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -50,21 +50,7 @@ from symgeom.mechanics.rod import (OMEGA, RodStatics, curved_rod, euler_frame, k
                                    kirchhoff_moment, reduce_trig)
 from symgeom.mechanics.rod_motion import compatibility_residuals, rft_body_equations, rft_equations
 from symgeom.mechanics.rod_variation import DirectorVariation, virtual_work
-
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-
-
-def show(expr, label=""):
-    """Display ``expr`` as LaTeX in a notebook, as a pretty-printed formula in a terminal."""
-    if _NOTEBOOK:
-        display(Math((r"\text{%s} = " % label if label else "") + sp.latex(expr)))
-    else:
-        print((label + " =\n" if label else "") + sp.pretty(expr, use_unicode=False), end="\n\n")
+from symgeom.notebook import show
 
 
 def proved(residuals):

@@ -30,7 +30,7 @@
 # * small-amplitude relaxation with the nonlinear solver: bending modes decay at β⁴A/(ζ⊥L⁴) with
 #   cos β cosh β = ±1, twist at π²C/(ζ_r L²) — the time scales of Sec. II B made exact.
 #
-# Expected runtime: about 7 s on a laptop.
+# Expected runtime: about 8 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/04_rft_equations_of_motion.py` (from the repository
 # root, with symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -53,26 +53,9 @@ from symgeom.mechanics.rod import euler_frame, kirchhoff, kirchhoff_force, kirch
 from symgeom.mechanics.rod_motion import (ResistiveForceTheory, lambda_equation_residual, rft_equations,
                                           rft_residuals, unit_speed_relations, zeta_par_slender,
                                           zeta_perp_slender, zeta_rot)
+from symgeom.notebook import pyplot, show
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Display ``expr`` as LaTeX in a notebook, as a pretty-printed formula in a terminal."""
-    if _NOTEBOOK:
-        display(Math((r"\text{%s} = " % label if label else "") + sp.latex(expr)))
-    else:
-        print((label + " =\n" if label else "") + sp.pretty(expr, use_unicode=False), end="\n\n")
-
+plt = pyplot()
 
 # %% [markdown]
 # ## 1. Resistive force theory (eqs. sbhf, sbhm, zperpasymp, zparasymp)

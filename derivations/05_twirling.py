@@ -29,7 +29,7 @@
 #   eigenfunction, the marginal curve and the growth rates near onset;
 # * a short nonlinear run of the full equations above and below onset, against the linear rates.
 #
-# Expected runtime: about 10 s on a laptop.
+# Expected runtime: about 8 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/05_twirling.py` (from the repository root, with
 # symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -42,27 +42,10 @@ import sympy as sp
 
 from symgeom.algebra import prove_zero
 from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
+from symgeom.notebook import pyplot, show
 from symgeom.stability import twirling
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Display ``expr`` as LaTeX in a notebook, as a pretty-printed formula in a terminal."""
-    if _NOTEBOOK:
-        display(Math((r"\text{%s} = " % label if label else "") + sp.latex(expr)))
-    else:
-        print((label + " =\n" if label else "") + sp.pretty(expr, use_unicode=False), end="\n\n")
-
+plt = pyplot()
 
 # %% [markdown]
 # ## 1. The base state

@@ -27,7 +27,7 @@
 # * symgeom's conventions: the orientation of n, the sign of H (a sphere of radius R has H = -1/R
 #   with the outward normal), and the tensor transformation law of Appendix A (eq. gcovariant).
 #
-# Expected runtime: about 4 s on a laptop.
+# Expected runtime: about 3 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run it as a script, `python derivations/06_surface_geometry.py` (from the repository root, with
 # symgeom installed or `PYTHONPATH=.`), or as a notebook:
@@ -41,29 +41,10 @@ import sympy as sp
 from symgeom.algebra import normal, prove_zero
 from symgeom.geometry import Surface, charts
 from symgeom.jets import jet, unknown
+from symgeom.notebook import pyplot, show
 from symgeom.tensor import Tensor
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:  # plain Python: print instead
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 # %% [markdown]
 # ## 1. The sphere

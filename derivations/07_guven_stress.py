@@ -31,7 +31,7 @@
 #   holding force 2 pi R F^z = 2 pi sqrt(2 kappa gamma) — where the review prints 4 pi gamma, which
 #   is not a force (an erratum found by symgeom's audit).
 #
-# Expected runtime: about 8 s on a laptop.
+# Expected runtime: about 8 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run: `python derivations/07_guven_stress.py` (repository root, symgeom installed or `PYTHONPATH=.`),
 # or `jupytext --to notebook derivations/07_guven_stress.py && jupyter lab`.
@@ -47,28 +47,9 @@ from symgeom.linearize import Perturbation
 from symgeom.mechanics import energies as en
 from symgeom.mechanics.membrane import (MembraneMechanics, ou_yang_helfrich_force, review_bending_force,
                                         review_bending_stress, review_soap_force, tether)
+from symgeom.notebook import pyplot, show
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 kappa, kappabar, gamma, c0 = sp.symbols("kappa kappabar gamma c_0")
 

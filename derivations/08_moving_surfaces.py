@@ -29,7 +29,7 @@
 #   eq. VVn. (The normal part of eq. fvisint is exact.) A compressible plane flow shows the gap;
 # * the fixed-sphere limit f_vis = mu (nabla^2 V + K V) for a divergence-free tangential flow.
 #
-# Expected runtime: about 3 s on a laptop.
+# Expected runtime: about 3 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run: `python derivations/08_moving_surfaces.py` (repository root, symgeom installed or
 # `PYTHONPATH=.`), or `jupytext --to notebook derivations/08_moving_surfaces.py && jupyter lab`.
@@ -42,28 +42,9 @@ from symgeom.geometry import charts
 from symgeom.geometry.moving import SurfaceVelocity, generic_velocity, rigid_velocity
 from symgeom.jets import unknown
 from symgeom.mechanics.viscous import ViscousMechanics, review_fvisint
+from symgeom.notebook import pyplot, show
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 mu = sp.Symbol("mu", positive=True)
 R = sp.Symbol("R", positive=True)

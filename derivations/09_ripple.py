@@ -18,8 +18,8 @@
 # What this notebook derives:
 #
 # * the Stokes flow above (+) and below (-) a membrane z = h(t) e^{iqx} with no slip,
-#   u_x = 0, u_z = hdot e^{iqx} at z = 0 (eqs. stokes1–2) — **checked** to solve the Stokes
-#   equations and incompressibility exactly, and the printed flow shown not to;
+#   u_x = 0, u_z = hdot e^{iqx} at z = 0 — **checked** to solve the Stokes equations and
+#   incompressibility (eqs. stokes1–2 of Sec. III D) exactly, and the printed flow shown not to;
 # * the normal stress jump [sigma_zz^+ - sigma_zz^-]_{z=0} = -4 eta q hdot e^{iqx};
 # * the linearized membrane force n . (f_bend + f_film) = -kappa nabla^4 h + gamma nabla^2 h from
 #   H ~ (h_xx + h_yy)/2 on the Monge chart, and normal force balance (eq. ftot):
@@ -32,7 +32,7 @@
 # -(1 + i) q^2 z hdot e^{iqx -/+ qz} != 0. The factor i is missing: u_x = -i q z hdot e^{iqx -/+ qz}.
 # The printed pressure p = +/- 2 eta q hdot also lacks the mode factor e^{iqx -/+ qz}.
 #
-# Expected runtime: about 3 s on a laptop.
+# Expected runtime: about 3 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run: `python derivations/09_ripple.py` (repository root, symgeom installed or `PYTHONPATH=.`),
 # or `jupytext --to notebook derivations/09_ripple.py && jupyter lab`.
@@ -42,29 +42,10 @@ import numpy as np
 import sympy as sp
 
 from symgeom.dynamics.monge import MongeMembrane, MongeParams
+from symgeom.notebook import pyplot, show
 from symgeom.stability.ripple import RippleDerivation, flow
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 D = RippleDerivation()
 x, z, q, eta, kappa, gamma, hdot = D.x, D.z, D.q, D.eta, D.kappa, D.gamma, D.hdot

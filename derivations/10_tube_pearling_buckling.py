@@ -36,7 +36,7 @@
 # with q^4 a^2 instead of q^4 a^4; the tube is unstable where E < 0, not E > 0; and the fastest
 # buckling mode at threshold is q* a = sqrt(1 + sqrt 2) ~ 1.554: 1 + sqrt 2 is (q* a)^2.
 #
-# Expected runtime: about 7 s on a laptop.
+# Expected runtime: about 8 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run: `python derivations/10_tube_pearling_buckling.py` (repository root, symgeom installed or
 # `PYTHONPATH=.`), or `jupytext --to notebook derivations/10_tube_pearling_buckling.py && jupyter lab`.
@@ -46,32 +46,13 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
+from symgeom.notebook import pyplot, show
 from symgeom.reproduce.figures import curves
 from symgeom.stability.stokes_tube import TubeStokes, review_dynamical_factor
 from symgeom.stability.tube import dynamical_factor, growth_rate
 from symgeom.stability.tube_linear import TubeLinearization, fastest_growth
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 T = TubeLinearization()
 a, q, kappa, mu, p, gamma = T.a, T.q, T.kappa, T.mu, T.p, T.gamma

@@ -35,7 +35,7 @@
 #    the energy decreases monotonically, and the Gaussian-curvature force shows up at second order
 #    in the amplitude.
 #
-# Expected runtime: about 7 s on a laptop.
+# Expected runtime: about 9 s (CPU time; the wall time is longer on a busy machine).
 #
 # Run: `python derivations/11_generating_a_solver.py` (repository root, symgeom installed or
 # `PYTHONPATH=.`), or `jupytext --to notebook derivations/11_generating_a_solver.py && jupyter lab`.
@@ -57,29 +57,10 @@ from symgeom.linearize import NormalMode
 from symgeom.mechanics import energies as en
 from symgeom.mechanics.membrane import (MembraneMechanics, ou_yang_helfrich_force, review_bending_force,
                                         review_soap_force)
+from symgeom.notebook import pyplot, show
 from symgeom.stability.ripple import RippleDerivation
 
-try:
-    from IPython import get_ipython
-    from IPython.display import Math, display
-    _NOTEBOOK = get_ipython() is not None
-except ImportError:
-    _NOTEBOOK = False
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    plt = None
-
-
-def show(expr, label=""):
-    """Print ``label``, then ``expr`` as LaTeX in a notebook or pretty-printed in a terminal."""
-    if label:
-        print(label + " =")
-    if _NOTEBOOK:
-        display(Math(sp.latex(expr)))
-    else:
-        print(sp.pretty(expr, use_unicode=False, num_columns=110), end="\n\n")
-
+plt = pyplot()
 
 # %% [markdown]
 # ## 1. The energy

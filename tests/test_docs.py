@@ -30,7 +30,8 @@ def md_files():
 def test_markdown_files_cover_the_docs(md_files):
     names = {p.relative_to(ROOT).as_posix() for p in md_files}
     assert {"README.md", "derivations/README.md", "docs/index.md", "docs/install.md",
-            "docs/conventions.md", "docs/api/index.md"} <= names
+            "docs/conventions.md", "docs/api/index.md", "derivations/01_timescales.py",
+            "derivations/11_generating_a_solver.py"} <= names
 
 
 def test_every_relative_link_resolves(md_files):
@@ -43,6 +44,21 @@ def test_every_quoted_command_parses():
     assert len(found) >= 20
     assert {c.argv[0] for c in found} >= {"verify", "audit", "generate", "reproduce", "bench", "docs"}
     assert links.check_commands(md_files) == []
+
+
+def test_every_quoted_path_exists():
+    md_files = links.markdown_files(ROOT, include_api=False)
+    assert sum(len(links.quoted_paths(links.notebook_markdown(p) if p.suffix == ".py" else p.read_text()))
+               for p in md_files) >= 20
+    assert links.check_paths(md_files, ROOT) == []
+
+
+def test_notebook_headers_are_checked():
+    """The notebooks' Markdown cells count: their `symgeom verify --identity ...` must name real identities."""
+    nb = ROOT / "derivations" / "03_rod_forces_and_moments.py"
+    cmds = [c.argv for c in links.quoted_commands(links.notebook_markdown(nb))]
+    assert ("verify", "--identity", "rod-virtual-work", "--identity", "rod-compatibility") in cmds
+    assert all(links.check_command(c) is None for c in cmds)
 
 
 def test_api_reference_is_fresh(pages):
@@ -60,7 +76,7 @@ def test_figures_referenced_exist():
         assert (ROOT / "docs" / "figures" / f"{name}.png").exists(), name
 
 
-GUIDES = ("membranes.md", "filaments.md", "codegen.md", "stability.md")
+GUIDES = ("geometry.md", "membranes.md", "filaments.md", "codegen.md", "stability.md")
 
 
 def _guide_examples(path: Path) -> str:
@@ -126,6 +142,37 @@ def test_command_checker_rejects_bad_commands():
     assert links.check_command(("docs", "figures", "--only", "nosuchfigure")) is not None
     assert links.check_command(("scene", "plan")) is None                  # naming the subcommand
     assert "required" in links.check_command(("scene", "sweep", "tether", "--processes", "2"))
+
+
+def test_command_checker_rejects_unknown_names():
+    """The parser takes any string for these; the checker knows what exists."""
+    assert "unknown identity 'no-such-identity'" in links.check_command(("verify", "--identity", "no-such-identity"))
+    assert "unknown chart" in links.check_command(("verify", "--chart", "klein-bottle"))
+    assert links.check_command(("verify", "--identity", "codazzi", "--chart", "torus")) is None
+    assert "unknown benchmark" in links.check_command(("bench", "nosuch"))
+    assert "unknown catalogue module" in links.check_command(("generate", "--only", "nosuch"))
+    assert links.check_command(("generate", "--only", "tube")) is None
+    assert "unknown chart" in links.check_command(("derive", "membrane", "--chart", "nosuch"))
+    assert "unknown built-in scene" in links.check_command(("scene", "run", "nosuch"))
+    assert links.check_command(("scene", "run", "my_scene.toml")) is None            # a file, not a name
+    assert "no reproduce row" in links.check_command(("reproduce", "--only", "nosuch"))
+    assert links.check_command(("reproduce", "--only", "tube")) is None
+    assert links.check_command(("scene", "plan", "FILE|NAME", "--set", "KEY=VALUE")) is None   # placeholders
+
+
+def test_path_checker_and_notebook_markdown(tmp_path):
+    (tmp_path / "derivations").mkdir()
+    nb = tmp_path / "derivations" / "01_x.py"
+    nb.write_text("# %% [markdown]\n# # Title\n# Run `python derivations/01_x.py`, see [b](../b.md),\n"
+                  "# `derivations/02_gone.py` and `symgeom verify --identity nope`.\n\n# %%\n"
+                  "x = 1  # `derivations/03_code_comment.py` is code, not Markdown\n", encoding="utf-8")
+    text = links.notebook_markdown(nb)
+    assert text.splitlines()[1] == "# Title" and "03_code_comment" not in text
+    problems = links.check_paths([nb], tmp_path)
+    assert len(problems) == 1 and "derivations/02_gone.py" in problems[0] and ":4:" in problems[0]
+    assert [ln.target for ln in links.relative_links(nb)] == ["../b.md"]
+    assert "does not exist" in links.check_links([nb])[0]
+    assert "unknown identity" in links.check_commands([nb])[0]
 
 
 def test_synopsis_expansion():
@@ -226,6 +273,24 @@ def test_module_needing_an_absent_dependency_is_documented_from_source(tmp_path,
     (pkg / "broken.py").write_text("import symgeom_docs_fakepkg.no_such_submodule\n", encoding="utf-8")
     with pytest.raises(DocsError, match="cannot import"):
         api.build(api.ApiOptions(package="symgeom_docs_fakepkg"))
+
+
+def test_untracked_modules_are_reported(tmp_path, monkeypatch):
+    """Pages of modules git does not track would be stale in a clean clone: they are listed."""
+    import shutil
+    pkg = tmp_path / "symgeom_docs_gitpkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text('"""Fake package."""\n', encoding="utf-8")
+    (pkg / "fresh.py").write_text('"""A new module."""\n', encoding="utf-8")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    options = api.ApiOptions(package="symgeom_docs_gitpkg")
+    assert api.untracked_modules(options) == []                       # not a git checkout
+    if shutil.which("git") is None:
+        pytest.skip("git not installed")
+    subprocess.run(["git", "init", "-q", str(tmp_path)], check=True, capture_output=True)
+    assert api.untracked_modules(options) == ["symgeom_docs_gitpkg", "symgeom_docs_gitpkg.fresh"]
+    (tmp_path / ".gitignore").write_text("fresh.py\n", encoding="utf-8")
+    assert api.untracked_modules(options) == ["symgeom_docs_gitpkg"]   # as git: ignored files are not listed
 
 
 def test_api_check_cli_exit_status(tmp_path, capsys):

@@ -1,4 +1,5 @@
-"""Every teaching notebook derivations/NN_*.py (jupytext py:percent) runs as a plain script.
+"""Every teaching notebook derivations/NN_*.py (jupytext py:percent) runs as a plain script, and
+the display helpers they share (symgeom.notebook) behave in a terminal and in a Jupyter kernel.
 
 Each notebook is executed in a fresh interpreter (sys.executable) with cwd = tmp_path (so nothing
 is written into the repository), MPLBACKEND=Agg and the repository root on PYTHONPATH; the test
@@ -13,6 +14,8 @@ import re
 import subprocess
 import sys
 from pathlib import Path
+
+import types
 
 import pytest
 
@@ -65,3 +68,81 @@ if NOTEBOOKS:
 else:
     def test_notebook_runs():
         pytest.skip("no notebooks derivations/NN_*.py yet")
+
+
+# --------------------------------------------------------------------------- shared notebook helpers
+def test_notebooks_use_the_shared_helpers():
+    """No notebook carries its own copy of the display boilerplate (IPython detection, show, pyplot)."""
+    assert len(NOTEBOOKS) == 11
+    for nb in NOTEBOOKS:
+        text = nb.read_text(encoding="utf-8")
+        assert "from symgeom.notebook import" in text, nb.name
+        assert "get_ipython" not in text and "def show(" not in text and "import matplotlib" not in text, nb.name
+        assert "Expected runtime: about" in text[:4000] and f"python derivations/{nb.name}" in text[:4000], nb.name
+
+
+def _fake_kernel(monkeypatch, with_kernel=True):
+    """Install a fake IPython whose shell has (or lacks) a kernel; return the list of displayed objects."""
+    shown = []
+    shell = types.SimpleNamespace(kernel=object()) if with_kernel else types.SimpleNamespace()
+    ipython = types.ModuleType("IPython")
+    ipython.get_ipython = lambda: shell
+    display = types.ModuleType("IPython.display")
+    display.Math = lambda text: ("Math", text)
+    display.display = shown.append
+    ipython.display = display
+    monkeypatch.setitem(sys.modules, "IPython", ipython)
+    monkeypatch.setitem(sys.modules, "IPython.display", display)
+    return shown
+
+
+def test_show_in_a_kernel_sends_latex(monkeypatch, capsys):
+    import sympy as sp
+    from symgeom import notebook
+    shown = _fake_kernel(monkeypatch)
+    assert notebook.in_notebook()
+    R = sp.Symbol("R", positive=True)
+    notebook.show(-1 / R, "H")
+    notebook.show(sp.Matrix([[1, 0], [0, R**2]]))
+    assert shown[0] == ("Math", r"\text{H} = - \frac{1}{R}")
+    assert shown[1][1].startswith(r"\left[\begin{matrix}1 & 0") and r"\text" not in shown[1][1]
+    assert capsys.readouterr().out == ""                     # nothing printed besides the display
+    notebook.show(R, "R^theta_{phi theta phi}")              # braces would not survive \text{...}
+    assert shown[2] == ("Math", "R") and capsys.readouterr().out == "R^theta_{phi theta phi} =\n"
+
+
+def test_show_in_a_terminal_prints(monkeypatch, capsys):
+    import sympy as sp
+    from symgeom import notebook
+    _fake_kernel(monkeypatch, with_kernel=False)             # terminal IPython: no kernel, no LaTeX
+    assert not notebook.in_notebook()
+    monkeypatch.delitem(sys.modules, "IPython")
+    assert not notebook.in_notebook()
+    notebook.show(sp.Symbol("x") ** 2 + 1, "f")
+    out = capsys.readouterr().out
+    assert out.startswith("f =\n") and "x  + 1" in out and out.endswith("\n\n")
+    wide = sp.Add(*sp.symbols("a0:40"))
+    notebook.show(wide, num_columns=60)
+    assert max(len(line) for line in capsys.readouterr().out.splitlines()) <= 60
+
+
+def test_pyplot_without_matplotlib(monkeypatch):
+    from symgeom import notebook
+    monkeypatch.setitem(sys.modules, "matplotlib", None)     # import matplotlib raises ImportError
+    assert notebook.pyplot() is None
+
+
+def test_pyplot_headless_selects_agg(tmp_path):
+    pytest.importorskip("matplotlib")
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "MPLBACKEND")}
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])
+    code = ("import sys; from symgeom.notebook import pyplot; plt = pyplot(); "
+            "fig, ax = plt.subplots(); plt.show(); print(plt.get_backend().lower(), 'IPython' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["agg", "False"]           # non-interactive; IPython never imported
+    env["MPLBACKEND"] = "svg"                                 # a backend the user chose is kept
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0 and proc.stdout.split()[0] == "svg", proc.stderr

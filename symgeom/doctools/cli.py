@@ -4,9 +4,10 @@
   listing stale pages) the API reference generated from the docstrings;
 * ``symgeom docs figures [--out docs/figures] [--only NAME ...]`` -- redraw the review's figures
   (needs matplotlib, the ``plot`` extra; exit 2 with a message if missing);
-* ``symgeom docs check [--root .]`` -- every relative link and anchor of docs/*.md, README.md and
-  derivations/README.md resolves and every quoted ``symgeom ...`` command parses (exit 1 listing
-  the problems).
+* ``symgeom docs check [--root .]`` -- every relative link and anchor of docs/*.md, README.md,
+  derivations/README.md and the Markdown cells of the notebooks derivations/NN_*.py resolves, every
+  quoted ``symgeom ...`` command parses and names only identities, charts, scenes, ... that exist,
+  and every quoted repository path exists (exit 1 listing the problems).
 
 Paths are relative to the current directory (run from the repository root).
 """
@@ -27,7 +28,7 @@ def add_arguments(p):
     f.add_argument("--out", metavar="DIR", default="docs/figures", help="target directory (default docs/figures)")
     from .figures import FIGURES
     f.add_argument("--only", nargs="+", metavar="NAME", choices=FIGURES, help=f"only these ({', '.join(FIGURES)})")
-    c = sub.add_parser("check", help="check the links, anchors and quoted commands of the Markdown docs")
+    c = sub.add_parser("check", help="check the links, anchors, quoted commands and paths of the docs and notebooks")
     c.add_argument("--root", metavar="DIR", default=".", help="repository root (default .)")
 
 
@@ -53,6 +54,10 @@ def main(args) -> int:
                 return 0
             changed = api.write(args.out, pages)
             print(f"symgeom docs api: {len(pages)} pages in {args.out}, {len(changed)} written or removed")
+            untracked = api.untracked_modules()
+            if untracked:
+                print("symgeom docs api: warning: pages of modules git does not track (stale in a clean clone "
+                      "unless committed with them): " + ", ".join(untracked), file=sys.stderr)
             return 0
         if what == "figures":
             from . import figures
@@ -62,7 +67,9 @@ def main(args) -> int:
         if what == "check":
             from . import links
             files = links.markdown_files(args.root)
-            problems = links.check_links(files) + links.check_commands(links.markdown_files(args.root, False))
+            prose = links.markdown_files(args.root, include_api=False)
+            problems = (links.check_links(files) + links.check_commands(prose)
+                        + links.check_paths(prose, args.root))
             for pr in problems:
                 print(pr)
             print(f"symgeom docs check: {len(files)} files, {len(problems)} problem(s)")

@@ -4,7 +4,12 @@
 Anchors follow GitHub's rule (:func:`slugify`): the heading text lower-cased, punctuation other
 than ``-`` and ``_`` dropped, spaces turned into ``-``, repeated headings numbered ``-1``, ``-2``.
 Commands are parsed with the real parser of :mod:`symgeom.cli` (never run); a usage synopsis such
-as ``symgeom bench [geometry|membrane] [--write FILE]`` is expanded into its variants first.
+as ``symgeom bench [geometry|membrane] [--write FILE]`` is expanded into its variants first.  The
+names a command takes are checked against what exists (identities and charts of ``verify``,
+benchmarks, catalogue modules, built-in scenes, row prefixes of ``reproduce``), since the parser
+accepts any string there.  Repository paths quoted in code (``derivations/05_twirling.py``) must
+exist.  The Markdown cells of the notebooks (jupytext py:percent files, :func:`notebook_markdown`)
+are checked like the Markdown files.
 
 Examples
 --------
@@ -16,6 +21,8 @@ Examples
 True
 >>> print(check_command(("verify", "--no-such-flag")))
 unrecognized arguments: --no-such-flag
+>>> print(check_command(("bench", "nosuch")))
+unknown benchmark 'nosuch'; known: geometry, membrane, codegen, stability, dynamics, scenes
 """
 
 from __future__ import annotations
@@ -28,7 +35,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["slugify", "anchors", "Link", "relative_links", "check_links", "Command", "quoted_commands",
-           "expand_synopsis", "check_command", "check_commands", "markdown_files"]
+           "expand_synopsis", "check_command", "check_commands", "quoted_paths", "check_paths",
+           "notebook_markdown", "markdown_files"]
 
 _FENCE = re.compile(r"^\s*(`{3,}|~{3,})(.*)$")
 _HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
@@ -99,10 +107,11 @@ class Link:
 
 
 def relative_links(path) -> list[Link]:
-    """The relative links and images of a Markdown file (absolute URLs and mailto: skipped)."""
+    """The relative links and images of a Markdown file or of the Markdown cells of a notebook
+    (absolute URLs and mailto: skipped)."""
     path = Path(path)
     out = []
-    for no, (line, code, _) in enumerate(_split_fences(path.read_text(encoding="utf-8")), start=1):
+    for no, (line, code, _) in enumerate(_split_fences(_text(path)), start=1):
         if code:
             continue
         stripped = _CODESPAN.sub("", line)
@@ -171,24 +180,26 @@ def _tokens(rest: str):
         return tuple(rest.split())
 
 
+def _code_fragments(text: str):
+    """Yield (line number, text) of the inline code spans of prose lines and of the lines of
+    non-Python code blocks (fence lines excluded)."""
+    for no, (line, code, info) in enumerate(_split_fences(text), start=1):
+        if code:
+            if not _FENCE.match(line) and info.lower() not in ("python", "py", "pycon", "python3"):
+                yield no, line
+        else:
+            for m in _CODESPAN.finditer(line):
+                yield no, m.group(2)
+
+
 def quoted_commands(text: str, source: str = "") -> list[Command]:
     """``symgeom ...`` commands quoted in inline code spans and in non-Python code blocks.
 
     Python code blocks are skipped (``import symgeom`` is not a command); in prose only code
     spans count.
     """
-    out = []
-    for no, (line, code, info) in enumerate(_split_fences(text), start=1):
-        if code:
-            if _FENCE.match(line) or info.lower() in ("python", "py", "pycon", "python3"):
-                continue
-            fragments = [line]
-        else:
-            fragments = [m.group(2) for m in _CODESPAN.finditer(line)]
-        for frag in fragments:
-            for rest in _commands_in(frag):
-                out.append(Command(rest, _tokens(rest), source, no))
-    return out
+    return [Command(rest, _tokens(rest), source, no)
+            for no, frag in _code_fragments(text) for rest in _commands_in(frag)]
 
 
 def _split_alternatives(s: str) -> list[str]:
@@ -273,13 +284,53 @@ def check_command(argv) -> str | None:
         p.error = _error
     try:
         with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-            parser.parse_args(argv)
+            ns = parser.parse_args(argv)
     except _ParseError as e:
         if str(e).startswith("the following arguments are required") and not any(a.startswith("-") for a in argv):
             return None                           # a reference to the (sub)command itself
         return str(e)
     except SystemExit as e:                       # --help / --version
         return None if e.code in (0, None) else (err.getvalue().strip() or f"exit {e.code}")
+    return _check_names(cmd, ns)
+
+
+def _placeholder(value: str) -> bool:
+    """A synopsis placeholder (``NAME``, ``FILE``, ``C``, ``KEY=VALUE``), not a real name."""
+    return re.fullmatch(r"[A-Z][A-Z_]*(?:[|=][A-Z][A-Z_]*)*", value) is not None
+
+
+def _unknown(kind: str, values, known) -> str | None:
+    known = list(known)
+    bad = [v for v in values or () if not _placeholder(v) and v not in known]
+    if bad:
+        return f"unknown {kind} {bad[0]!r}; known: {', '.join(known)}"
+    return None
+
+
+def _check_names(cmd, ns) -> str | None:
+    """The names a parsed command refers to exist (the parser takes any string there)."""
+    if cmd == "verify":
+        from ..verify.registry import collect
+        identities = collect()
+        return (_unknown("identity", ns.identity, [i.name for i in identities])
+                or _unknown("chart", ns.chart, sorted({c for i in identities for c in i.charts})))
+    if cmd == "bench":
+        from ..bench.cli import KNOWN
+        return _unknown("benchmark", ns.names, KNOWN)
+    if cmd == "generate":
+        from ..codegen.catalog import entries
+        return _unknown("catalogue module", ns.only, [e.name for e in entries()])
+    if cmd == "derive" and getattr(ns, "chart", None) is not None:
+        from ..geometry import charts
+        return _unknown("chart", [ns.chart], charts.names())
+    if cmd == "scene" and getattr(ns, "scene", None) is not None and not ns.scene.endswith(".toml"):
+        from ..scenes.scene import builtin_names
+        return _unknown("built-in scene", [ns.scene], builtin_names())
+    if cmd == "reproduce" and ns.only and not _placeholder(ns.only):
+        from ..reproduce.rows import all_rows
+        ids = [r.id for r in all_rows()]
+        if not any(i.startswith(ns.only) for i in ids):
+            return f"no reproduce row starts with {ns.only!r}"
     return None
 
 
@@ -298,12 +349,12 @@ def _all_parsers(parser):
 
 
 def check_commands(paths) -> list[str]:
-    """Problems with the quoted commands of the given Markdown files ([] if every variant of
-    every command parses)."""
+    """Problems with the quoted commands of the given Markdown files or notebooks ([] if every
+    variant of every command parses and names only what exists)."""
     problems = []
     for p in paths:
         p = Path(p)
-        for c in quoted_commands(p.read_text(encoding="utf-8"), str(p)):
+        for c in quoted_commands(_text(p), str(p)):
             for v in expand_synopsis(c.argv):
                 msg = check_command(v)
                 if msg:
@@ -311,13 +362,71 @@ def check_commands(paths) -> list[str]:
     return problems
 
 
-def markdown_files(root, include_api: bool = True) -> list[Path]:
-    """The Markdown files checked under ``root``: docs/*.md, README.md, derivations/README.md and,
-    with ``include_api``, the generated docs/api/*.md (their links are checked; the commands of
+_REPO_DIRS = ("derivations", "docs", "symgeom", "tests", "generated", "benchmarks", ".ci")
+_PATH = re.compile(r"(?<![\w./-])((?:%s)/[\w./-]*?\w\.(?:py|md|toml|png|json|j2))(?![\w/-])"
+                   % "|".join(re.escape(d) for d in _REPO_DIRS))
+
+
+def quoted_paths(text: str) -> list[tuple[int, str]]:
+    """(line, path) of the repository paths quoted in code spans and non-Python code blocks.
+
+    >>> quoted_paths("Run `python derivations/01_timescales.py`; see docs/x.md (prose).")
+    [(1, 'derivations/01_timescales.py')]
+    """
+    return [(no, m) for no, frag in _code_fragments(text) for m in _PATH.findall(frag)]
+
+
+def check_paths(paths, root) -> list[str]:
+    """Problems with the repository paths quoted in the given files: each must exist under
+    ``root`` (the repository root)."""
+    root = Path(root)
+    problems = []
+    for p in paths:
+        p = Path(p)
+        for no, rel in quoted_paths(_text(p)):
+            if not (root / rel).exists():
+                problems.append(f"{p}:{no}: `{rel}` does not exist under {root}")
+    return problems
+
+
+def notebook_markdown(path) -> str:
+    r"""The Markdown of a jupytext py:percent notebook: the text of its ``# %% [markdown]`` cells
+    with the leading ``# `` removed; every other line is blank, so line numbers are the file's.
+
+    >>> import tempfile, pathlib
+    >>> nb = pathlib.Path(tempfile.mkdtemp()) / "01_x.py"
+    >>> _ = nb.write_text("# %% [markdown]\n# # Title\n# `symgeom audit`\n\n# %%\nx = 1  # `symgeom no`\n")
+    >>> notebook_markdown(nb).splitlines()
+    ['', '# Title', '`symgeom audit`', '', '', '']
+    """
+    out, markdown = [], False
+    for line in Path(path).read_text(encoding="utf-8").splitlines():
+        if line.startswith("# %%"):
+            markdown = "[markdown]" in line
+            out.append("")
+        elif markdown and (line == "#" or line.startswith("# ")):
+            out.append(line[2:])
+        else:
+            markdown = markdown and line.strip() == ""
+            out.append("")
+    return "\n".join(out) + "\n"
+
+
+def _text(path: Path) -> str:
+    """Markdown text of a .md file, or of the Markdown cells of a notebook (.py)."""
+    return notebook_markdown(path) if path.suffix == ".py" else path.read_text(encoding="utf-8")
+
+
+def markdown_files(root, include_api: bool = True, include_notebooks: bool = True) -> list[Path]:
+    """The files checked under ``root``: docs/*.md, README.md, derivations/README.md, with
+    ``include_notebooks`` the notebooks derivations/NN_*.py (their Markdown cells) and, with
+    ``include_api``, the generated docs/api/*.md (their links are checked; the commands of
     docstring synopses, with placeholders such as ``N``, are not)."""
     root = Path(root)
     files = sorted((root / "docs").glob("*.md"))
     if include_api:
         files += sorted((root / "docs" / "api").glob("*.md"))
     files += [f for f in (root / "README.md", root / "derivations" / "README.md") if f.exists()]
+    if include_notebooks:
+        files += sorted((root / "derivations").glob("[0-9][0-9]_*.py"))
     return files

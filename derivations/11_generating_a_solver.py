@@ -49,11 +49,11 @@ import sympy as sp
 from symgeom.algebra import clear_inverses, prove_zero
 from symgeom.codegen import load
 from symgeom.codegen.render import render_module, write_atomic
-from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
+from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
 from symgeom.dynamics.monge import MongeMembrane, MongeParams
 from symgeom.geometry import charts, dot
-from symgeom.jets import InverseSymbol, RootSymbol, jets_of
-from symgeom.linearize import NormalMode
+from symgeom.jets import RootSymbol
+from symgeom.linearize import NormalMode, Perturbation
 from symgeom.mechanics import energies as en
 from symgeom.mechanics.membrane import (MembraneMechanics, ou_yang_helfrich_force, review_bending_force,
                                         review_soap_force)
@@ -114,23 +114,13 @@ print("n . f = n . f_bend + 2 (gamma + kappa c0^2/2) H - 2 kappa c0 K: proved")
 # area, [(kappa/2)(2H - c_0)^2 + gamma] sqrt(g), in one function with a common CSE.
 
 # %%
-def chart_jets(exprs):
-    """The jet symbols of ``exprs``, including those inside root and inverse symbols."""
-    js = set()
-    for e in exprs:
-        js |= set(jets_of(e))
-        for s in sp.sympify(e).free_symbols:
-            if isinstance(s, RootSymbol):
-                js |= set(jets_of(s.square))
-            elif isinstance(s, InverseSymbol):
-                js |= set(jets_of(s.of))
-    return sorted(js, key=lambda j: (j.order, j.name))
-
-
 H = S.mean_curvature
 density = (kappa / 2 * (2 * H - c0) ** 2 + gamma) * S.sqrt_g
-jets = chart_jets([fn, H, density])
-inputs = tuple(Input(j.name, j, "jet", description=f"jet {j.name} of the height h") for j in jets) + (
+# every jet of h that appears, also inside sqrtg and ginv (symgeom.codegen.spec.jet_inputs); units:
+# h is a length
+jet_ins = jet_inputs([fn, H, density], units=1, description="jet {name} of the height h")
+jets = [i.symbol for i in jet_ins]
+inputs = jet_ins + (
     Input("kappa", kappa, "parameter", "energy", "bending rigidity"),
     Input("c_0", c0, "parameter", "1/length", "spontaneous curvature"),
     Input("gamma", gamma, "parameter", "energy/length^2", "tension"))
@@ -201,11 +191,8 @@ assert err < 1e-11 and np.allclose(ours.mean_curvature, ref.mean_curvature, rtol
 
 # %%
 # n . f is a polynomial in the jets, sqrtg and ginv; since g = 1 + h_x^2 + h_y^2, sqrtg and ginv are
-# 1 + O(h^2), so the O(h) part is the eps^1 coefficient with the jets scaled by eps and sqrtg = ginv = 1
-# (the same as Perturbation(("h",)).first_order(fn), as notebook 07 does for Helfrich, only faster here)
-eps = sp.Symbol("epsilon")
-lin = sp.expand(fn.xreplace({j: eps * j for j in jets_of(fn)})).coeff(eps, 1)
-lin = lin.xreplace({s: 1 for s in lin.free_symbols if isinstance(s, (RootSymbol, InverseSymbol))})
+# 1 + O(h^2); Perturbation.first_order takes the O(h) part term by term (a fraction of a second)
+lin = Perturbation(("h",)).first_order(fn)
 show(lin, "n . f to first order")
 qx, qy = sp.symbols("q_x q_y", real=True)
 mode = sp.expand(NormalMode("h", {x: qx, y: qy}).apply(lin) / sp.Symbol("hhat"))

@@ -123,3 +123,15 @@ def test_set_question_options(capsys):
     with pytest.raises(SystemExit) as e:                 # argparse: usage error, exit 2
         main(["scene", "plan", "tether", "--set", "gamma"])
     assert e.value.code == 2 and "key=value" in capsys.readouterr().err
+
+
+def test_interrupted_sweep_exits_130_and_says_how_to_resume(capsys, tmp_path, monkeypatch):
+    import symgeom.scenes.sweep as S
+
+    def interrupted(*a, **k):
+        (tmp_path / "s" / "points").mkdir(parents=True)
+        (tmp_path / "s" / "points" / "p1.json").write_text("{}")
+        raise KeyboardInterrupt
+    monkeypatch.setattr(S, "run_sweep", interrupted)
+    rc, _, err = _run(capsys, "sweep", "twirling", "--out", str(tmp_path / "s"), "--processes", "1")
+    assert rc == 130 and "interrupted; 1 finished point(s) kept" in err and "again to resume" in err

@@ -270,3 +270,41 @@ def test_filament_equilibrium_unsupported():
     src = src.replace("amplitude = \"1e-4*L\"\nn = 24\nsteps = 200\n", "")
     with pytest.raises(SceneError, match="not supported for a filament"):
         plan(parse(src))
+
+
+def test_tube_between_the_thresholds_is_reported_stable(scenes):
+    t = plan(_set(scenes["tube-pearling"], pbar="-3")).term("tension")
+    assert "linearly stable" in t.reason and "drives" not in t.reason
+    assert "drives the buckling instability" in plan(scenes["tube-buckling"]).term("tension").reason
+    assert "drives the pearling instability" in plan(scenes["tube-pearling"]).term("tension").reason
+
+
+def test_tube_rate_scale_follows_the_dominant_viscosity(scenes):
+    sc = scenes["tube-pearling"]
+    a, kappa, eta = sc.parameters["a"], sc.parameters["kappa"], sc.parameters["eta"]
+    solvent = plan(_set(sc, l_SD="0.001*a")).term("bend").reason           # membrane viscosity dropped
+    assert "kappa/(eta a^3)" in solvent and f"{kappa / (eta * a**3):.3g}" in solvent
+    assert "kappa/(eta_s a^2)" in plan(sc).term("bend").reason
+
+
+_FLOW = ('[scene]\nobject = "filament"\nquestion = "dynamics"\n[geometry]\nL = "20 um"\na = "12.5 nm"\n'
+         '[energy]\nterms = ["bend"]\n[dissipation]\neta = "1e-3 Pa*s"\n[parameters]\nA = "2.2e-23 J*m"\n'
+         '{flow}\n[boundary]\nbase = "{base}"\ntip = "free"\n')
+
+
+def test_filament_in_a_background_flow_plans_the_elasto_viscous_number():
+    from symgeom.scenes.spec import parse
+    s = parse(_FLOW.format(flow='shear_rate = "10 1/s"', base="free"))
+    p = plan(s)
+    assert p.model == "filament.flow" and p.options["flow"] == "shear"
+    mu = s.parameters["zeta_perp"] * 10 * s.parameters["L"] ** 4 / s.parameters["A"]
+    assert p.scale("mu_bar").value == pytest.approx(mu, rel=1e-12)
+    assert p.term("background-flow").status == "kept" and f"{mu:.3g}" in p.term("background-flow").reason
+    assert p.term("twist").status == "dropped"
+    assert plan(parse(_FLOW.format(flow='strain_rate = "1 Hz"', base="free"))).options["flow"] == "extension"
+    with pytest.raises(SceneError, match="free at both ends"):
+        plan(parse(_FLOW.format(flow='shear_rate = "10 1/s"', base="clamped")))
+    with pytest.raises(SceneError, match="not both"):
+        plan(parse(_FLOW.format(flow='shear_rate = "10 1/s"\nstrain_rate = "1 1/s"', base="free")))
+    with pytest.raises(SceneError, match="shear_rate: missing unit"):
+        parse(_FLOW.format(flow='shear_rate = 10', base="free"))

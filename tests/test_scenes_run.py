@@ -296,3 +296,78 @@ def test_tube_without_solvent_needs_no_module_and_is_the_lsd_infinite_limit(tmp_
     s = p.scene.parameters
     ref = growth_rate(res.arrays["qa"], s["pbar"], np.inf) * s["kappa"] / (s["eta_s"] * s["a"] ** 2)
     assert np.allclose(res.arrays["rate"], ref, rtol=1e-13, atol=0)
+
+
+def test_tube_with_membrane_viscosity_dropped_reports_the_scenes_lsd(cache_dir):
+    from symgeom.scenes.spec import set_values
+    res = run_scene(plan(set_values(load("tube-pearling"), {"l_SD": "0.01*a"})), cache_dir=cache_dir, progress=False)
+    s = res.summary
+    assert s["membrane_viscosity"] is False and s["eta_s"] == 0
+    assert s["lsd_over_a"] == pytest.approx(0.01, rel=1e-12)        # not 0: the scene's value
+
+
+def test_flat_membrane_with_tension_relaxes_its_excess_energy_as_the_linear_theory(tmp_path, cache_dir):
+    # E = int (kappa/2 (2H)^2 + gamma) dS contains gamma x box area: the relaxation is in the excess
+    f = tmp_path / "flat.toml"
+    f.write_text('[scene]\nobject = "flat-membrane"\nquestion = "dynamics"\n[geometry]\nL = "10 um"\n'
+                 '[energy]\nterms = ["bend", "tension"]\n[dissipation]\neta = "1e-3 Pa*s"\n[parameters]\n'
+                 'kappa = "1e-20 J"\ngamma = "1e-9 N/m"\n[question]\nn = 16\namplitude = "0.01 um"\n')
+    res = run_scene(str(f), cache_dir=cache_dir, progress=False)
+    s = res.summary
+    assert s["tension"] is True and s["kernel"] == "membrane_monge"
+    assert s["flat_energy"] == pytest.approx(1e-9 * 1e-10, rel=1e-12)
+    assert s["excess_energy_ratio"] < 0.01                       # relaxed by ~e^-4 over the default t_end
+    assert s["excess_energy_ratio"] == pytest.approx(s["linear_excess_energy_ratio"], rel=1e-2)
+    assert np.all(np.diff(res.arrays["excess_energy"]) < 0)
+
+
+def test_default_cache_falls_back_when_it_cannot_be_created(tmp_path, monkeypatch):
+    # the default ~/.cache/symgeom/generated cannot be created (here: ~ is a file) -> <tmp>/symgeom-<uid>
+    home = tmp_path / "home-is-a-file"
+    home.write_text("")
+    monkeypatch.delenv("SYMGEOM_CACHE", raising=False)
+    monkeypatch.setenv("HOME", str(home))
+    import tempfile
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    monkeypatch.setattr(C.Recipe, "build", lambda self: _demo_spec())
+    cache = C.KernelCache()
+    k = cache.get(C.tube_recipe())
+    assert k.status == "miss" and float(k.module.sq(a=2.0)) == 4.0
+    assert cache.directory == (tmp_path / "tmp").resolve() / f"symgeom-{os.getuid()}" / "generated"
+    # an explicit directory is never replaced: the error names it
+    monkeypatch.setenv("SYMGEOM_CACHE", str(home / "sub"))
+    with pytest.raises(SceneError, match="cannot write the generated-module cache"):
+        C.KernelCache().get(C.tube_recipe())
+
+
+def test_cache_in_a_nested_new_directory(tmp_path, monkeypatch):
+    monkeypatch.setattr(C.Recipe, "build", lambda self: _demo_spec())
+    k = C.KernelCache(tmp_path / "a" / "b" / "c").get(C.tube_recipe())
+    assert k.status == "miss" and (tmp_path / "a" / "b" / "c" / "recipes").is_dir()
+
+
+_FLOW = ('[scene]\nobject = "filament"\nquestion = "dynamics"\n[geometry]\nL = "20 um"\na = "12.5 nm"\n'
+         '[energy]\nterms = ["bend"]\n[dissipation]\neta = "1e-3 Pa*s"\n[parameters]\nA = "2.2e-23 J*m"\n'
+         '{flow}\n[boundary]\nbase = "free"\ntip = "free"\n[question]\nn = 16\nsteps = {steps}\n')
+
+
+def test_filament_in_shear_turns_as_jefferys_orbit(cache_dir):
+    from symgeom.scenes.spec import parse
+    err = {}
+    for steps in (50, 100):
+        res = run_scene(parse(_FLOW.format(flow='shear_rate = "10 1/s"', steps=steps)), cache_dir=cache_dir,
+                        progress=False)
+        s = res.summary
+        assert s["kernel"] == "filament_rft_bend" and s["max_length_drift"] < 1e-10
+        assert s["jeffery_final_angle"] == pytest.approx(math.atan(5.0), rel=1e-12)     # shear_rate t_end = 5
+        err[steps] = s["max_angle_error"]
+    assert err[100] < 1e-2 and err[100] < err[50] / 1.8      # converges with the step (second order or better)
+
+
+def test_filament_in_extension_carries_the_rft_tension(cache_dir):
+    from symgeom.scenes.spec import parse
+    res = run_scene(parse(_FLOW.format(flow='strain_rate = "10 1/s"', steps=20)), cache_dir=cache_dir,
+                    progress=False)
+    s, p = res.summary, res.plan.scene.parameters
+    assert s["max_tension"] == pytest.approx(p["zeta_par"] * 10 * p["L"] ** 2 / 8, rel=1e-12)
+    assert s["tension_rel_error"] < 1e-10 and s["max_drift"] < 1e-12 * p["L"]

@@ -276,8 +276,9 @@ def test_sweep_values_and_points():
     a = s.parameters["a"]
     assert s.sweep.axes[1][1] == pytest.approx((10 * a, 100 * a, 1000 * a), rel=1e-12)
     pts = s.sweep.points()
-    assert len(pts) == 9 and pts[0] == {"pbar": 1.5, "l_SD": s.sweep.axes[1][1][0]}
-    assert [p["pbar"] for p in pts[:3]] == [1.5, 1.5, 1.5]
+    # p-bar from the stable side (0.5 < 1) through pearling: the diagram shows the threshold
+    assert len(pts) == 12 and pts[0] == {"pbar": 0.5, "l_SD": s.sweep.axes[1][1][0]}
+    assert [p["pbar"] for p in pts[:4]] == [0.5, 0.5, 0.5, 1.5]
     assert Sweep().points() == []
     with pytest.raises(SceneError, match="duplicate"):
         Sweep((("x", (1.0,)), ("x", (2.0,))))
@@ -350,3 +351,10 @@ def test_with_parameters_on_a_scene_built_in_python():
     assert dict(t.parameters) == {"kappa": 1e-20, "gamma": 4e-5}
     u = t.with_parameters(kappa=2e-20)                       # the recorded SI strings parse back
     assert dict(u.parameters) == {"kappa": 2e-20, "gamma": 4e-5}
+
+
+@pytest.mark.parametrize("text, unit", [("2.2e-23 J*furlong", "furlong"), ("3 parsec", "parsec")])
+def test_unknown_unit_is_named(text, unit):
+    # an expression followed by an unknown unit names the unit (it used to say "invalid syntax")
+    with pytest.raises(ExprError, match=f"kappa: unknown unit '{unit}'"):
+        parse_value("kappa", text)

@@ -80,6 +80,11 @@ def _usable_default() -> Path:
     d = default_cache_dir()
     if os.environ.get("SYMGEOM_CACHE") or _writable(d):
         return d
+    return _fallback_dir()
+
+
+def _fallback_dir() -> Path:
+    """``<tmp>/symgeom-<uid>/generated``: the cache when the default cannot be written."""
     import tempfile
     uid = os.getuid() if hasattr(os, "getuid") else "user"
     return Path(tempfile.gettempdir()) / f"symgeom-{uid}" / "generated"
@@ -295,6 +300,10 @@ class KernelCache:
             raise SceneError(f"cache directory {d} is the repository's generated/ directory; choose another "
                              "(--cache-dir or $SYMGEOM_CACHE)")
         self.directory = d.resolve()
+        # an explicit choice (argument or $SYMGEOM_CACHE) is never replaced; the default falls back
+        # to the temporary directory when writing into it fails (permissions checks can pass and the
+        # write still fail, e.g. a read-only or policy-restricted home)
+        self._may_fall_back = directory is None and not os.environ.get("SYMGEOM_CACHE")
         self._loaded = {}
         self.log = []
 
@@ -331,6 +340,10 @@ class KernelCache:
         path = self.path_for(name, sig)
         status = "hit"
         try:
+            try:        # create the directory tree here (the atomic writer creates one level only)
+                (self.directory / "recipes").mkdir(parents=True, exist_ok=True)
+            except OSError as e:
+                raise WriteError(f"cannot create the cache directory {self.directory}: {e.strerror or e}") from e
             if _header_signature(path) != sig:
                 spec = recipe.build() if spec is None else spec
                 write_atomic(self.directory, path.name, render_module(spec))
@@ -340,6 +353,10 @@ class KernelCache:
                              json.dumps({"recipe": recipe.key, "module": name, "signature": sig,
                                          "symgeom": __version__}, indent=1, sort_keys=True) + "\n")
         except WriteError as e:
+            fb = _fallback_dir().resolve()
+            if self._may_fall_back and self.directory != fb:
+                self.directory = fb
+                return self.get(recipe)
             raise SceneError(f"cannot write the generated-module cache: {e}") from e
         module = self._import(path, name, sig)
         out = CachedModule(recipe, name, sig, str(path), status, derived, module)

@@ -105,8 +105,16 @@ def _run(args, out) -> int:
 def _sweep(args, out) -> int:
     from .sweep import run_sweep
 
-    res = run_sweep(_scene(args), out_dir=args.out, scheduler=args.scheduler, processes=args.processes,
-                    progress=args.progress, keep_all=args.keep_all, cache_dir=args.cache_dir)
+    try:
+        res = run_sweep(_scene(args), out_dir=args.out, scheduler=args.scheduler, processes=args.processes,
+                        progress=args.progress, keep_all=args.keep_all, cache_dir=args.cache_dir)
+    except KeyboardInterrupt:
+        import os
+        pdir = os.path.join(args.out, "points")
+        n = len([f for f in os.listdir(pdir) if f.endswith(".json")]) if os.path.isdir(pdir) else 0
+        print(f"symgeom scene sweep: interrupted; {n} finished point(s) kept in {pdir}: run the same command "
+              f"again to resume", file=sys.stderr)
+        return 130
     out.write(f"sweep: {len(res.points)} points, {res.computed} computed, {res.reused} reused, "
               f"{len(res.failed)} failed -> {res.out_dir}\n")
     for k in res.failed:
@@ -115,7 +123,7 @@ def _sweep(args, out) -> int:
 
 
 def main(args) -> int:
-    """Entry point of ``symgeom scene`` (exit 0 ok, 1 some sweep points failed, 2 error)."""
+    """Entry point of ``symgeom scene`` (exit 0 ok, 1 some sweep points failed, 2 error, 130 sweep interrupted)."""
     from ..errors import SymgeomError
 
     out = sys.stdout

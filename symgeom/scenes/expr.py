@@ -260,5 +260,34 @@ def parse_value(key: str, text) -> Expression:
                     continue
                 _check(tree, key, text)
                 return Expression(key, text, tree, _names(tree), tail)
+    try:
+        ast.parse(s, mode="eval")
+    except SyntaxError:
+        _unknown_unit(key, s)
     tree = _parse_expr(key, s)
     return Expression(key, text, tree, _names(tree), None)
+
+
+def _unknown_unit(key: str, s: str) -> None:
+    """Raise the unit error of ``"<expression> <unit>"`` whose tail is not a valid unit.
+
+    Called when ``s`` is neither an expression nor an expression followed by a valid unit: if some
+    split has a valid expression head and a tail made of unit characters, the tail's own error
+    (e.g. ``unknown unit 'furlong'``) is the useful message.
+    """
+    for i, ch in enumerate(s):
+        if not ch.isspace():
+            continue
+        head, tail = s[:i].strip(), s[i:].strip()
+        if not head or not tail or not all(c.isalnum() or c in "*/^-+() µ._" for c in tail):
+            continue
+        try:
+            ast.parse(head, mode="eval")
+        except SyntaxError:
+            continue
+        try:
+            parse_unit(tail)
+        except UnitError as err:
+            hint = (f" (to multiply by the parameter {tail!r}, write products with '*': '{head}*{tail}')"
+                    if tail.isidentifier() else "")
+            raise ExprError(f"{key}: {err}{hint}") from None

@@ -7,6 +7,9 @@
 theory where there is one, ``arrays`` for ``arrays.npz``, and figure callables ``f(plt) -> (stem,
 figure)`` drawn by :mod:`symgeom.scenes.run` when matplotlib is installed.
 
+``filament.flow`` runs a free filament in a linear background flow (simple shear or extension,
+:mod:`symgeom.dynamics.flows`) against Jeffery's rotation and the RFT tension.
+
 Generated modules (:meth:`Model.modules`, served by the cache): the filament dynamics models take
 ``filament_rft`` with twist (Kirchhoff) or the bend-only ``filament_rft_bend`` when the plan drops
 twist (the motor-driven run always keeps it); ``membrane.flat.dynamics`` takes ``membrane_monge``
@@ -26,7 +29,7 @@ Scalings (each runner's docstring repeats its own):
 Examples
 --------
 >>> sorted(MODELS)[:3]
-['filament.driven', 'filament.relaxation', 'filament.twirling']
+['filament.driven', 'filament.flow', 'filament.relaxation']
 >>> MODELS['tube.tether'].required
 ('kappa', 'gamma')
 """
@@ -174,7 +177,7 @@ def _units(plan):
     return _FilamentUnits(_par(plan, "L"), _par(plan, "A"), _par(plan, "zeta_perp"))
 
 
-def _filament(plan, ctx, *, twist: bool, base, tip, n: int):
+def _filament(plan, ctx, *, twist: bool, base, tip, n: int, flow=None):
     """(Filament, FilamentParams, cached-kernel record) in the solver's units (L = A = zeta_perp = 1)."""
     import inspect
 
@@ -195,6 +198,10 @@ def _filament(plan, ctx, *, twist: bool, base, tip, n: int):
         kw["twist"] = twist
     if "kernel" in params:
         kw["kernel"] = kern.adapter() if twist else kern.adapter(_bend_only_extras(n))
+    if flow is not None:
+        if "flow" not in params:
+            raise SceneError(f"model {plan.model}: this filament solver has no background flow")
+        kw["flow"] = flow
     rod = Filament(p, base=base, tip=tip, **kw)
     if "kernel" not in params:
         # thin adapter until the solver takes a kernel argument: use the cached module
@@ -427,6 +434,12 @@ def run_driven(plan, ctx) -> ModelOutput:
     tt = res.t[k0:k0 + spp + 1] * u.tau
     arrays = {"t": tt, "force_z": Fz * u.A / u.L**2, "r": res.r * u.L}
     return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "F_z on the fluid (N)", "force_z", log=False),))
+
+
+def run_flow(plan, ctx) -> ModelOutput:
+    """A free filament in a linear background flow: see :func:`symgeom.scenes.flow.run_flow`."""
+    from .flow import run_flow as run
+    return run(plan, ctx)
 
 
 # ------------------------------------------------------------------------------ flat membrane
@@ -701,6 +714,9 @@ MODELS: Mapping[str, Model] = MappingProxyType({m.id: m for m in (
           "relaxation of the lowest bending mode: decay rate vs beta^4 A/(zeta_perp L^4)", _filament_modules),
     Model("filament.driven", _FIL + ("omega", "amplitude"), ("zeta_par", "C", "zeta_r"), run_driven,
           "propulsive force of a filament with an oscillated base vs the linear theory", _filament_modules),
+    Model("filament.flow", _FIL, ("zeta_par", "C", "zeta_r", "shear_rate", "strain_rate"), run_flow,
+          "a free filament in a linear flow: rotation in shear vs arctan(rate t), tension in extension",
+          _filament_modules),
     Model("membrane.ripple", ("kappa", "eta"), ("gamma", "q", "L"), run_ripple,
           "relaxation rate of a ripple on a flat membrane"),
     Model("membrane.flat.dynamics", ("kappa", "eta"), ("gamma", "L"), run_flat_dynamics,

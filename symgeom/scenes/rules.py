@@ -18,6 +18,8 @@ Every decision compares a dimensionless ratio with a threshold, and says so in t
 * **solvent viscosity** is kept for tubes at every l_SD/a: the dynamical factor Lambda -> 0 as q -> 0
   forces the rate to vanish at long wavelength (Sec. IV E);
 * **tension** on a flat membrane is dropped when gamma/(kappa q^2) < DROP at the smallest q;
+* **background flow** (a filament with ``shear_rate`` or ``strain_rate``, both ends free) is kept, with
+  the elasto-viscous number mu_bar = zeta_perp rate L^4/A (flow stress over bending) reported;
 * **inertia** is dropped when the (unsteady) Reynolds number rho l^2/(eta tau) < DROP (Sec. II B); no
   model carries inertia, so Re >= 1 is an error;
 * **spontaneous curvature** (when listed) is dropped when |c0| a (tube) or |c0|/q_min (flat) < DROP;
@@ -58,6 +60,7 @@ REQUIRED = {
     "filament.twirling.dynamics": ("L", "A", "C", "zeta_perp", "zeta_par", "zeta_r", "omega0"),
     "filament.relaxation": ("L", "A", "zeta_perp", "zeta_par"),
     "filament.driven": ("L", "A", "zeta_perp", "zeta_par", "omega", "amplitude"),
+    "filament.flow": ("L", "A", "zeta_perp", "zeta_par"),
     "membrane.ripple": ("kappa", "eta"),
     "membrane.flat.dynamics": ("kappa", "eta", "L"),
     "tube.pearling": ("kappa", "a", "eta", "eta_s", "pbar"),
@@ -138,8 +141,13 @@ def _filament(c: _Ctx):
                              "motor rate omega0 > 0 (Sec. III F)")
         model = "filament.twirling"
     elif s.question == "dynamics":
+        flows = [k for k in ("shear_rate", "strain_rate") if k in p]
         if w0 > 0:
             model = "filament.twirling.dynamics"
+        elif flows:
+            if len(flows) > 1:
+                raise SceneError("parameters: give one background flow, shear_rate or strain_rate, not both")
+            model = "filament.flow"
         elif base == "driven" or "omega" in p:
             model = "filament.driven"
         else:
@@ -149,6 +157,9 @@ def _filament(c: _Ctx):
                          f"dynamics: relaxation, driven, twirling)")
     if model == "filament.driven" and base not in ("driven", "clamped"):
         raise SceneError(f"boundary.base: a driven filament has a driven (clamped, oscillated) base, got {base!r}")
+    if model == "filament.flow" and (base, s.boundary.get("tip", "free")) != ("free", "free"):
+        raise SceneError(f"boundary: a filament in a background flow is free at both ends (boundary.base = \"free\", "
+                         f"tip = \"free\"), got base {base!r}, tip {s.boundary.get('tip', 'free')!r}")
     if model.startswith("filament.twirling") and base not in ("motor", "clamped", "hinged"):
         raise SceneError(f"boundary.base: a twirled filament needs a motor base (motor/clamped/hinged), got {base!r}")
     c.require(model)
@@ -219,6 +230,15 @@ def _filament(c: _Ctx):
             c.term("twist", "dropped", why, coupling, bool(coupling is not None and coupling >= DROP / FLAG))
         c.options["base"] = base
         c.options["tip"] = s.boundary.get("tip", "free")
+    if model == "filament.flow":
+        kind = "shear_rate" if "shear_rate" in p else "strain_rate"
+        rate = p[kind]
+        mu_bar = c.scale("elasto-viscous number", "mu_bar", zp * rate * L**4 / A, "",
+                         f"zeta_perp {kind} L^4/A: viscous stress of the flow over bending")
+        c.term("background-flow", "kept", f"{'simple shear' if kind == 'shear_rate' else 'uniaxial extension'} at "
+               f"{_f(rate)} 1/s; mu_bar = zeta_perp rate L^4/A = {_f(mu_bar)}", mu_bar, False)
+        tau_fast = min(tau_b, 1 / rate)
+        c.options["flow"] = "shear" if kind == "shear_rate" else "extension"
     if model == "filament.driven":
         Sp = c.scale("sperm number", "Sp", L * (zp * p["omega"] / A) ** 0.25, "", "L (zeta_perp omega/A)^(1/4)")
         eps = c.scale("driving amplitude over length", "amplitude/L", p["amplitude"] / L, "", "")
@@ -230,7 +250,8 @@ def _filament(c: _Ctx):
     c.term("viscous-drag", "kept", "resistive force theory, eq. sbhf"
            + (f", zeta_par/zeta_perp = {_f(p['zeta_par'] / zp)}" if "zeta_par" in p else ""),
            p["zeta_par"] / zp if "zeta_par" in p else None, False)
-    cases = [(L, tau_fast, "l = L, tau = " + ("1/omega (driving)" if tau_fast < tau_b else "tau_b"))]
+    cases = [(L, tau_fast, "l = L, tau = " + (("1/rate (flow)" if model == "filament.flow" else "1/omega (driving)")
+                                              if tau_fast < tau_b else "tau_b"))]
     if model.startswith("filament.twirling") and "a" in p:
         cases.append((p["a"], 1 / w0, "l = a, tau = 1/omega0 (spinning)"))
     c.inertia(*cases)
@@ -319,8 +340,17 @@ def _tube(c: _Ctx):
                      "s", "eta_s a^2/kappa")
     tau_eta = c.scale("bend time (solvent)", "tau_b,eta", sc.tau_bend_membrane(eta, a, kappa).value, "s",
                       "eta a^3/kappa")
-    c.term("bend", "kept", f"kappa sets the rate scale kappa/(eta_s a^2) = {_f(1 / tau_mu)} 1/s", None, False)
-    c.term("tension", "kept", f"pbar = {_f(pbar)} drives the instability (threshold {_f(crit)})", pbar, False)
+    if r >= DROP or c.keep_all:
+        c.term("bend", "kept", f"kappa sets the rate scale kappa/(eta_s a^2) = {_f(1 / tau_mu)} 1/s", None, False)
+    else:
+        c.term("bend", "kept", f"kappa sets the rate scale kappa/(eta a^3) = {_f(1 / tau_eta)} 1/s", None, False)
+    b_crit = -2 * (1 + math.sqrt(2))
+    if pbar > 1 or pbar < b_crit:
+        c.term("tension", "kept", f"pbar = {_f(pbar)} drives the {'pearling' if pbar > 1 else 'buckling'} instability "
+               f"(threshold {_f(crit)})", pbar, False)
+    else:
+        c.term("tension", "kept", f"pbar = {_f(pbar)} lies between the buckling threshold {_f(b_crit)} and the "
+               f"pearling threshold 1: the straight tube is linearly stable (Sec. IV E)", pbar, False)
     c.term("pressure", "kept", "enters through gamma and the Laplace balance (eq. gispk)", None, False)
     _stretching_membrane(c, a, "a")
     _spontaneous(c, a, "a")

@@ -73,6 +73,8 @@ PARAMETERS = {
         "omega0": (_T ** -1, "0+", "motor rotation rate (twirling)"),
         "omega": (_T ** -1, "+", "driving angular frequency (driven filament)"),
         "amplitude": (_L, "+", "driving amplitude or initial deflection"),
+        "shear_rate": (_T ** -1, "+", "background simple shear u = shear_rate z e_x (the rod starts along z)"),
+        "strain_rate": (_T ** -1, "+", "background uniaxial extension along the rod u = strain_rate (-x/2, -y/2, z)"),
     },
     "tube": {
         **_COMMON,

@@ -318,3 +318,10 @@ def test_catalog_jet_inputs_are_the_public_helper():
     jets = tuple(i for i in f.inputs if i.role == "jet")
     assert jets and jets == jet_inputs([o.expr for o in f.outputs], units=1)
 
+
+
+def test_write_atomic_creates_nested_target_directories(tmp_path):
+    """A target whose parents do not exist yet is created (the nearest existing ancestor is checked)."""
+    out = write_atomic(tmp_path / "a" / "b" / "c", "m.py", "x = 1\n")
+    assert out.read_text() == "x = 1\n"
+    assert sorted(p.name for p in out.parent.iterdir()) == ["m.py"]

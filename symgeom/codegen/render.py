@@ -216,10 +216,15 @@ def write_atomic(root, relname: str, text: str) -> Path:
     """
     root, target = _resolve_target(root, relname)
     if not root.exists():
-        parent = root.parent
-        if not os.access(parent, os.W_OK):
-            raise WriteError(f"cannot create the target directory {root}: {parent} is not writable")
-        root.mkdir(parents=True)
+        ancestor = root.parent
+        while not ancestor.exists() and ancestor != ancestor.parent:
+            ancestor = ancestor.parent
+        if not os.access(ancestor, os.W_OK):
+            raise WriteError(f"cannot create the target directory {root}: {ancestor} is not writable")
+        try:
+            root.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise WriteError(f"cannot create the target directory {root}: {e.strerror or e}") from e
     if not root.is_dir():
         raise WriteError(f"target {root} is not a directory")
     if not os.access(root, os.W_OK | os.X_OK):

@@ -109,25 +109,15 @@ def _bend_only_filament_spec():
 def _monge_no_tension_spec():
     """ModuleSpec ``membrane_monge_bend``: n . f_bend, H, K, sqrt(g) on the Monge patch (no film tension)."""
     from ..codegen.catalog import MEMBRANE_SIGN_NOTE, membrane_expressions
-    from ..codegen.spec import FunctionSpec, Input, ModuleSpec, Output
+    from ..codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
     from ..geometry import charts
-    from ..jets import JetSymbol
 
     ex = membrane_expressions(charts.monge())
     outs = (Output("bending_force_normal", ex["bending"], "energy/length^3", "n . f_bend"),
             Output("mean_curvature", ex["H"], "length^-1", "H = K^a_a/2"),
             Output("gaussian_curvature", ex["K"], "length^-2", "K = det K^a_b"),
             Output("sqrt_g", ex["sqrt_g"], "1", "sqrt(g)"))
-    jets = set()
-    for o in outs:
-        for s in o.expr.free_symbols:
-            if isinstance(s, JetSymbol):
-                jets.add(s)
-            for attr in ("square", "of"):
-                if hasattr(s, attr):
-                    jets |= {t for t in getattr(s, attr).free_symbols if isinstance(t, JetSymbol)}
-    jets = sorted(jets, key=lambda j: (j.order, tuple(-k for k in j.orders), j.name))
-    ins = [Input(j.name, j, "jet", "", j.name) for j in jets]
+    ins = list(jet_inputs([o.expr for o in outs], units=None, description="{name}"))
     ins.append(Input("kappa", ex["kappa"], "parameter", "energy", "bending rigidity kappa"))
     f = FunctionSpec("membrane_forces", tuple(ins), outs, summary="n . f_bend, H, K and sqrt(g) on a Monge patch "
                      "z = h(x, y) (no film tension), exact and nonlinear.", equation="fmembrane",

@@ -179,8 +179,6 @@ def _units(plan):
 
 def _filament(plan, ctx, *, twist: bool, base, tip, n: int, flow=None):
     """(Filament, FilamentParams, cached-kernel record) in the solver's units (L = A = zeta_perp = 1)."""
-    import inspect
-
     from ..dynamics.filament import Filament, FilamentParams
     from .cache import filament_recipe
     u = _units(plan)
@@ -192,20 +190,8 @@ def _filament(plan, ctx, *, twist: bool, base, tip, n: int, flow=None):
         C, zr = 0.0, 1.0
     p = FilamentParams(A=1.0, C=C, zeta_perp=1.0, zeta_par=zpar, zeta_r=zr, L=1.0, n=n)
     kern = ctx.cache.get(filament_recipe(twist=twist))
-    kw = {}
-    params = inspect.signature(Filament).parameters
-    if "twist" in params:
-        kw["twist"] = twist
-    if "kernel" in params:
-        kw["kernel"] = kern.adapter() if twist else kern.adapter(_bend_only_extras(n))
-    if flow is not None:
-        if "flow" not in params:
-            raise SceneError(f"model {plan.model}: this filament solver has no background flow")
-        kw["flow"] = flow
-    rod = Filament(p, base=base, tip=tip, **kw)
-    if "kernel" not in params:
-        # thin adapter until the solver takes a kernel argument: use the cached module
-        rod._k = kern.adapter() if twist else kern.adapter(_bend_only_extras(n))
+    kernel = kern.adapter() if twist else kern.adapter(_bend_only_extras(n))
+    rod = Filament(p, base=base, tip=tip, twist=twist, kernel=kernel, flow=flow)
     return rod, p, kern
 
 
@@ -527,8 +513,8 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     extras = None
     if not tension:
         extras = {"membrane_forces": _no_tension_forces(kern.module)}
-    m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n))
-    m._kern = kern.adapter(extras)      # thin adapter: the solver loads generated/ by default
+    m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n),
+                      kernel=kern.adapter(extras))
     modes = _opt(plan, "modes", [[1, 0], [2, 1]])
     try:
         modes = [tuple(int(v) for v in md) for md in modes]

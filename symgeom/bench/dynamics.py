@@ -91,6 +91,11 @@ def ours(n: int, steps: int, order: int = 2):
             "length_change": float(np.abs(res.length_change).max())}
 
 
+def _num(v) -> str:
+    """A table cell: '-' where a quantity is not measured (the explicit baseline keeps no |r'|)."""
+    return "-" if v is None else f"{v:.1e}"
+
+
 def run(quick: bool = False) -> dict:
     rows = []
     sweep = ([(16, 100, 2), (24, 400, 2), (16, 25, 3), (24, 50, 3)] if quick else
@@ -107,8 +112,8 @@ def run(quick: bool = False) -> dict:
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['method']} | {r['n']} | {r['steps']} | {r['dt_over_explicit_limit']:.3g} | "
-                     f"{r['error']:.2e} | {r['seconds']:.3f} | {r.get('drift', float('nan')):.1e} | "
-                     f"{r.get('length_change', float('nan')):.1e} |")
+                     f"{r['error']:.2e} | {r['seconds']:.3f} | {_num(r.get('drift'))} | "
+                     f"{_num(r.get('length_change'))} |")
     ours_rows = [r for r in rows if r["method"].startswith("symgeom")]
     base = [r for r in rows if not r["method"].startswith("symgeom")]
     best = [r for r in ours_rows if r["error"] <= 1e-6]

@@ -16,10 +16,6 @@ same work).
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
 
 #: relative agreement required between the reduced and the keep-all decay rates
 TOLERANCE = 1e-4
@@ -63,14 +59,9 @@ print(json.dumps(rows))
 
 
 def run(quick: bool = False) -> dict:
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
-    res = subprocess.run([sys.executable, "-c", _WORKER, "1" if quick else "0"], env=env,
-                         capture_output=True, text=True)
-    if res.returncode != 0:
-        raise RuntimeError(f"bench scenes worker failed:\n{res.stderr[-3000:]}")
-    rows = json.loads(res.stdout.strip().splitlines()[-1])
+    from . import run_worker
+
+    rows = run_worker(_WORKER, "1" if quick else "0", name="bench scenes")
     pairs = []
     for n in sorted({r["n"] for r in rows}):
         red = next(r for r in rows if r["run"] == "planned" and r["n"] == n)

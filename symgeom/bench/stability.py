@@ -11,10 +11,6 @@ dense eigenproblems 10-100x slower and the numbers meaningless.
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
 
 _WORKER = r"""
 import json, sys, time
@@ -41,12 +37,9 @@ print(json.dumps(out))
 
 
 def run(quick: bool = False) -> dict:
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
-    res = subprocess.run([sys.executable, "-c", _WORKER, "1" if quick else "0"], env=env,
-                         capture_output=True, text=True, check=True)
-    rows = json.loads(res.stdout.strip().splitlines()[-1])
+    from . import run_worker
+
+    rows = run_worker(_WORKER, "1" if quick else "0", name="bench stability")
     ref = next(r for r in rows if r["method"] == "ultraspherical" and r["N"] == 256)
     shoot = next(r for r in rows if r["method"] == "shooting")
     for r in rows:

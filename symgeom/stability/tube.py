@@ -1,7 +1,9 @@
 """Numerically robust tube functions (Sec. IV E): the dynamical factor Lambda/a and the growth rate.
 
-These are the plain NumPy/SciPy bodies of ``generated/tube.py`` (see the report of issue 6 for the
-code-generation spec).  With x = q a and I_n, K_n modified Bessel functions at x,
+:func:`dynamical_factor` evaluates ``generated/tube.py`` (emitted by ``symgeom generate`` from the
+derived Stokes solution; this module supplies its exact series coefficients), and
+:func:`growth_rate` combines it with :func:`elastic_factor`.  With x = q a and I_n, K_n modified
+Bessel functions at x,
 
     Lambda/a = -(1/2) N_I N_K / D,
     N_I = x (I_0^2 - I_1^2) - 2 I_0 I_1,  N_K = x (K_0^2 - K_1^2) + 2 K_0 K_1,
@@ -39,7 +41,6 @@ from functools import lru_cache
 from math import factorial
 
 import numpy as np
-from scipy import special
 
 __all__ = ["dynamical_factor", "growth_rate", "elastic_factor", "SMALL_X", "LARGE_X"]
 
@@ -113,55 +114,22 @@ def _asym_series() -> np.ndarray:
     return np.array([float(c) for c in R[:_NASYM]])
 
 
-def _direct(x):
-    i0, i1 = special.ive(0, x), special.ive(1, x)
-    k0, k1 = special.kve(0, x), special.kve(1, x)
-    NI = x * (i0 - i1) * (i0 + i1) - 2 * i0 * i1
-    NK = x * (k0 - k1) * (k0 + k1) + 2 * k0 * k1
-    D = i1 * k1 + i0 * k0 + x * (i1 * k0 - i0 * k1)
-    return NI, NK, D
-
-
-def _small(x):
-    y = x * x / 4
-    n = _ni_series()
-    s = np.zeros_like(x)
-    for c in n[::-1]:
-        s = s * y + c
-    NI = x * s
-    _, NK, D = _direct(x)            # NK here is e^{2x} N_K (scaled); D is unscaled
-    return -0.5 * NI * (NK * np.exp(-2 * x)) / D
-
-
-def _large(x):
-    t = 1.0 / x
-    r = _asym_series()
-    s = np.zeros_like(x)
-    for c in r[::-1]:
-        s = s * t + c
-    return s / (4 * x)
+@lru_cache(maxsize=1)
+def _generated():
+    from ..codegen import load
+    return load("tube")
 
 
 def dynamical_factor(qa):
-    """Lambda/a as a function of q a (vectorized; qa > 0).
+    """Lambda/a as a function of q a (vectorized; qa > 0), evaluated by ``generated/tube.py``.
+
+    The generated module holds the derived scaled factors N_I, N_K, Den and the three branches
+    described above, with the series coefficients of this module.
 
     >>> abs(float(dynamical_factor(1e-8) / 1.25e-17) - 1) < 1e-12
     True
     """
-    x = np.asarray(qa, dtype=float)
-    if np.any(~(x > 0)):
-        raise ValueError("dynamical_factor: qa must be positive")
-    out = np.empty_like(x)
-    lo, hi = x <= SMALL_X, x >= LARGE_X
-    mid = ~(lo | hi)
-    if lo.any():
-        out[lo] = _small(x[lo])
-    if hi.any():
-        out[hi] = _large(x[hi])
-    if mid.any():
-        NI, NK, D = _direct(x[mid])
-        out[mid] = -0.5 * NI * NK / D
-    return out if out.ndim else float(out)
+    return _generated().dynamical_factor(qa)
 
 
 def elastic_factor(qa, pbar):
@@ -172,6 +140,9 @@ def elastic_factor(qa, pbar):
 
 def growth_rate(qa, pbar, lsd_over_a):
     """lambda mu a^2/kappa (eq. polygrowth), vectorized; ``lsd_over_a = numpy.inf`` allowed.
+
+    E(q) is formed by :func:`elastic_factor` (no cancellation near qa = 1), Lambda/a by
+    :func:`dynamical_factor`.
 
     >>> float(growth_rate(0.5, 3.0, np.inf))
     0.59375

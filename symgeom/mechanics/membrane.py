@@ -87,6 +87,13 @@ class MembraneForce:
     normal: object
     tangential: tuple
 
+    @classmethod
+    def from_frame(cls, surface, frame, components) -> "MembraneForce":
+        """The force whose frame components (f^1, f^2, f_n) are ``components`` (frame expressions)."""
+        f1, f2, fn = (frame.expr(v) for v in components)
+        vec = (f1 * surface.tangents[0] + f2 * surface.tangents[1] + fn * surface.normal).applyfunc(surface.simp)
+        return cls(sp.ImmutableMatrix(vec), fn, (f1, f2))
+
 
 def split_force(S: Surface, f) -> MembraneForce:
     """Split a 3-vector force per area into normal and contravariant tangential parts."""
@@ -329,10 +336,7 @@ class MembraneMechanics:
     @cached_property
     def force(self) -> MembraneForce:
         """f = nabla_a F^a: 3-vector, normal part and contravariant tangential components."""
-        S, Fr = self.surface, self.frame
-        f1, f2, fn = (Fr.expr(v) for v in self.force_frame)
-        vec = (f1 * S.tangents[0] + f2 * S.tangents[1] + fn * S.normal).applyfunc(S.simp)
-        return MembraneForce(sp.ImmutableMatrix(vec), fn, (f1, f2))
+        return MembraneForce.from_frame(self.surface, self.frame, self.force_frame)
 
     @cached_property
     def force_vector(self) -> sp.ImmutableMatrix:

@@ -139,10 +139,8 @@ class ViscousMechanics:
 
     @cached_property
     def force(self) -> MembraneForce:
-        S, Fr = self.surface, self.frame
-        f1, f2, fn = (Fr.expr(v) for v in self.force_frame)
-        vec = (f1 * S.tangents[0] + f2 * S.tangents[1] + fn * S.normal).applyfunc(S.simp)
-        return MembraneForce(sp.ImmutableMatrix(vec), fn, (f1, f2))
+        """f_vis = nabla_a F^a_vis: 3-vector, normal part and contravariant tangential components."""
+        return MembraneForce.from_frame(self.surface, self.frame, self.force_frame)
 
     @cached_property
     def normal_force(self):

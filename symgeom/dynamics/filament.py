@@ -53,6 +53,7 @@ import io
 import os
 import sys
 from dataclasses import asdict, dataclass
+from functools import cached_property
 from typing import Callable
 
 import numpy as np
@@ -445,10 +446,12 @@ class Filament:
         k2 = J["x_ss"] ** 2 + J["y_ss"] ** 2 + J["z_ss"] ** 2
         return float(self.weights @ (self.params.A / 2 * k2 + self.params.C / 2 * Om**2))
 
-    @property
+    @cached_property
     def weights(self) -> np.ndarray:
-        """Clenshaw-Curtis quadrature weights of the solver's Chebyshev points (int f ds = w @ f)."""
-        return clenshaw_curtis(self.params.n, self.params.L)
+        """Clenshaw-Curtis quadrature weights of the solver's Chebyshev points (int f ds = w @ f), read-only."""
+        w = clenshaw_curtis(self.params.n, self.params.L)
+        w.flags.writeable = False
+        return w
 
     def length(self, rep) -> float:
         """Length int |r'| ds of a state (values or representation), Clenshaw-Curtis quadrature."""

@@ -30,6 +30,7 @@ import mpmath
 import sympy as sp
 
 from .jets import InverseSymbol, RootSymbol
+from .parsing import to_sympy
 
 __all__ = ["ZeroTest", "compact", "trig_reduce", "nonzero_somewhere", "expand_poly", "exact_zero", "rationalize", "reduce_roots", "normal", "prove_zero", "precheck", "roots_in",
            "inverses_in", "clear_inverses"]
@@ -58,7 +59,7 @@ class ZeroTest:
 
 
 def roots_in(expr) -> list[RootSymbol]:
-    rs = [s for s in sp.sympify(expr).free_symbols if isinstance(s, RootSymbol)]
+    rs = [s for s in to_sympy(expr).free_symbols if isinstance(s, RootSymbol)]
     rs.sort(key=sp.default_sort_key)
     return rs
 
@@ -70,7 +71,7 @@ def rationalize(expr, _cache=None):
     ``sin x -> 2t/(1+t^2)``, ``cos x -> (1-t^2)/(1+t^2)`` with ``t = tan(x/2)``;
     ``exp(x) -> E``, ``sinh x -> (E - 1/E)/2`` etc. with ``E = exp(x)``.
     """
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     cache = _cache if _cache is not None else {"t": {}, "e": {}, "subs": {}}
     if not expr.has(*_TRIG, *_HYP, sp.exp):
         return expr, cache["subs"]
@@ -114,7 +115,7 @@ def trig_symbols(expr, _cache=None):
     Returns ``(expr2, cache)``; ``cache["pairs"]`` lists the (S, C) pairs whose relation
     :func:`exact_zero` applies.
     """
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     cache = _cache if _cache is not None else {"sc": {}, "e": {}, "pairs": [], "subs": {}}
     if not expr.has(*_TRIG, *_HYP, sp.exp):
         return expr, cache
@@ -180,7 +181,7 @@ def reduce_roots(expr):
     Returns an expression equal to ``expr`` in which no RootSymbol appears to a power other than 1
     and none in a denominator.
     """
-    expr = sp.together(clear_inverses(sp.sympify(expr)))
+    expr = sp.together(clear_inverses(to_sympy(expr)))
     num, den = sp.fraction(expr)
     roots = roots_in(expr)
     for w in roots:
@@ -243,7 +244,7 @@ def trig_reduce(expr):
     >>> trig_reduce(R**2 * sp.sin(t)**2 + R**2 * sp.cos(t)**2)
     R**2
     """
-    expr = sp.together(sp.sympify(expr))
+    expr = sp.together(to_sympy(expr))
     num, den = sp.fraction(expr)
     num = _reduce_cos_squares(expand_poly(num))
     den = _reduce_cos_squares(expand_poly(den))
@@ -263,7 +264,7 @@ def compact(expr):
 
 def nonzero_somewhere(expr, *, seed: int = 1) -> bool:
     """True if ``expr`` is nonzero at a random rational point (a proof that it is not identically zero)."""
-    expr = clear_inverses(sp.sympify(expr))
+    expr = clear_inverses(to_sympy(expr))
     roots = roots_in(expr)
     expr = expr.xreplace({w: sp.sqrt(w.square) for w in roots})
     rng = random.Random(seed)
@@ -295,14 +296,14 @@ def normal(expr):
 
 
 def inverses_in(expr) -> list[InverseSymbol]:
-    us = [s for s in sp.sympify(expr).free_symbols if isinstance(s, InverseSymbol)]
+    us = [s for s in to_sympy(expr).free_symbols if isinstance(s, InverseSymbol)]
     us.sort(key=sp.default_sort_key)
     return us
 
 
 def clear_inverses(expr):
     """Replace every InverseSymbol ``u`` by ``1/u.of`` (for display and evaluation)."""
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     us = inverses_in(expr)
     if not us:
         return expr
@@ -319,7 +320,7 @@ def _multiply_out_inverses(num):
 
 
 def _numerator_coeffs(expr):
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     if inverses_in(expr):
         expr = _multiply_out_inverses(expr)
     cache = {"t": {}, "e": {}, "subs": {}}
@@ -348,7 +349,7 @@ def precheck(expr, *, points: int = 3, seed: int = 0, dps: int = 60, tol=None) -
     This is a pre-check, never a proof.  RootSymbols are evaluated as the positive square root of
     their square at the same point.  Points where the expression is singular are skipped.
     """
-    expr = clear_inverses(sp.sympify(expr))
+    expr = clear_inverses(to_sympy(expr))
     rng = random.Random(seed)
     roots = roots_in(expr)
     dummies = [sp.Dummy(w.name) for w in roots]
@@ -415,7 +416,7 @@ def expand_poly(expr):
     from sympy.polys.domains import QQ
     from sympy.polys.rings import ring
 
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     if expr.is_Atom:
         return expr
     e2, back = _symbolize(expr)
@@ -463,7 +464,7 @@ def exact_zero(expr) -> bool | None:
     from sympy.polys.fields import field
     from sympy.polys.domains import QQ
 
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     cache = {"sc": {}, "e": {}, "pairs": [], "subs": {}}
     expr, _ = trig_symbols(expr, cache)
     inv = inverses_in(expr)
@@ -545,7 +546,7 @@ def prove_zero(expr, *, pre: bool = False) -> ZeroTest:
             if not r.proved:
                 return r
         return ZeroTest("proved", METHOD_RING)
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     if expr == 0:
         return ZeroTest("proved", "exact: identically zero")
     if pre and not precheck(expr):

@@ -46,3 +46,9 @@ class FrameError(SymgeomError, ValueError):
 class DynamicsError(SymgeomError, RuntimeError):
     """A dynamical run cannot continue (non-finite state, blow-up, inconsistent data); the last good
     state is attached as ``err.state``."""
+
+
+class ParseError(SymgeomError, ValueError):
+    """A string given as an expression is not in symgeom's restricted expression language
+    (:mod:`symgeom.parsing`): the message names the offending construct.  Strings are data, never
+    code: nothing in them is executed."""

@@ -33,6 +33,7 @@ from typing import Iterable, Sequence
 import sympy as sp
 
 from .errors import JetError
+from .parsing import to_sympy
 
 __all__ = [
     "JetSymbol",
@@ -144,7 +145,7 @@ class RootSymbol(sp.Symbol):
     def __new__(cls, name: str, square, **assumptions):
         assumptions.setdefault("positive", True)
         obj = sp.Symbol.__xnew__(cls, name, **assumptions)
-        obj.square = sp.sympify(square)
+        obj.square = to_sympy(square)
         return obj
 
     def __getnewargs_ex__(self):
@@ -181,7 +182,7 @@ class InverseSymbol(sp.Symbol):
     def __new__(cls, name: str, of, **assumptions):
         assumptions.setdefault("positive", True)
         obj = sp.Symbol.__xnew__(cls, name, **assumptions)
-        obj.of = sp.sympify(of)
+        obj.of = to_sympy(of)
         return obj
 
     def __getnewargs_ex__(self):
@@ -231,7 +232,7 @@ def total_diff(expr, coord: sp.Symbol, n: int = 1):
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(lambda e: total_diff(e, coord, n))
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     for _ in range(n):
         out = sp.diff(expr, coord)
         for s in _derivable_symbols(expr):
@@ -244,7 +245,7 @@ def total_diff(expr, coord: sp.Symbol, n: int = 1):
 
 def jets_of(expr) -> list[JetSymbol]:
     """The jet symbols in ``expr``, sorted canonically."""
-    js = [s for s in sp.sympify(expr).free_symbols if isinstance(s, JetSymbol)]
+    js = [s for s in to_sympy(expr).free_symbols if isinstance(s, JetSymbol)]
     js.sort(key=lambda s: (s.function, s.order, s.orders, s.name))
     return js
 
@@ -259,7 +260,7 @@ def to_functions(expr):
         else:
             args = [(c, k) for c, k in zip(s.coords, s.orders) if k]
             reps[s] = sp.Derivative(f, *args)
-    return sp.sympify(expr).xreplace(reps)
+    return to_sympy(expr).xreplace(reps)
 
 
 def from_functions(expr, coords: Iterable[sp.Symbol] | None = None):
@@ -271,7 +272,7 @@ def from_functions(expr, coords: Iterable[sp.Symbol] | None = None):
     >>> from_functions(f.diff(x, 2) + f)
     f + f_xx
     """
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     reps = {}
     for d in expr.atoms(sp.Derivative):
         f = d.expr

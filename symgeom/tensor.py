@@ -34,6 +34,7 @@ from typing import Callable, Sequence
 import sympy as sp
 
 from .errors import IndexPositionError
+from .parsing import to_sympy
 
 __all__ = ["Tensor"]
 
@@ -106,7 +107,7 @@ class Tensor:
                     seq = seq[i]
                 return seq
             data = {k: get(components, k) for k in keys}
-        self._c = {k: (sp.ImmutableMatrix(v) if isinstance(v, sp.MatrixBase) else sp.sympify(v))
+        self._c = {k: (sp.ImmutableMatrix(v) if isinstance(v, sp.MatrixBase) else to_sympy(v))
                    for k, v in data.items()}
 
     # ------------------------------------------------------------------ basic access
@@ -169,7 +170,7 @@ class Tensor:
     def __mul__(self, scalar):
         if isinstance(scalar, Tensor):
             return self.otimes(scalar)
-        scalar = sp.sympify(scalar)
+        scalar = to_sympy(scalar)
         return self._new({k: v * scalar for k, v in self._c.items()}, self.indices)
 
     __rmul__ = __mul__

@@ -35,6 +35,7 @@ from typing import Mapping
 import sympy as sp
 
 from .errors import SymgeomError
+from .parsing import to_sympy
 
 __all__ = [
     "DimensionError",
@@ -361,7 +362,7 @@ def dim(expr, registry: DimensionRegistry) -> Dim:
     'force'
     """
     off = []
-    d = _dim(sp.sympify(expr), registry, off)
+    d = _dim(to_sympy(expr), registry, off)
     if off:
         a, da, b, db = off[0]
         raise DimensionError(f"inhomogeneous sum: term '{sp.sstr(b)}' has dimension {db} but '{sp.sstr(a)}' has {da}")
@@ -383,7 +384,7 @@ class Homogeneity:
 
 
 def _terms(e):
-    e = sp.sympify(e)
+    e = to_sympy(e)
     return list(e.args) if isinstance(e, sp.Add) else [e]
 
 
@@ -406,11 +407,11 @@ def check_homogeneous(expr_or_equation, registry: DimensionRegistry) -> Homogene
     if isinstance(x, sp.Matrix):
         x = [c for c in x if c != 0]
     if isinstance(x, tuple) and len(x) == 2:
-        lhs, rhs = sp.sympify(x[0]), sp.sympify(x[1])
+        lhs, rhs = to_sympy(x[0]), to_sympy(x[1])
     elif isinstance(x, sp.core.relational.Relational):
         lhs, rhs = x.lhs, x.rhs
     else:
-        lhs, rhs = None, sp.sympify(x)
+        lhs, rhs = None, to_sympy(x)
     try:
         if lhs is None:
             terms = _terms(rhs)

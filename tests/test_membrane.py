@@ -276,7 +276,8 @@ def test_cli_derive(capsys):
     assert main(["derive", "membrane", "--energy", "tether", "--chart", "cylinder", "--latex"]) == 0
     assert "\\gamma" in capsys.readouterr().out
     assert main(["derive", "membrane", "--energy", "kappa*H**2 + x", "--param", "kappa"]) == 2
-    assert "undeclared symbols x" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "undeclared name 'x'" in err and "--param x" in err
     assert main(["derive", "membrane", "--energy", "helfrich", "--chart", "nochart"]) == 2
     assert "unknown chart" in capsys.readouterr().err
     assert main(["derive", "membrane", "--energy", "nonsense"]) == 2

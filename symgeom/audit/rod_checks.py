@@ -17,6 +17,7 @@ from ..geometry.surface import cross, dot
 from ..jets import total_diff, unknown
 from ..verify.registry import Numeric
 from .checks import AuditError, parse_form, sym
+from ..parsing import to_sympy
 
 R_NUM = 1.3
 
@@ -173,7 +174,7 @@ def _strain_coeffs(expr):
 
 def _by_name(expr, values: dict):
     """Substitute numbers for symbols by *name* (parsed forms and parameters may differ in assumptions)."""
-    e = sp.sympify(expr)
+    e = to_sympy(expr)
     return e.xreplace({x: values[x.name] for x in e.free_symbols if x.name in values})
 
 

@@ -32,6 +32,7 @@ import sympy as sp
 
 from ..errors import SpecError
 from .spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
+from ..parsing import to_sympy
 
 __all__ = ["Entry", "entries", "get", "membrane_monge", "membrane_axisymmetric", "filament_rft", "tube",
            "membrane_expressions",
@@ -57,7 +58,7 @@ def azimuth_free(expr, phi):
     SpecError
         If the result still depends on phi (the quantity is not axisymmetric).
     """
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     if not expr.has(phi):
         return expr
     s, c = sp.Dummy("s"), sp.Dummy("c")
@@ -251,7 +252,7 @@ def filament_rft(energy=None, name: str = "filament_rft", title: str = "") -> Mo
            "Coefficients of the tension equation a2 Lambda'' + a1 Lambda' + a0 Lambda = rhs.", "LambdaEqn",
            "TensionCoefficients"),
         *([fn("spin_rate", [spin], "rhs", "Spin rate omega_3 = C Omega3'/zeta_r.", "tanmbal")]
-          if sp.sympify(eq.spin_rate) != 0 else []),
+          if to_sympy(eq.spin_rate) != 0 else []),
         fn("twist_rate", [twist], "rhs", "Twist rate d_t Omega_3 = omega_3' + r' x r'' . (d_t r)'.", "twisteqn"),
         fn("rft_rhs", v + [twist] + tens[1:], "rhs",
            "Velocity, twist rate and tension-equation coefficients at once (one common-subexpression "

@@ -33,6 +33,7 @@ from collections import Counter
 import sympy as sp
 
 from ..errors import SpecError
+from ..parsing import to_sympy
 
 __all__ = ["NumPyCodePrinter", "cse", "count_flops", "CSE_PREFIX"]
 
@@ -52,7 +53,7 @@ class NumPyCodePrinter:
     """Print SymPy expressions as NumPy code text (see the module docstring for the rules)."""
 
     def doprint(self, expr) -> str:
-        return self._p(sp.sympify(expr))[0]
+        return self._p(to_sympy(expr))[0]
 
     # each _p returns (text, precedence)
     def _p(self, e):
@@ -229,5 +230,5 @@ def count_flops(expr) -> dict:
         for a in e.args:
             walk(a)
 
-    walk(sp.sympify(expr))
+    walk(to_sympy(expr))
     return dict(c)

@@ -40,6 +40,7 @@ import sympy as sp
 from .._version import __version__
 from ..errors import SpecError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol
+from ..parsing import to_sympy
 
 __all__ = ["Input", "Output", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES", "DEFAULT_TEMPLATE",
            "jet_symbols", "jet_units", "jet_inputs"]
@@ -95,7 +96,7 @@ def jet_symbols(exprs) -> tuple:
     """
     syms = set()
     for e in exprs:
-        for s in sp.sympify(e).free_symbols:
+        for s in to_sympy(e).free_symbols:
             if isinstance(s, JetSymbol):
                 syms.add(s)
             for attr in ("square", "of"):
@@ -176,7 +177,7 @@ class Output:
     def __post_init__(self):
         _check_name("output", self.name)
         try:
-            e = sp.sympify(self.expr)
+            e = to_sympy(self.expr)
         except (sp.SympifyError, TypeError) as exc:
             raise SpecError(f"output {self.name!r}: not a sympy expression ({exc})") from None
         if isinstance(e, sp.MatrixBase) or not isinstance(e, sp.Expr) or e.is_Relational:

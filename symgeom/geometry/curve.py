@@ -44,6 +44,7 @@ from ..algebra import prove_zero
 from ..errors import FrameError, SymgeomError
 from ..jets import JetSymbol, RootSymbol, jets_of, total_diff, unknown
 from .surface import cross, dot
+from ..parsing import to_sympy
 
 __all__ = ["Curve", "CurveError", "generic_curve", "circle", "helix", "closed_root"]
 
@@ -70,7 +71,7 @@ def closed_root(name: str, square, reuse=()):
     >>> closed_root('w', 4 * a**2), closed_root('w', 1 + a**2), closed_root('w', a**2 + a**4)
     (2*a, w, w*a)
     """
-    sq = sp.sympify(square)
+    sq = to_sympy(square)
     if sq.has(*_TRANSCENDENTAL):
         sq = sp.cancel(sp.trigsimp(sp.cancel(sq)))
     else:
@@ -83,7 +84,7 @@ def closed_root(name: str, square, reuse=()):
     outside, inside = sp.S.One, sp.S.One
     for part, power in ((num, 1), (den, -1)):
         coeff, factors = sp.factor_list(part)
-        o, i = sp.S.One, sp.sympify(coeff)
+        o, i = sp.S.One, to_sympy(coeff)
         if i.is_Rational and i > 0 and sp.sqrt(i).is_Rational:
             o, i = sp.sqrt(i), sp.S.One
         for f, m in factors:
@@ -104,7 +105,7 @@ def closed_root(name: str, square, reuse=()):
 
 
 def _vec(v):
-    return sp.ImmutableMatrix([sp.sympify(e) for e in v])
+    return sp.ImmutableMatrix([to_sympy(e) for e in v])
 
 
 class Curve:
@@ -208,7 +209,7 @@ class Curve:
         """
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.applyfunc(self.tidy))
-        expr = sp.sympify(expr)
+        expr = to_sympy(expr)
         if self.jets or not expr.has(*_TRANSCENDENTAL) or sp.count_ops(expr) > 300:
             return expr
         return sp.factor_terms(sp.cancel(sp.trigsimp(sp.cancel(expr))))
@@ -240,7 +241,7 @@ class Curve:
         sq = dot(c, c)
         if all(sp.expand(e) == 0 for e in c) or prove_zero(sq).proved:
             return sp.S.Zero
-        return closed_root("wcross", sq, reuse=[self.speed] + [f for f in sp.sympify(self.speed).free_symbols])
+        return closed_root("wcross", sq, reuse=[self.speed] + [f for f in to_sympy(self.speed).free_symbols])
 
     @cached_property
     def is_straight(self) -> bool:
@@ -312,14 +313,14 @@ class Curve:
 
         ``values`` give constants by name.  Jets must not remain.
         """
-        e = sp.sympify(expr) if not isinstance(expr, sp.MatrixBase) else expr
+        e = to_sympy(expr) if not isinstance(expr, sp.MatrixBase) else expr
         for _ in range(3):
             roots = [s for s in e.free_symbols if isinstance(s, RootSymbol)]
             if not roots:
                 break
             e = e.xreplace({w: sp.sqrt(w.square) for w in roots})
         subs = {s: values[s.name] for s in e.free_symbols if s.name in values and s != self.parameter}
-        e = e.xreplace({k: sp.sympify(v) for k, v in subs.items()})
+        e = e.xreplace({k: to_sympy(v) for k, v in subs.items()})
         left = [s for s in e.free_symbols if s != self.parameter]
         if left:
             raise CurveError(f"curve {self.name!r}: values missing for {sorted(map(str, left))}")

@@ -58,6 +58,7 @@ from ..algebra import prove_zero
 from ..errors import FrameError
 from ..jets import total_diff, unknown
 from .curve import Curve
+from ..parsing import to_sympy
 from .reconstruct import (Reconstruction, ReconstructionOptions, Transport, bishop_transport,  # noqa: F401
                           circlehelix_paths, constant_strain_solution, helix_parameters,
                           precessing_strain_solution, reconstruct)
@@ -74,7 +75,7 @@ S, T = sp.symbols("s t", real=True)
 
 def _vec(v):
     try:
-        comps = [sp.sympify(e) for e in v]
+        comps = [to_sympy(e) for e in v]
     except TypeError:
         raise FrameError(f"a director must be a 3-vector, got {v!r}") from None
     if len(comps) != 3:
@@ -154,7 +155,7 @@ class DirectorFrame:
         object.__setattr__(self, "directors", (_vec(d1), _vec(d2), _vec(d3)))
         object.__setattr__(self, "parameter", parameter)
         object.__setattr__(self, "time", time)
-        object.__setattr__(self, "speed", sp.sympify(speed))
+        object.__setattr__(self, "speed", to_sympy(speed))
         object.__setattr__(self, "rules", dict(rules or {}))
         if check:
             for lab, res in zip(self._LABELS, self.orthonormality_residuals):

@@ -38,6 +38,7 @@ from ..errors import SymgeomError
 from ..jets import unknown
 from ..tensor import Tensor
 from .surface import Surface, cross, dot
+from ..parsing import to_sympy
 
 __all__ = ["SurfaceVelocity", "VelocityError", "generic_velocity", "rigid_velocity"]
 
@@ -76,14 +77,14 @@ class SurfaceVelocity:
         if not isinstance(surface, Surface):
             raise VelocityError(f"a surface velocity needs a Surface, got {type(surface).__name__}")
         try:
-            tang = [sp.sympify(v) for v in tangential]
+            tang = [to_sympy(v) for v in tangential]
         except TypeError:
             raise VelocityError(f"tangential components must be a pair, got {tangential!r}") from None
         if len(tang) != 2:
             raise VelocityError(f"chart {surface.name!r}: a tangential velocity has 2 components, got {len(tang)}")
         object.__setattr__(self, "surface", surface)
         object.__setattr__(self, "tangential", tuple(tang))
-        object.__setattr__(self, "normal", sp.sympify(normal))
+        object.__setattr__(self, "normal", to_sympy(normal))
         object.__setattr__(self, "name", name or "V")
 
     def __setattr__(self, key, value):

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..errors import FrameError
+from ..parsing import to_sympy
 
 __all__ = ["ReconstructionOptions", "Reconstruction", "reconstruct", "constant_strain_solution",
            "precessing_strain_solution", "helix_parameters", "Transport", "bishop_transport",
@@ -98,7 +99,7 @@ def _strain_function(strains, parameter=None):
         if callable(c) and not isinstance(c, sp.Basic):
             fs.append(lambda s, c=c: np.broadcast_to(np.asarray(c(s), dtype=float), np.shape(s)))
             continue
-        e = sp.sympify(c)
+        e = to_sympy(c)
         free = e.free_symbols
         if parameter is None and len(free) > 1:
             raise FrameError(f"strain {e} has free symbols {sorted(map(str, free))}; give numbers for constants")

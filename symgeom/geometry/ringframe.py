@@ -31,6 +31,7 @@ import sympy as sp
 from ..algebra import prove_zero
 from ..errors import ChartError
 from .surface import Surface
+from ..parsing import to_sympy
 
 __all__ = ["ExprFrame", "JetRingFrame", "frame"]
 
@@ -62,11 +63,11 @@ class ExprFrame:
         return self.S.simp(p)
 
     def lift(self, expr):
-        return self.S.simp(sp.sympify(expr))
+        return self.S.simp(to_sympy(expr))
 
     def expr(self, p):
         """For display: a component that is provably zero is returned as 0."""
-        p = sp.sympify(p)
+        p = to_sympy(p)
         if p != 0 and sp.count_ops(p) < 400 and prove_zero(p).proved:
             return sp.S.Zero
         return p
@@ -143,7 +144,7 @@ class JetRingFrame(ExprFrame):
         self.S = S
         base = [S.metric, S.second_form, sp.ImmutableMatrix(
             [S.christoffel[c][a][b] for c in range(2) for a in range(2) for b in range(2)])]
-        exprs = [sp.sympify(e) for e in exprs]
+        exprs = [to_sympy(e) for e in exprs]
         funcs = {}
         for e in base + exprs + [S.position]:
             for j in jets_of(e):
@@ -156,7 +157,7 @@ class JetRingFrame(ExprFrame):
                     self._jet_ix[j] = len(gens)
                     gens.append(j)
         self._w = S.sqrt_g.free_symbols
-        self.w = next(s for s in sp.sympify(S.sqrt_g).free_symbols if isinstance(s, RootSymbol))
+        self.w = next(s for s in to_sympy(S.sqrt_g).free_symbols if isinstance(s, RootSymbol))
         self.u = S.inv_det_metric
         trig, self._back = {}, {}
         others = set()
@@ -202,7 +203,7 @@ class JetRingFrame(ExprFrame):
     # ---------------------------------------------------------------- conversion
     def lift(self, expr):
         """An expression (polynomial in the generators) as a reduced ring element."""
-        expr = sp.sympify(expr)
+        expr = to_sympy(expr)
         if self._trig:
             expr = expr.xreplace(self._trig)
         try:

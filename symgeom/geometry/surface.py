@@ -36,9 +36,10 @@ from typing import Iterable, Sequence
 import sympy as sp
 
 from ..algebra import clear_inverses, expand_poly, nonzero_somewhere, prove_zero, reduce_roots, roots_in, trig_reduce
-from ..errors import ChartError, SingularPointError
+from ..errors import ChartError, SingularPointError, SymgeomError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol, jets_of, total_diff
 from ..tensor import Tensor
+from ..parsing import parse_expression, symbol_name, to_sympy
 
 __all__ = ["Surface", "cross", "dot"]
 
@@ -55,15 +56,38 @@ def dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
+def _string_namespace(coords, symbols, name) -> dict:
+    """Names a string component may use: the coordinates and the caller's ``symbols``, by name."""
+    table = {}
+    for s in symbols:
+        if not isinstance(s, sp.Symbol):
+            raise ChartError(f"chart {name!r}: symbols must be sympy Symbols, got {s!r}")
+        table[s.name] = s
+    for c in coords:
+        table[c.name] = c
+    return table
+
+
+def _component(value, table: dict, what: str):
+    """A position component or hint: strings through the safe parser (new names become parameters)."""
+    if isinstance(value, str):
+        return parse_expression(value, table, what=what, undeclared="symbol")
+    return to_sympy(value, what)
+
+
 class Surface:
     """An immutable parametrized surface r(xi^1, xi^2) in R^3.
 
     Parameters
     ----------
-    position : sequence of 3 expressions
-        Cartesian components of r, in terms of the coordinates, parameters and jet symbols.
-    coords : pair of Symbols
+    position : sequence of 3 expressions or strings
+        Cartesian components of r, in terms of the coordinates, parameters and jet symbols.  A
+        string is read by the safe parser (:mod:`symgeom.parsing`: numbers, names, ``+ - * / **``,
+        sin, cos, exp, sqrt, ...; never executed); its names are the coordinates, ``symbols`` and
+        the symbols of the other components, and any other name becomes a new parameter.
+    coords : pair of Symbols or names
         The coordinates (xi^1, xi^2); their order fixes the orientation n = t_1 x t_2 / |...|.
+        A name becomes a real Symbol.
     name : str, optional
         Name used in error messages and reports.
     sqrt_g : expression, optional
@@ -73,6 +97,9 @@ class Surface:
         Free-text description of the coordinate ranges (for reports).
     singular : callable, optional
         ``singular(point) -> str | None`` naming a coordinate singularity at a point.
+    symbols : iterable of Symbols, optional
+        Symbols (e.g. with assumptions, ``Symbol('R', positive=True)``) that names in string
+        components refer to.
 
     Raises
     ------
@@ -87,21 +114,36 @@ class Surface:
     >>> P = Surface([u, v, 0], (u, v), name='plane')
     >>> P.mean_curvature
     0
+    >>> Surface(["R*sin(u)*cos(v)", "R*sin(u)*sin(v)", "R*cos(u)"], ("u", "v")).gaussian_curvature
+    R**(-2)
     """
 
     def __init__(self, position, coords, *, name: str | None = None, sqrt_g=None,
-                 domain: dict | None = None, singular=None):
+                 domain: dict | None = None, singular=None, symbols=()):
         name = name or "surface"
+        if isinstance(position, str):
+            raise ChartError(f"chart {name!r}: position must be a sequence of 3 components, got the string "
+                             f"{position!r}")
         try:
             comps = list(position)
         except TypeError:
             raise ChartError(f"chart {name!r}: position must be a sequence of 3 components, got {position!r}")
         if len(comps) != 3:
             raise ChartError(f"chart {name!r}: position vector must have 3 components, got {len(comps)}")
-        coords = tuple(coords)
+        try:
+            coords = tuple(sp.Symbol(symbol_name(c, f"chart {name!r}: coordinate"), real=True)
+                           if isinstance(c, str) else c for c in coords)
+        except TypeError:
+            raise ChartError(f"chart {name!r}: need two distinct coordinate symbols, got {coords!r}") from None
         if len(coords) != 2 or not all(isinstance(c, sp.Symbol) for c in coords) or coords[0] == coords[1]:
             raise ChartError(f"chart {name!r}: need two distinct coordinate symbols, got {coords!r}")
-        r = sp.ImmutableMatrix([sp.sympify(c) for c in comps])
+        table = _string_namespace(coords, symbols, name)
+        for c in comps:  # symbols of the components given as SymPy objects, so strings share them
+            if not isinstance(c, str):
+                table.update({x.name: x for x in to_sympy(c, f"chart {name!r}: position").free_symbols
+                              if x.name not in table})
+        r = sp.ImmutableMatrix([_component(c, table, f"chart {name!r}: position[{i}]") for i, c in enumerate(comps)])
+        table.update({x.name: x for x in r.free_symbols if x.name not in table})
         object.__setattr__(self, "position", r)
         object.__setattr__(self, "coords", coords)
         object.__setattr__(self, "name", name)
@@ -114,7 +156,8 @@ class Surface:
         NN = dot(N, N)
         if all(sp.expand(e) == 0 for e in N) or (not nonzero_somewhere(NN) and prove_zero(NN).proved):
             raise ChartError(f"chart {name!r}: degenerate parametrization, t_1 x t_2 vanishes identically")
-        object.__setattr__(self, "_sqrt_g_hint", None if sqrt_g is None else sp.sympify(sqrt_g))
+        hint = None if sqrt_g is None else _component(sqrt_g, table, f"chart {name!r}: sqrt_g")
+        object.__setattr__(self, "_sqrt_g_hint", hint)
 
     def __setattr__(self, key, value):
         raise AttributeError(f"Surface is immutable (cannot set {key!r})")
@@ -146,7 +189,7 @@ class Surface:
         """
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.applyfunc(self.simp))
-        expr = sp.sympify(expr)
+        expr = to_sympy(expr)
         if self.polynomial_mode:
             return expand_poly(expr)
         return self._simp_base(expr)
@@ -202,11 +245,12 @@ class Surface:
         if hint is not None:
             if not prove_zero(hint**2 - G).proved:
                 raise ChartError(f"chart {self.name!r}: supplied sqrt_g = {hint} does not square to det g = {G}")
+            self._check_hint_sign(hint)
             return hint
         # take square factors of g out of the root (taken positive: the chart's domain is where
         # they are, e.g. a radius rho > 0 or sin(theta) > 0); the square-free rest becomes sqrtg
         coeff, factors = sp.factor_list(G)
-        outside, inside = sp.S.One, sp.sympify(coeff)
+        outside, inside = sp.S.One, to_sympy(coeff)
         for f, m in factors:
             outside *= f ** (m // 2)
             inside *= f ** (m % 2)
@@ -218,11 +262,34 @@ class Surface:
             return outside * s
         return outside * RootSymbol("sqrtg", sp.expand(inside))
 
+    def _check_hint_sign(self, hint):
+        """Refuse a negative root: n = t_1 x t_2 / sqrt(g) would silently point the other way.
+
+        The sign is read at a generic sample point (coordinates 3/7 and 5/11, parameters and jets
+        positive), where a hint that squares to det g is +-|t_1 x t_2|.
+        """
+        syms = sorted(hint.free_symbols | self.position.free_symbols, key=sp.default_sort_key)
+        point = {}
+        for k, x in enumerate(syms):
+            if x == self.coords[0]:
+                point[x] = sp.Rational(3, 7)
+            elif x == self.coords[1]:
+                point[x] = sp.Rational(5, 11)
+            else:
+                point[x] = 1 + sp.Rational(k + 1, 13)
+        val = sp.N(hint.xreplace(point), 20)
+        if val.is_real and val.is_number and val < 0:
+            raise ChartError(
+                f"chart {self.name!r}: supplied sqrt_g = {hint} is negative at the sample point "
+                f"{ {str(k): str(v) for k, v in point.items()} } ({float(val):.6g}); sqrt_g must be the positive root "
+                f"|t_1 x t_2|, or the normal n = t_1 x t_2 / sqrt(g) flips.  To reverse the orientation, swap the "
+                f"coordinates")
+
     @cached_property
     def polynomial_mode(self) -> bool:
         """True when sqrt(g) is not a closed form: quantities are then kept as expanded polynomials
         in (jets, parameters, ``sqrtg``, ``ginv``) with ``sqrtg**2 = g`` and ``ginv = 1/g``."""
-        return any(isinstance(s, RootSymbol) for s in sp.sympify(self.sqrt_g).free_symbols)
+        return any(isinstance(s, RootSymbol) for s in to_sympy(self.sqrt_g).free_symbols)
 
     @cached_property
     def inv_det_metric(self):
@@ -410,34 +477,93 @@ class Surface:
 
     # ------------------------------------------------------------------ evaluation
     def evaluate(self, expr, point: dict, **values):
-        """Evaluate ``expr`` numerically at a coordinate point (dict coordinate -> value).
+        """Evaluate ``expr`` numerically at a coordinate point.
 
-        ``values`` give parameters and jets (by name).  Raises SingularPointError where the
-        metric degenerates (e.g. the pole of a sphere) instead of returning nan.
+        Parameters
+        ----------
+        expr : SymPy expression or str
+            A quantity of this chart; a string is read by the safe parser with the chart's names
+            (coordinates, parameters, jets).  Symbols are matched by name, so a user's own
+            ``Symbol('theta')`` is the chart's theta whatever its assumptions.
+        point : dict
+            Coordinate (Symbol or name) -> number, for both coordinates.
+        **values
+            Every parameter and jet the quantity or the metric depends on, by name.
+
+        Returns
+        -------
+        sympy.Float
+            The value to 20 digits.
+
+        Raises
+        ------
+        ChartError
+            A coordinate or a parameter value is missing, a name is unknown (with the nearest
+            valid one), or a value is not a finite number.
+        SingularPointError
+            Where the metric degenerates (e.g. the pole of a sphere) or the quantity is singular,
+            instead of returning nan.
+
+        Examples
+        --------
+        >>> from symgeom.geometry import charts
+        >>> S = charts.sphere()
+        >>> S.evaluate(S.mean_curvature, {"theta": 0.5, "phi": 0.3}, R=2)
+        -0.50000000000000000000
         """
-        subs = {}
+        names = {c.name: c for c in self.coords}
+        for x in self.position.free_symbols | self.det_metric.free_symbols:
+            if not isinstance(x, (RootSymbol, InverseSymbol)):
+                names.setdefault(x.name, x)
+        if isinstance(expr, str):
+            expr = parse_expression(expr, names, what=f"chart {self.name!r}: evaluate",
+                                    hint=f" (names of this chart: {', '.join(sorted(names))})")
+        else:
+            expr = to_sympy(expr, f"chart {self.name!r}: evaluate")
+        if not isinstance(point, dict):
+            raise ChartError(f"chart {self.name!r}: the point must be a dict coordinate -> value, got {point!r}")
+        given = {}
+        for k, v in point.items():
+            key = k.name if isinstance(k, sp.Symbol) else k
+            if not isinstance(key, str) or key not in names or names[key] not in self.coords:
+                raise ChartError(f"chart {self.name!r}: {k!r} is not a coordinate of the chart (coordinates: "
+                                 f"{', '.join(c.name for c in self.coords)}){_nearest(str(k), [c.name for c in self.coords])}")
+            given[key] = _finite_number(v, f"chart {self.name!r}: coordinate {key}")
         for c in self.coords:
-            if c not in point and c.name not in point:
+            if c.name not in given:
                 raise ChartError(f"chart {self.name!r}: evaluation point lacks coordinate {c}")
-            subs[c] = point.get(c, point.get(c.name))
-        allsyms = set(sp.sympify(expr).free_symbols) | set(self.det_metric.free_symbols)
-        for s in allsyms:
-            if s in subs or isinstance(s, RootSymbol):
-                continue
-            if s.name in values:
-                subs[s] = values[s.name]
+        needed = {x.name for x in (expr.free_symbols | self.det_metric.free_symbols)
+                  if not isinstance(x, (RootSymbol, InverseSymbol))}
+        for w in roots_in(clear_inverses(expr)) + roots_in(self.det_metric):
+            needed |= {x.name for x in w.square.free_symbols if not isinstance(x, (RootSymbol, InverseSymbol))}
+        known = set(names) | needed
+        for k, v in values.items():
+            if k not in known:
+                raise ChartError(f"chart {self.name!r}: unknown parameter {k!r} (the quantity and the chart use: "
+                                 f"{', '.join(sorted(known - set(given))) or 'none'}){_nearest(k, known)}")
+            if k in given:
+                raise ChartError(f"chart {self.name!r}: {k} is a coordinate; give it in the point, not as a value")
+            given[k] = _finite_number(v, f"chart {self.name!r}: parameter {k}")
+        missing = sorted(needed - set(given))
+        if missing:
+            raise ChartError(f"chart {self.name!r}: no value for {', '.join(missing)} (pass "
+                             f"{', '.join(m + '=...' for m in missing)})")
+
+        def by_name(e):
+            return {x: given[x.name] for x in e.free_symbols if x.name in given}
         if self._singular is not None:
-            why = self._singular({c.name: subs[c] for c in self.coords})
+            why = self._singular({c.name: given[c.name] for c in self.coords})
             if why:
                 raise SingularPointError(f"chart {self.name!r}: {why}")
-        G = sp.N(self.det_metric.subs(subs), 30)
+        G = sp.N(self.det_metric.xreplace(by_name(self.det_metric)), 30)
         if G.is_number and abs(G) < 1e-24:
             raise SingularPointError(
                 f"chart {self.name!r}: the metric is degenerate at {point} (det g = 0); quantities are undefined there")
-        e = clear_inverses(sp.sympify(expr))
+        e = clear_inverses(expr)
+        subs = by_name(e)
         for w in roots_in(e):
-            subs[w] = sp.sqrt(sp.N(w.square.subs(subs), 30))
-        val = sp.N(e.subs(subs), 20)
+            subs[w] = sp.sqrt(sp.N(w.square.xreplace(by_name(w.square)), 30))
+        val = sp.N(e.xreplace(subs), 20)
         if val.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
             raise SingularPointError(f"chart {self.name!r}: {expr} is singular at {point}")
         return val
@@ -457,6 +583,31 @@ class Surface:
         J = sp.Matrix(2, 2, lambda a, b: sp.diff(old_in_new[self.coords[a]], new_coords[b]))
         S = Surface(list(r), new_coords, name=name or f"{self.name}-reparametrized", sqrt_g=sqrt_g)
         return S, J
+
+
+def _nearest(word: str, candidates) -> str:
+    import difflib
+
+    m = difflib.get_close_matches(word, sorted(candidates), n=1, cutoff=0.6)
+    return f"; did you mean {m[0]!r}?" if m else ""
+
+
+def _finite_number(value, what: str):
+    """A finite SymPy number from a user value (numbers, SymPy numbers, or a string like '1/2')."""
+    if isinstance(value, str):
+        num = parse_expression(value, (), what=what)
+    elif isinstance(value, bool):
+        raise ChartError(f"{what}: expected a number, got the bool {value!r}")
+    else:
+        try:
+            num = to_sympy(value, what)
+        except SymgeomError:
+            raise ChartError(f"{what}: expected a number, got {type(value).__name__} {value!r:.60}") from None
+    if not (isinstance(num, sp.Expr) and num.is_number):
+        raise ChartError(f"{what}: expected a number, got {value!r:.60}")
+    if num.has(sp.nan, sp.zoo, sp.oo, -sp.oo) or not sp.N(num).is_finite:
+        raise ChartError(f"{what}: {value!r} is not a finite number")
+    return num
 
 
 def roots_free(expr) -> bool:

@@ -26,6 +26,7 @@ import sympy as sp
 
 from ..errors import SymgeomError
 from ..jets import JetSymbol
+from ..parsing import to_sympy
 
 __all__ = ["NormalMode", "LinearOperator", "ModeError"]
 
@@ -79,7 +80,7 @@ class NormalMode:
         """Substitute the mode in ``expr`` (scalar or matrix) and ``expand``."""
         if isinstance(expr, sp.MatrixBase):
             return expr.applyfunc(lambda e: self.apply(e, check_linear=check_linear))
-        expr = sp.sympify(expr)
+        expr = to_sympy(expr)
         js = [s for s in expr.free_symbols if isinstance(s, JetSymbol) and s.function == self.function]
         if check_linear and js:
             lam = sp.Dummy("lam")

@@ -25,6 +25,7 @@ import sympy as sp
 
 from ..errors import SymgeomError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol
+from ..parsing import to_sympy
 
 __all__ = ["Perturbation", "PerturbationError", "expand_atoms", "taylor_coefficients"]
 
@@ -40,7 +41,7 @@ def expand_atoms(expr):
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(expand_atoms)
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     for _ in range(8):
         reps = {}
         for s in expr.free_symbols:
@@ -62,7 +63,7 @@ def taylor_coefficients(expr, eps: sp.Symbol, order: int, *, normalise=sp.cancel
     if order < 0:
         raise PerturbationError(f"order must be >= 0, got {order}")
     out = []
-    d = sp.sympify(expr)
+    d = to_sympy(expr)
     for k in range(order + 1):
         c = d.subs(eps, 0) / sp.factorial(k)
         out.append(normalise(c) if normalise else c)
@@ -111,12 +112,12 @@ class Perturbation:
         return tuple(taylor_coefficients(self.scale(expr), self.eps, order, normalise=normalise))
 
     def _atoms(self, expr):
-        return [a for a in sp.sympify(expr).free_symbols if isinstance(a, (RootSymbol, InverseSymbol))]
+        return [a for a in to_sympy(expr).free_symbols if isinstance(a, (RootSymbol, InverseSymbol))]
 
     def base_values(self, expr) -> dict:
         """The base-state substitution: every perturbation jet -> 0, eps -> 0, and each root or
         inverse atom -> its value at the base state (sqrt(square_0), 1/of_0)."""
-        e = sp.sympify(expr)
+        e = to_sympy(expr)
         syms = set(e.free_symbols)
         for a in self._atoms(e):
             syms |= (a.square if isinstance(a, RootSymbol) else a.of).free_symbols
@@ -160,7 +161,7 @@ class Perturbation:
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.rows, expr.cols, [self.first_order(e, normalise=normalise, method=method)
                                                              for e in expr])
-        e = sp.sympify(expr)
+        e = to_sympy(expr)
         if method == "terms":
             parts = self._term_parts(e, {})
         elif method == "derivatives":
@@ -266,7 +267,7 @@ class Perturbation:
         """The O(1) part (base-state value) of ``expr``."""
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.rows, expr.cols, [self.base(e, normalise=normalise) for e in expr])
-        c = sp.sympify(expr).xreplace(self.base_values(expr))
+        c = to_sympy(expr).xreplace(self.base_values(expr))
         return normalise(c) if normalise else c
 
     def is_linear(self, expr) -> bool:

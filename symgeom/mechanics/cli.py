@@ -50,29 +50,24 @@ def _energy(args):
         if args.param or args.field:
             raise en.EnergyError(f"--param/--field apply to expression energies, not to the built-in {args.energy!r}")
         return en.get(args.energy)
-    import sympy as sp
-    from sympy.parsing.sympy_parser import parse_expr
-    local = {"H": en.MEAN_CURVATURE, "K": en.GAUSSIAN_CURVATURE}
-    for s in en.PLACEHOLDERS:
-        local[s.name] = s
-    for name in args.param + args.field:
-        local[name] = sp.Symbol(name)
-    if args.energy.isidentifier() and args.energy not in local:
+    from ..parsing import symbol_name
+    for kind, names in (("param", args.param), ("field", args.field)):
+        for n in names:
+            symbol_name(n, f"--{kind} {n!r}")
+    if args.energy.isidentifier() and args.energy not in en.text_namespace(args.field, args.param):
         raise en.EnergyError(f"unknown energy {args.energy!r}; built-ins: {', '.join(en.BUILTINS)} (or an expression "
                              f"in H, K, g_ab, K_ab with --param/--field declarations)")
-    try:
-        dens = parse_expr(args.energy, local_dict=local)
-    except Exception as e:  # noqa: BLE001 - reported as an energy error
-        raise en.EnergyError(f"cannot parse energy {args.energy!r} ({type(e).__name__}: {e}); built-ins: "
-                             f"{', '.join(en.BUILTINS)}") from None
-    return en.Energy(dens, fields=tuple(args.field), parameters=tuple(args.param), name="custom")
+    dens = en.parse_density(args.energy, args.field, args.param, what="--energy",
+                            hint=" (declare it with --param {name}, or --field {name} for a function on the surface)")
+    return en.Energy(dens, fields=tuple(args.field), parameters=tuple(args.param), name="custom",
+                     formula=args.energy)
 
 
 def _show(expr, latex):
     import sympy as sp
     from ..algebra import clear_inverses, reduce_roots
     from ..jets import RootSymbol
-    e = sp.sympify(expr)
+    e = expr
     try:
         e = reduce_roots(clear_inverses(e))
         e = e.xreplace({w: sp.sqrt(w.square) for w in e.free_symbols if isinstance(w, RootSymbol)})

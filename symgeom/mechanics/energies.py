@@ -46,14 +46,15 @@ from functools import cached_property
 
 import sympy as sp
 
-from ..errors import EnergyError
+from ..errors import EnergyError, ParseError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol
+from ..parsing import parse_expression, symbol_name, to_sympy
 
 __all__ = [
     "g11", "g12", "g22", "K11", "K12", "K22", "METRIC", "CURVATURE", "DET_G", "INVERSE_METRIC",
     "MEAN_CURVATURE", "GAUSSIAN_CURVATURE", "PLACEHOLDERS", "sym_diff", "Energy",
     "soap_film", "helfrich", "spontaneous_curvature", "stretching", "tether_energy",
-    "pressure_2d", "linearize", "BUILTINS", "get",
+    "pressure_2d", "linearize", "BUILTINS", "get", "text_namespace", "parse_density",
 ]
 
 # ------------------------------------------------------------------ placeholders (immutable)
@@ -82,16 +83,68 @@ def sym_diff(expr, M, a: int, b: int):
     return sp.diff(expr, M[0, 1]) / 2
 
 
-def _sym(x, **assumptions):
+def _sym(x, what="symbol", **assumptions):
     if isinstance(x, str):
-        return sp.Symbol(x, **assumptions)
-    return sp.sympify(x)
+        return sp.Symbol(symbol_name(x, what), **assumptions)
+    return to_sympy(x, what)
+
+
+def text_namespace(fields=(), parameters=()) -> dict:
+    """Names an energy density written as a string may use.
+
+    ``H`` and ``K`` (mean and Gaussian curvature, in the placeholders), the placeholders
+    ``g_11 ... K_22``, and the declared fields and parameters (declarations win over H and K).
+
+    >>> sorted(text_namespace(parameters=("kappa",)))
+    ['H', 'K', 'K_11', 'K_12', 'K_22', 'g_11', 'g_12', 'g_22', 'kappa']
+    """
+    table = {"H": MEAN_CURVATURE, "K": GAUSSIAN_CURVATURE}
+    table.update({s.name: s for s in PLACEHOLDERS})
+    for x in tuple(fields) + tuple(parameters):
+        s = _sym(x, "declared name")
+        table[s.name] = s
+    return table
+
+
+def parse_density(text: str, fields=(), parameters=(), *, what: str = "energy density",
+                  hint: str = " (declare it as a parameter or a field: parameters=('{name}',))"):
+    """An energy density from a string, read by the safe parser (:mod:`symgeom.parsing`).
+
+    Parameters
+    ----------
+    text : str
+        An expression in H, K, the placeholders g_ab, K_ab, the declared fields and parameters,
+        numbers, ``+ - * / **`` and the parser's functions.  Nothing in it is executed.
+    fields, parameters : tuple of str or Symbol
+        Declared names.
+    what, hint : str
+        Start of error messages; text appended to an undeclared-name error (``{name}``: the name).
+
+    Returns
+    -------
+    sympy.Expr
+        In the placeholders.
+
+    Raises
+    ------
+    ParseError
+        For a construct outside the language or an undeclared name.
+
+    Examples
+    --------
+    >>> parse_density("kappa/2*(2*H)**2", parameters=("kappa",)) == 2 * sp.Symbol("kappa") * MEAN_CURVATURE**2
+    True
+    """
+    return parse_expression(text, text_namespace(fields, parameters), what=what, hint=hint)
 
 
 def _as_symbols(items, what, name):
     out = []
+    if isinstance(items, str):
+        raise EnergyError(f"energy {name!r}: {what} must be a tuple of names, got the string {items!r} "
+                          f"(write ({items!r},))")
     for s in items:
-        s = _sym(s)
+        s = _sym(s, f"energy {name!r}: {what}")
         if not isinstance(s, sp.Symbol):
             raise EnergyError(f"energy {name!r}: {what} must be symbols, got {s!r}")
         out.append(s)
@@ -104,9 +157,10 @@ class Energy:
 
     Parameters
     ----------
-    density : sympy expression
+    density : sympy expression or str
         In the placeholders ``g_11, g_12, g_22, K_11, K_12, K_22`` (use :data:`MEAN_CURVATURE`,
         :data:`GAUSSIAN_CURVATURE`, :data:`INVERSE_METRIC`), the ``fields`` and the ``parameters``.
+        A string may also use ``H`` and ``K``; it is read by :func:`parse_density` (never executed).
     fields : tuple of Symbol or str
         Functions on the surface; on a chart each becomes an unknown jet function of the chart's
         coordinates (or whatever the caller substitutes).
@@ -145,10 +199,13 @@ class Energy:
 
     def __post_init__(self):
         name = self.name
-        try:
-            dens = sp.sympify(self.density)
-        except (sp.SympifyError, TypeError) as e:
-            raise EnergyError(f"energy {name!r}: density {self.density!r} is not a sympy expression ({e})") from None
+        if isinstance(self.density, str):
+            dens = parse_density(self.density, self.fields, self.parameters, what=f"energy {name!r}")
+        else:
+            try:
+                dens = to_sympy(self.density, f"energy {name!r}: density")
+            except ParseError as e:
+                raise EnergyError(str(e)) from None
         if isinstance(dens, sp.MatrixBase) or not isinstance(dens, sp.Expr):
             raise EnergyError(f"energy {name!r}: density must be a scalar sympy expression, got {type(dens).__name__}")
         fields = _as_symbols(self.fields, "fields", name)
@@ -287,7 +344,7 @@ def spontaneous_curvature(kappa="kappa", c0="c_0") -> Energy:
     (kappa, c_0)
     """
     kappa, c0 = _sym(kappa), _sym(c0)
-    params = tuple(dict.fromkeys(list(kappa.free_symbols) + list(sp.sympify(c0).free_symbols)))
+    params = tuple(dict.fromkeys(list(kappa.free_symbols) + list(to_sympy(c0).free_symbols)))
     return Energy(kappa / 2 * (2 * MEAN_CURVATURE - c0) ** 2, parameters=params, name="spontaneous",
                   formula=f"({kappa}/2)(2H - {c0})^2")
 
@@ -343,7 +400,7 @@ def linearize(expr, phi, phi0, phi1):
     k*phi_1/phi_0
     """
     eps = sp.Dummy("eps")
-    e = sp.sympify(expr).xreplace({phi: phi0 + eps * phi1})
+    e = to_sympy(expr).xreplace({phi: phi0 + eps * phi1})
     return sp.cancel(e.xreplace({eps: 0}) + sp.diff(e, eps).xreplace({eps: 0}))
 
 

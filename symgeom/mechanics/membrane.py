@@ -37,6 +37,7 @@ from ..geometry.surface import Surface, dot
 from ..jets import unknown
 from ..tensor import Tensor
 from .energies import CURVATURE, DET_G, METRIC, Energy, tether_energy
+from ..parsing import to_sympy
 
 __all__ = [
     "MembraneMechanics", "MembraneForce", "ExprFrame", "JetRingFrame", "frame", "mechanics", "stress", "force", "normal_force", "force_across",
@@ -143,7 +144,7 @@ class MembraneMechanics:
             if key not in energy.fields:
                 raise EnergyError(f"energy {energy.name!r} has no field {k!r} (fields: "
                                   f"{', '.join(map(str, energy.fields)) or 'none'})")
-            vals[key] = sp.sympify(v)
+            vals[key] = to_sympy(v)
         for f in energy.fields:
             vals.setdefault(f, unknown(f.name, *S.coords, real=True))
         self.surface = S
@@ -171,7 +172,7 @@ class MembraneMechanics:
 
     # ------------------------------------------------------------------ placeholders -> chart
     def _split(self, expr):
-        expr = sp.together(sp.sympify(expr))
+        expr = sp.together(to_sympy(expr))
         num, den = sp.fraction(expr)
         m = 0
         while den.has(*METRIC.free_symbols):
@@ -368,7 +369,7 @@ class MembraneMechanics:
             p = conormal.lower(0) if conormal.indices == ("u",) else conormal
             p = [p[0], p[1]]
         else:
-            p = [sp.sympify(c) for c in conormal]
+            p = [to_sympy(c) for c in conormal]
             if len(p) != 2:
                 raise ChartError(f"a conormal has 2 covariant components p_a, got {conormal!r}")
         F = self.stress
@@ -499,8 +500,8 @@ def tether(kappa=None, gamma=None) -> TetherResult:
     (sqrt(2)*sqrt(kappa)/(2*sqrt(gamma)), 2*gamma, 0, 2*sqrt(2)*pi*sqrt(gamma)*sqrt(kappa))
     """
     from ..geometry import charts
-    kappa = sp.Symbol("kappa", positive=True) if kappa is None else sp.sympify(kappa)
-    gamma = sp.Symbol("gamma", positive=True) if gamma is None else sp.sympify(gamma)
+    kappa = sp.Symbol("kappa", positive=True) if kappa is None else to_sympy(kappa)
+    gamma = sp.Symbol("gamma", positive=True) if gamma is None else to_sympy(gamma)
     R = sp.Symbol("R", positive=True)
     S = charts.cylinder(R)
     M = MembraneMechanics(S, tether_energy(gamma, kappa))

@@ -45,6 +45,7 @@ from ..geometry.frames import S, T, DirectorFrame, frame_from_matrix, strain_vec
 from ..geometry.frames import euler_rod_frame as euler_frame
 from ..geometry.surface import cross, dot
 from ..jets import unknown
+from ..parsing import to_sympy
 
 __all__ = [
     "S", "T", "OMEGA", "DirectorFrame", "euler_frame", "frame_from_matrix", "strain_vector_of",
@@ -83,7 +84,7 @@ def reduce_trig(expr):
     """
     from sympy.polys.rings import ring
 
-    expr = sp.sympify(expr)
+    expr = to_sympy(expr)
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(reduce_trig)
     args = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
@@ -157,7 +158,7 @@ class RodEnergy:
 
     def __post_init__(self):
         try:
-            dens = sp.sympify(self.density)
+            dens = to_sympy(self.density)
         except (sp.SympifyError, TypeError) as e:
             raise EnergyError(f"energy density is not a sympy expression: {e}") from e
         mods = tuple(self.moduli)

@@ -7,6 +7,7 @@ Everything printed is derived (the identities behind it are in ``symgeom verify`
 from __future__ import annotations
 
 import sympy as sp
+from ..parsing import to_sympy
 
 __all__ = ["add_arguments", "main", "derivation_report"]
 
@@ -25,7 +26,7 @@ _PRIMES = {1: "'", 2: "''", 3: "'''", 4: "''''", 5: "'''''"}
 def _invariant_names(expr, latex=False):
     """Replace Gram symbols G_ij, P_ijk by readable symbols r^(i).r^(j), [r^(i), r^(j), r^(k)]."""
     reps = {}
-    for sym in sp.sympify(expr).free_symbols:
+    for sym in to_sympy(expr).free_symbols:
         n = sym.name
         if n.startswith("G_") and len(n) == 4:
             i, j = int(n[2]), int(n[3])
@@ -40,7 +41,7 @@ def _invariant_names(expr, latex=False):
             nm = (rf"[\mathbf{{r}}^{{{_PRIMES[i]}}},\mathbf{{r}}^{{{_PRIMES[j]}}},\mathbf{{r}}^{{{_PRIMES[k]}}}]" if latex
                   else f"[r{_PRIMES[i]},r{_PRIMES[j]},r{_PRIMES[k]}]")
             reps[sym] = sp.Symbol(nm)
-    return sp.sympify(expr).xreplace(reps)
+    return to_sympy(expr).xreplace(reps)
 
 
 def derivation_report(energy_name: str = "kirchhoff", latex: bool = False) -> list:

@@ -58,6 +58,7 @@ from ..errors import EnergyError
 from ..geometry.surface import cross, dot
 from ..jets import total_diff, unknown
 from .rod import OMEGA, S, DirectorFrame, RodEnergy, euler_frame, kirchhoff, vec
+from ..parsing import to_sympy
 
 __all__ = [
     "ResistiveForceTheory", "zeta_perp_slender", "zeta_par_slender", "zeta_rot", "compatibility_residuals",
@@ -194,15 +195,15 @@ class VectorAlgebra:
 
     @staticmethod
     def r(k, c=1):
-        return {("r", k): sp.sympify(c)}
+        return {("r", k): to_sympy(c)}
 
     @staticmethod
     def x(i, j, c=1):
         if i == j:
             return {}
         if i > j:
-            return {("x", j, i): -sp.sympify(c)}
-        return {("x", i, j): sp.sympify(c)}
+            return {("x", j, i): -to_sympy(c)}
+        return {("x", i, j): to_sympy(c)}
 
     @staticmethod
     def add(*vs):
@@ -260,7 +261,7 @@ class VectorAlgebra:
     def components(self, expr, rjets):
         """Replace G_ij, P_ijk by dot and triple products of the component jets rjets[k] = r^(k)."""
         reps = {}
-        for sym in sp.sympify(expr).free_symbols:
+        for sym in to_sympy(expr).free_symbols:
             name = sym.name
             if name.startswith("G_") and len(name) == 4:
                 i, j = int(name[2]), int(name[3])
@@ -268,7 +269,7 @@ class VectorAlgebra:
             elif name.startswith("P_") and len(name) == 5:
                 i, j, k = (int(c) for c in name[2:])
                 reps[sym] = sp.Matrix.hstack(rjets[i], rjets[j], rjets[k]).det()
-        return sp.sympify(expr).xreplace(reps)
+        return to_sympy(expr).xreplace(reps)
 
     def vector_components(self, v, rjets) -> sp.Matrix:
         out = sp.zeros(3, 1)
@@ -386,7 +387,7 @@ class RFTEquations:
         exprs = list(self.force) + list(self.elastic_force) + list(self.velocity) + [
             self.tension_ode.a2, self.tension_ode.a1, self.tension_ode.a0, self.tension_ode.rhs,
             self.spin_rate, self.twist_rate]
-        return all(sp.sympify(e).free_symbols <= allowed for e in exprs)
+        return all(to_sympy(e).free_symbols <= allowed for e in exprs)
 
 
 def rft_equations(energy: RodEnergy | None = None, rft: ResistiveForceTheory | None = None,
@@ -518,7 +519,7 @@ class BodyRFTEquations:
         allowed = set(self.inputs) | set(self.parameters)
         exprs = [*self.force, *self.elastic_force, *self.velocity, *self.angular_velocity, *self.strain_rates,
                  self.tension_ode.a1, self.tension_ode.a0, self.tension_ode.rhs]
-        return all(sp.sympify(e).free_symbols <= allowed for e in exprs)
+        return all(to_sympy(e).free_symbols <= allowed for e in exprs)
 
 
 def rft_body_equations(energy: RodEnergy | None = None, rft: ResistiveForceTheory | None = None,

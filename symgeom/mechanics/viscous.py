@@ -37,6 +37,7 @@ from ..errors import IndexPositionError
 from ..jets import unknown
 from ..tensor import Tensor
 from .membrane import MembraneForce, _surface, frame
+from ..parsing import to_sympy
 
 __all__ = ["ViscousMechanics", "viscous_stress", "viscous_force", "viscous_normal_force", "review_fvisint"]
 
@@ -63,13 +64,13 @@ class ViscousMechanics:
             if V.indices != ("u",):
                 raise IndexPositionError("the velocity V^a must be a Tensor with one upper index ('u')")
             V = (V[0], V[1])
-        V = tuple(sp.sympify(v) for v in V)
+        V = tuple(to_sympy(v) for v in V)
         if len(V) != 2:
             raise IndexPositionError(f"V needs two contravariant components, got {len(V)}")
         self.surface = S
         self.V = V
-        self.Vn = unknown("Vn", *S.coords, real=True) if Vn is None else sp.sympify(Vn)
-        self.mu = sp.Symbol(mu) if isinstance(mu, str) else sp.sympify(mu)
+        self.Vn = unknown("Vn", *S.coords, real=True) if Vn is None else to_sympy(Vn)
+        self.mu = sp.Symbol(mu) if isinstance(mu, str) else to_sympy(mu)
         self.max_order = max_order
 
     @cached_property

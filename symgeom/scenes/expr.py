@@ -38,6 +38,8 @@ from typing import Mapping
 
 import sympy as sp
 
+from ..errors import ParseError
+from ..parsing import parse_text
 from ..units import ENERGY, ONE, Dim
 from .quantities import UnitError, parse_unit
 from .scene import SceneError
@@ -57,83 +59,23 @@ class ExprError(SceneError):
     """A value string is not a valid restricted expression, or its dimensions are inconsistent."""
 
 
-_BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
+_FUNCTION_ARITY = {name: (name, 1) for name in FUNCTIONS}
 
 
 def _names(tree) -> frozenset:
     return frozenset(n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and n.id not in FUNCTIONS)
 
 
-def _check(node, key: str, text: str):
-    """Walk the tree; raise on any node outside the whitelist, naming the token."""
-    def bad(what):
-        raise ExprError(f"{key}: {what} in {text!r}")
-
-    if isinstance(node, ast.Expression):
-        return _check(node.body, key, text)
-    if isinstance(node, ast.Constant):
-        if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
-            bad(f"forbidden literal {node.value!r} (only numbers)")
-        return
-    if isinstance(node, ast.Name):
-        if node.id.startswith("_"):
-            bad(f"forbidden name {node.id!r}")
-        if node.id in FUNCTIONS:
-            bad(f"function {node.id!r} used without a call")
-        return
-    if isinstance(node, ast.BinOp):
-        if type(node.op) not in _BINOPS:
-            tok = {ast.BitXor: "^ (use ** for powers)", ast.FloorDiv: "//", ast.Mod: "%", ast.MatMult: "@"}.get(
-                type(node.op), type(node.op).__name__)
-            bad(f"forbidden operator {tok}")
-        _check(node.left, key, text)
-        _check(node.right, key, text)
-        return
-    if isinstance(node, ast.UnaryOp):
-        if not isinstance(node.op, (ast.USub, ast.UAdd)):
-            bad(f"forbidden operator {type(node.op).__name__}")
-        _check(node.operand, key, text)
-        return
-    if isinstance(node, ast.Call):
-        f = node.func
-        if isinstance(f, ast.Attribute):
-            bad(f"forbidden attribute access '.{f.attr}'")
-        name = f.id if isinstance(f, ast.Name) else ast.unparse(f)
-        if name not in FUNCTIONS:
-            bad(f"forbidden call {name!r} (allowed: {', '.join(FUNCTIONS)})")
-        if node.keywords or len(node.args) != 1 or isinstance(node.args[0], ast.Starred):
-            bad(f"{name}() takes exactly one positional argument")
-        _check(node.args[0], key, text)
-        return
-    if isinstance(node, ast.Attribute):
-        # report the outermost attribute first
-        bad(f"forbidden attribute access '.{node.attr}'")
-    try:
-        tok = ast.unparse(node)
-    except Exception:  # pragma: no cover - unparse of exotic nodes
-        tok = type(node).__name__
-    bad(f"forbidden syntax {type(node).__name__} {tok!r}")
-
-
-def _outer_attribute(tree):
-    """An Attribute anywhere in the tree (reported before anything inside it)."""
-    for n in ast.walk(tree):
-        if isinstance(n, ast.Attribute):
-            return n
-    return None
-
-
 def _parse_expr(key: str, text: str):
+    """The checked tree of ``text``: symgeom's one safe parser (:func:`symgeom.parsing.parse_text`)."""
     try:
-        tree = ast.parse(text.strip(), mode="eval")
-    except SyntaxError as err:
-        raise ExprError(f"{key}: cannot parse {text!r} ({err.msg}; write products with '*' and put a unit "
-                        f"after a space, e.g. '1e-20 J' or '0.5*A')") from None
-    att = _outer_attribute(tree)
-    if att is not None:
-        raise ExprError(f"{key}: forbidden attribute access '.{att.attr}' in {text!r}")
-    _check(tree, key, text)
-    return tree
+        return parse_text(text, what=key, functions=_FUNCTION_ARITY).tree
+    except ParseError as err:
+        msg = str(err)
+        if "cannot parse" in msg:
+            raise ExprError(f"{key}: cannot parse {text!r} (write products with '*' and put a unit after a "
+                            f"space, e.g. '1e-20 J' or '0.5*A')") from None
+        raise ExprError(msg) from None
 
 
 @dataclass(frozen=True)
@@ -254,18 +196,23 @@ def parse_value(key: str, text) -> Expression:
         if ch.isspace():
             head, tail = s[:i].strip(), s[i:].strip()
             if head and tail and _is_unit(tail):
-                try:
-                    tree = ast.parse(head, mode="eval")
-                except SyntaxError:
+                if not _parses(head):
                     continue
-                _check(tree, key, text)
+                tree = _parse_expr(key, head)
                 return Expression(key, text, tree, _names(tree), tail)
-    try:
-        ast.parse(s, mode="eval")
-    except SyntaxError:
+    if not _parses(s):
         _unknown_unit(key, s)
     tree = _parse_expr(key, s)
     return Expression(key, text, tree, _names(tree), None)
+
+
+def _parses(text: str) -> bool:
+    """Whether ``text`` is Python expression syntax (a probe: nothing is built or run)."""
+    try:
+        ast.parse(text, mode="eval")
+    except (SyntaxError, RecursionError, MemoryError, ValueError):
+        return False
+    return True
 
 
 def _unknown_unit(key: str, s: str) -> None:
@@ -281,9 +228,7 @@ def _unknown_unit(key: str, s: str) -> None:
         head, tail = s[:i].strip(), s[i:].strip()
         if not head or not tail or not all(c.isalnum() or c in "*/^-+() µ._" for c in tail):
             continue
-        try:
-            ast.parse(head, mode="eval")
-        except SyntaxError:
+        if not _parses(head):
             continue
         try:
             parse_unit(tail)

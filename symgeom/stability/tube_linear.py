@@ -34,12 +34,13 @@ from ..geometry import charts
 from ..jets import unknown
 from ..linearize import NormalMode, Perturbation
 from ..tensor import Tensor
+from ..parsing import to_sympy
 
 __all__ = ["TubeLinearization", "scaling_degree"]
 
 
 def _trig_normal(e):
-    e = sp.sympify(e)
+    e = to_sympy(e)
     if e.has(sp.sin, sp.cos):
         e = sp.trigsimp(e)
     return sp.expand(sp.cancel(e))
@@ -49,7 +50,7 @@ def scaling_degree(expr, weights: dict):
     """The degree d with expr(lambda^w s) = lambda^d expr(s) for every lambda, or None if ``expr``
     is not homogeneous (a dimensional inconsistency when ``weights`` are length dimensions)."""
     lam = sp.Symbol("lambda_", positive=True)
-    scaled = sp.sympify(expr).xreplace({s: lam**w * s for s, w in weights.items()})
+    scaled = to_sympy(expr).xreplace({s: lam**w * s for s, w in weights.items()})
     ratio = sp.cancel(scaled / expr)
     d = sp.cancel(lam * sp.diff(ratio, lam) / ratio)
     return d if d.is_number else None

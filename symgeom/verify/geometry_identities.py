@@ -17,6 +17,7 @@ from ..geometry.surface import cross, dot
 from ..jets import RootSymbol, unknown
 from ..tensor import Tensor
 from .registry import Identity, Numeric
+from ..parsing import to_sympy
 
 ALL = tuple(charts.names())
 EXPLICIT = ("plane", "sphere", "cylinder", "torus", "catenoid", "helicoid", "ellipsoid")
@@ -197,7 +198,7 @@ def transformation_law(name):
 def _numeric(S, expr, values):
     """A NumPy function of the coordinates for ``expr`` (root symbols evaluated as sqrt)."""
     from ..algebra import clear_inverses
-    e = clear_inverses(sp.sympify(expr))
+    e = clear_inverses(to_sympy(expr))
     for w in [s for s in e.free_symbols if isinstance(s, RootSymbol)]:
         e = e.xreplace({w: sp.sqrt(w.square)})
     e = e.subs({sp.Symbol(k, **a): v for k, v, a in values})

@@ -139,12 +139,15 @@ class ParsedText:
         The checked tree: only whitelisted nodes.
     names : frozenset of str
         Names referenced (not called), as the user wrote them.
+    new_functions : frozenset of str
+        Names called that are not among the functions (only with ``new_functions=True``).
     """
 
     text: str
     source: str
     tree: ast.Expression
     names: frozenset
+    new_functions: frozenset = frozenset()
 
     def name_of(self, node: ast.Name) -> str:
         """The user's spelling of a name node (undoing the keyword renaming)."""
@@ -188,7 +191,7 @@ def _depth(tree) -> int:
 
 
 def parse_text(text, *, what: str = "expression", functions: Mapping | Iterable = FUNCTIONS,
-               declared: Iterable[str] = ()) -> ParsedText:
+               declared: Iterable[str] = (), new_functions: bool = False) -> ParsedText:
     """Parse and check ``text`` against the whitelist; build nothing.
 
     Parameters
@@ -201,6 +204,8 @@ def parse_text(text, *, what: str = "expression", functions: Mapping | Iterable 
         Names that may be called; a mapping gives ``name -> (target, arity)`` (arity None: any).
     declared : iterable of str
         Names declared as symbols (a declared name that is also a function name is a symbol).
+    new_functions : bool
+        Accept calls of other (undeclared) names as undefined functions, ``f(x)``.
 
     Returns
     -------
@@ -250,9 +255,9 @@ def parse_text(text, *, what: str = "expression", functions: Mapping | Iterable 
     if att is not None:
         _fail(what, f"forbidden attribute access '.{att.attr}'", text)
     parsed = ParsedText(text, src, tree, frozenset())
-    names = set()
-    _check(tree.body, parsed, what, arity, declared, names)
-    return ParsedText(text, src, tree, frozenset(names))
+    names, called = set(), set()
+    _check(tree.body, parsed, what, arity, declared, names, called if new_functions else None)
+    return ParsedText(text, src, tree, frozenset(names), frozenset(called))
 
 
 def _ast_parse(src):
@@ -262,7 +267,7 @@ def _ast_parse(src):
         return None
 
 
-def _check(node, parsed: ParsedText, what: str, arity: dict, declared: frozenset, names: set):
+def _check(node, parsed: ParsedText, what: str, arity: dict, declared: frozenset, names: set, called):
     text = parsed.text
     if isinstance(node, ast.Constant):
         v = node.value
@@ -282,14 +287,14 @@ def _check(node, parsed: ParsedText, what: str, arity: dict, declared: frozenset
     if isinstance(node, ast.BinOp):
         if type(node.op) not in _BINOPS:
             _fail(what, f"forbidden operator {_BAD_OPS.get(type(node.op), type(node.op).__name__)}", text)
-        _check(node.left, parsed, what, arity, declared, names)
-        _check(node.right, parsed, what, arity, declared, names)
+        _check(node.left, parsed, what, arity, declared, names, called)
+        _check(node.right, parsed, what, arity, declared, names, called)
         return
     if isinstance(node, ast.UnaryOp):
         if not isinstance(node.op, (ast.USub, ast.UAdd)):
             tok = {ast.Not: "not", ast.Invert: "~"}.get(type(node.op), type(node.op).__name__)
             _fail(what, f"forbidden operator {tok}", text)
-        _check(node.operand, parsed, what, arity, declared, names)
+        _check(node.operand, parsed, what, arity, declared, names, called)
         return
     if isinstance(node, ast.Call):
         func = node.func
@@ -298,17 +303,21 @@ def _check(node, parsed: ParsedText, what: str, arity: dict, declared: frozenset
         name = parsed.name_of(func)
         if name in declared and name not in arity:
             _fail(what, f"{name!r} is a declared symbol, not a function (write products with '*': {name}*(...))", text)
-        if name not in arity:
+        if name not in arity and called is not None and not name.startswith("_") and name not in declared:
+            called.add(name)
+            n = None
+        elif name not in arity:
             allowed = ", ".join(sorted(arity)) or "none"
             _fail(what, f"forbidden call {name!r} (allowed functions: {allowed})", text)
-        n = arity[name][1]
+        else:
+            n = arity[name][1]
         if node.keywords or any(isinstance(a, ast.Starred) for a in node.args) or (
                 n is not None and len(node.args) != n):
             count = "positional arguments" if n is None else \
                 f"exactly {'one' if n == 1 else n} positional argument{'s' if n != 1 else ''}"
             _fail(what, f"{name}() takes {count} (no keywords, no *)", text)
         for a in node.args:
-            _check(a, parsed, what, arity, declared, names)
+            _check(a, parsed, what, arity, declared, names, called)
         return
     kind = type(node).__name__
     try:
@@ -331,7 +340,7 @@ def _sympy_namespace(functions, constants):
 
 def parse_expression(text, symbols: Mapping | Iterable = (), *, what: str = "expression",
                      undeclared: str = "error", hint: str = "", functions: Mapping | None = None,
-                     constants: Mapping | None = None):
+                     constants: Mapping | None = None, new_functions: bool = False, decimals: str = "exact"):
     """Parse ``text`` into a SymPy expression without executing anything.
 
     Parameters
@@ -350,6 +359,11 @@ def parse_expression(text, symbols: Mapping | Iterable = (), *, what: str = "exp
         ``name -> (SymPy callable or its name, arity)``; default :data:`FUNCTIONS`.
     constants : mapping, optional
         ``name -> SymPy object or its name``; default :data:`CONSTANTS`.  Declared symbols win.
+    new_functions : bool
+        Calls of names that are not functions build undefined SymPy functions (``f(x)``).
+    decimals : {"exact", "float"}
+        A decimal literal is the exact rational it spells (default: ``0.1`` is 1/10), or a SymPy
+        Float (for quoted approximate values such as ``4.828``).
 
     Returns
     -------
@@ -371,11 +385,14 @@ def parse_expression(text, symbols: Mapping | Iterable = (), *, what: str = "exp
 
     if undeclared not in ("error", "symbol"):
         raise ValueError(f"undeclared must be 'error' or 'symbol', not {undeclared!r}")
+    if decimals not in ("exact", "float"):
+        raise ValueError(f"decimals must be 'exact' or 'float', not {decimals!r}")
     table = dict(symbols) if isinstance(symbols, Mapping) else {s.name: s for s in symbols}
     functions = FUNCTIONS if functions is None else functions
     constants = CONSTANTS if constants is None else constants
-    parsed = parse_text(text, what=what, functions=functions, declared=table)
+    parsed = parse_text(text, what=what, functions=functions, declared=table, new_functions=new_functions)
     fun, const = _sympy_namespace(functions, constants)
+    fun.update({n: (sp.Function(n), None) for n in parsed.new_functions})
     missing = sorted(n for n in parsed.names if n not in table and n not in const)
     if missing and undeclared == "error":
         n = missing[0]
@@ -384,29 +401,30 @@ def parse_expression(text, symbols: Mapping | Iterable = (), *, what: str = "exp
                          f"{_suggest(n, known)}")
     for n in missing:
         table[n] = sp.Symbol(n)
-    expr = _build(parsed.tree.body, parsed, what, table, fun, const)
+    expr = _build(parsed.tree.body, parsed, what, table, fun, const, decimals == "float")
     if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
         _fail(what, "the expression is undefined (division by zero)", text)
     return expr
 
 
-def _build(node, parsed, what, table, fun, const):
+def _build(node, parsed, what, table, fun, const, floats=False):
     import sympy as sp
 
     text = parsed.text
     if isinstance(node, ast.Constant):
         if isinstance(node.value, int):
             return sp.Integer(node.value)
-        return sp.Rational(ast.get_source_segment(parsed.source, node).replace("_", ""))
+        literal = ast.get_source_segment(parsed.source, node).replace("_", "")
+        return sp.Float(literal) if floats else sp.Rational(literal)
     if isinstance(node, ast.Name):
         name = parsed.name_of(node)
         return table[name] if name in table else const[name]
     if isinstance(node, ast.UnaryOp):
-        v = _build(node.operand, parsed, what, table, fun, const)
+        v = _build(node.operand, parsed, what, table, fun, const, floats)
         return -v if isinstance(node.op, ast.USub) else v
     if isinstance(node, ast.BinOp):
-        a = _build(node.left, parsed, what, table, fun, const)
-        b = _build(node.right, parsed, what, table, fun, const)
+        a = _build(node.left, parsed, what, table, fun, const, floats)
+        b = _build(node.right, parsed, what, table, fun, const, floats)
         if isinstance(node.op, ast.Add):
             return a + b
         if isinstance(node.op, ast.Sub):
@@ -427,7 +445,7 @@ def _build(node, parsed, what, table, fun, const):
         return a ** b
     if isinstance(node, ast.Call):
         name = parsed.name_of(node.func)
-        args = [_build(a, parsed, what, table, fun, const) for a in node.args]
+        args = [_build(a, parsed, what, table, fun, const, floats) for a in node.args]
         return fun[name][0](*args)
     raise ParseError(f"{what}: unexpected node {type(node).__name__}")  # pragma: no cover - parse_text checked
 

@@ -36,6 +36,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..errors import SymgeomError
+from ..parsing import parse_expression, to_sympy
 from ..units import DimensionError, check_homogeneous, default_registry, dim
 
 __all__ = ["AuditError", "Outcome", "parse_form", "namespace", "run_check", "mutants", "KINDS"]
@@ -59,21 +60,28 @@ class Outcome:
 # ------------------------------------------------------------------ parsing
 _POSITIVE = ("a", "L", "R", "A", "C", "Y", "eta", "mu", "kappa", "k", "k_BT", "l_mol", "q", "ell", "rho",
              "zeta_perp", "zeta_par", "zeta_r", "omega_0", "gamma", "phi_0", "v", "lam", "l_SD", "u", "h0")
+def _column(*components):
+    return sp.Matrix(components)
+
+
 _FUNCS = {
-    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "I": sp.I, "pi": sp.pi,
-    "Rational": sp.Rational, "Integral": sp.Integral, "Derivative": sp.Derivative, "oo": sp.oo,
-    "besseli": sp.besseli, "besselk": sp.besselk, "Abs": sp.Abs,
+    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
+    "Rational": sp.Rational, "Integral": sp.Integral, "Derivative": sp.Derivative,
+    "besseli": sp.besseli, "besselk": sp.besselk, "Abs": sp.Abs, "vector": _column,
 }
+_CONSTANTS = {"I": sp.I, "pi": sp.pi, "oo": sp.oo}
+#: the functions of ledger forms for :func:`symgeom.parsing.parse_expression` (any number of arguments)
+FORM_FUNCTIONS = {k: (v, None) for k, v in _FUNCS.items()}
 
 
 @lru_cache(maxsize=None)
 def namespace(extra: tuple = ()) -> dict:
-    """Local names for :func:`parse_form`: review symbols (positive where physical), functions.
+    """Symbols of ledger forms: review symbols (positive where physical) by name.
 
-    Names that are SymPy functions or Python keywords in plain parsing (``gamma``, ``beta``,
-    ``zeta``, ``lambda``) are symbols here; ``lam`` is the review's lambda.
+    Names that are SymPy functions or Python keywords in plain SymPy parsing (``gamma``,
+    ``beta``, ``zeta``, ``lambda``) are symbols here; ``lam`` is the review's lambda.
     """
-    ns = dict(_FUNCS)
+    ns = {}
     for n in set(default_registry("scales").mapping) | set(default_registry("rod").mapping) | set(
             default_registry("membrane").mapping) | {"beta", "zeta", "gamma", "lam", "pbar", "x", "y", "z", "s", "t"}:
         ns[n] = sp.Symbol(n, positive=True) if n in _POSITIVE else sp.Symbol(n, real=True)
@@ -82,15 +90,21 @@ def namespace(extra: tuple = ()) -> dict:
     return ns
 
 
+def parse_text_form(text: str, extra: tuple = (), symbols: dict | None = None):
+    """One ledger string -> SymPy, by symgeom's safe parser (no ``eval``): the review's symbols,
+    the form functions (:data:`FORM_FUNCTIONS`), calls of other names as undefined functions and
+    other names as plain symbols; decimals are Floats (quoted approximate values)."""
+    table = dict(namespace(tuple(extra)))
+    table.update(symbols or {})
+    return parse_expression(text, table, what="ledger form", undeclared="symbol", functions=FORM_FUNCTIONS,
+                            constants=_CONSTANTS, new_functions=True, decimals="float")
+
+
 def parse_form(form, extra: tuple = ()):
     """``(lhs, rhs)`` strings -> a pair of SymPy expressions (``lhs`` may be ``"0"``)."""
-    from sympy.parsing.sympy_parser import parse_expr, standard_transformations
-
-    ns = namespace(tuple(extra))
     try:
-        return tuple(parse_expr(s, local_dict=dict(ns), transformations=standard_transformations, evaluate=True)
-                     if isinstance(s, str) else sp.sympify(s) for s in form)
-    except Exception as e:  # noqa: BLE001 - report which form failed
+        return tuple(parse_text_form(s, extra) if isinstance(s, str) else to_sympy(s) for s in form)
+    except SymgeomError as e:
         raise AuditError(f"cannot parse form {form!r}: {e}") from e
 
 
@@ -273,7 +287,9 @@ def check_numeric(forms, params) -> Outcome:
     import sympy.physics.units as u
 
     uns = {k: getattr(u, k) for k in dir(u) if not k.startswith("_")}
-    vals = {sym(k): sp.sympify(v, locals=uns) if isinstance(v, str) else v for k, v in params.get("values", {}).items()}
+    unit_table = {k: v for k, v in uns.items() if isinstance(v, sp.Basic)}
+    vals = {sym(k): parse_expression(v, unit_table, what=f"value of {k}", decimals="float") if isinstance(v, str) else v
+            for k, v in params.get("values", {}).items()}
     factor = params.get("factor", 3.0)
     details = []
 

@@ -16,7 +16,7 @@ import sympy as sp
 from ..geometry.surface import cross, dot
 from ..jets import total_diff, unknown
 from ..verify.registry import Numeric
-from .checks import AuditError, parse_form, sym
+from .checks import AuditError, parse_form, parse_text_form, sym
 from ..parsing import to_sympy
 
 R_NUM = 1.3
@@ -174,7 +174,7 @@ def _strain_coeffs(expr):
 
 def _by_name(expr, values: dict):
     """Substitute numbers for symbols by *name* (parsed forms and parameters may differ in assumptions)."""
-    e = to_sympy(expr)
+    e = parse_text_form(expr) if isinstance(expr, str) else to_sympy(expr)
     return e.xreplace({x: values[x.name] for x in e.free_symbols if x.name in values})
 
 

@@ -41,9 +41,9 @@ CURATED = [
     C("eq-003", "derived", "exact", [("E", "kappa/2*(h_xx + h_yy)**2")], fn="monge_quadratic_energy",
       note="leading (quadratic) order of kappa/2 (2H)^2 sqrt(g) on the Monge chart; the check expands "
            "eq. membenden with h -> eps h to O(eps^2)", no_dims=True, expect="Equadratic"),
-    C("txt-006", "derived", "exact", [("n_hat", "Matrix([-h_x, -h_y, 1])")], fn="monge_normal_first_order",
+    C("txt-006", "derived", "exact", [("n_hat", "vector(-h_x, -h_y, 1)")], fn="monge_normal_first_order",
       no_dims=True, expect="\\hat\\mathbf{z}-\\bnabla h"),
-    C("txt-009", "derived", "exact", [("n_hat - zhat", "Matrix([-h_x, -h_y, 0])")], fn="monge_normal_first_order",
+    C("txt-009", "derived", "exact", [("n_hat - zhat", "vector(-h_x, -h_y, 0)")], fn="monge_normal_first_order",
       no_dims=True, note="same check as txt-006 (zhat = (0, 0, 1))", zhat=True),
     D("txt-007", [("h", "h_q/L**2")], note="Fourier convention; with it h_q has dimension length^3",
       expect="h_\\mathbf{q}/L^2"),

@@ -34,6 +34,14 @@ r' x r'' . (d_t r)' is quadratic in the deflection.
 Boundary conditions (:class:`End`): ``free`` (r'' = r''' = 0, Lambda = 0, Omega_3 = 0),
 ``clamped`` (r and r' prescribed, r'.v = r'.(prescribed velocity) for the tension, Omega_3' =
 zeta_r omega/C with ``omega`` the motor rate), ``hinged`` (r prescribed, r'' = 0, Omega_3 = 0).
+A clamped or hinged end may slide along an axis a (``End(..., slide=a)``): the position across a
+is prescribed, the position along a is free, and no axial force acts, F . a = 0 (the tension
+condition Lambda = (A a.r''' - C Omega_3 (r' x r'').a)/(t.a)); its sixth boundary row is the
+unit-speed identity d.r'' = 0 (clamped, r' = d) or t.r''' = -|r''|^2 = 0 (hinged, at the
+extrapolated tangent).  Two pinned ends a fixed distance apart cannot relax a bent rod to the
+straight one (the bent shape is shorter end to end than L): it stays in the Euler-buckled
+equilibrium, tension -A (pi/L)^2 for hinged ends, and for a nearly straight rod the tension is
+nearly undetermined (exactly so for the straight rod, where a constant Lambda moves nothing).
 A prescribed end motion ``position(t)`` drives the end (the driven-filament problem).  A
 background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.dynamics.flows.LinearFlow`, u = U + G.x)
 enters through the velocity relative to the fluid, the tension equation (r'.(d_t r)' = 0 for the
@@ -52,7 +60,7 @@ from __future__ import annotations
 import io
 import os
 import sys
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from functools import cached_property
 from typing import Callable
 
@@ -60,11 +68,11 @@ import numpy as np
 
 from ..errors import DynamicsError, SymgeomError
 from .flows import LinearFlow, flow_at, flow_gradient_at
-from .rodgrid import (_cheb, _fact, _integration, beam_mode, clenshaw_curtis, planar_from_angle,
-                      straight_state)
+from .rodgrid import (_cheb, _fact, _integration, beam_eigenvalue, beam_mode, clenshaw_curtis, graph_state,
+                      linear_beam_mode, planar_from_angle, straight_state)
 
 __all__ = ["FilamentParams", "End", "Filament", "FilamentResult", "LinearFlow", "straight_state", "beam_mode",
-           "planar_from_angle", "clenshaw_curtis"]
+           "linear_beam_mode", "beam_eigenvalue", "graph_state", "planar_from_angle", "clenshaw_curtis"]
 
 _JET_NAMES = [f"{c}_{'s' * k}" for c in "xyz" for k in range(1, 6)]
 # SBDF(k): (a0 x^{n+1} + sum_j a_j x^{n-j})/dt = L x^{n+1} + sum_j b_j N^{n-j}
@@ -107,7 +115,12 @@ class End:
 
     position, direction : fixed position and tangent of a clamped (position only: hinged) end,
     taken from the initial state when None; omega : motor rate driving Omega_3 at a clamped end;
-    motion : optional ``t -> position`` prescribing the end's motion (``velocity`` its derivative).
+    motion : optional ``t -> position`` prescribing the end's motion (``velocity`` its derivative);
+    slide : optional axis (3-vector) along which a clamped or hinged end slides freely: its position
+    across the axis stays fixed, its position along the axis is free and no axial force acts there
+    (F . axis = 0, F = -A r''' + C Omega_3 r' x r'' + Lambda r').  An inextensible rod pinned at
+    both ends a fixed distance apart cannot straighten (a bent shape's end-to-end distance is
+    shorter than its length), so a relaxation with two pinned ends needs one of them sliding.
     """
 
     kind: str = "free"
@@ -116,6 +129,7 @@ class End:
     omega: float = 0.0
     motion: Callable | None = None
     velocity: Callable | None = None
+    slide: tuple | None = None
 
     def __post_init__(self):
         if self.kind not in ("free", "clamped", "hinged"):
@@ -124,6 +138,23 @@ class End:
             raise SymgeomError("End.motion needs End.velocity (its time derivative) for the tension condition")
         if self.kind == "free" and (self.motion is not None or self.omega):
             raise SymgeomError("a free end cannot have a prescribed motion or a motor")
+        if self.slide is not None:
+            a = np.asarray(self.slide, dtype=float)
+            if self.kind == "free":
+                raise SymgeomError("End.slide: a free end moves freely already; slide is for a clamped or hinged end")
+            if self.motion is not None:
+                raise SymgeomError("End.slide: a sliding end cannot also have a prescribed motion")
+            if a.shape != (3,) or not np.all(np.isfinite(a)) or not np.linalg.norm(a) > 0:
+                raise SymgeomError(f"End.slide must be a nonzero finite 3-vector (the sliding axis), got {self.slide!r}")
+            object.__setattr__(self, "slide", tuple(float(x) for x in a / np.linalg.norm(a)))
+
+
+def _across(axis) -> tuple:
+    """Two unit vectors orthogonal to the unit vector ``axis`` and to each other."""
+    a = np.asarray(axis, dtype=float)
+    e1 = np.cross(a, np.eye(3)[int(np.argmin(np.abs(a)))])
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(a, e1)
 
 
 @dataclass(frozen=True)
@@ -326,9 +357,9 @@ class Filament:
         M = a2[:, None] * self.D[2] + a1[:, None] * self.D[1] + a0[:, None] * self.D[0]
         b = rhs.copy()
         for end, i in ((self.base, 0), (self.tip, p.n - 1)):
-            if end.kind == "free":
+            if end.kind == "free" or end.slide is not None:
                 M[i] = 0.0
-                M[i, i], b[i] = 1.0, 0.0
+                M[i, i], b[i] = 1.0, (0.0 if end.slide is None else self._slide_tension(end, i, J, Om)[0])
                 continue
             # the end moves with its prescribed velocity: r'.v = r'.V_end, v linear in (Lambda, Lambda')
             ti = tt[:, i]
@@ -338,6 +369,19 @@ class Filament:
             M[i] = (ti @ bL[:, i]) * self.D[0][i] + (ti @ bLs[:, i]) * self.D[1][i]
             b[i] = ti @ (Vend - v0[:, i])
         return np.linalg.solve(M, b)
+
+    def _slide_tension(self, end, i, J, Om):
+        """(Lambda, A/(t.a)) at a sliding end i from no axial force, F . a = 0 with
+        F = -A r''' + C Omega_3 r' x r'' + Lambda r': Lambda = (A a.r''' - C Omega_3 (r' x r'').a)/(t.a)."""
+        p = self.params
+        a = np.asarray(end.slide)
+        t = np.array([J["x_s"][i], J["y_s"][i], J["z_s"][i]])
+        r2 = np.array([J["x_ss"][i], J["y_ss"][i], J["z_ss"][i]])
+        r3 = np.array([J["x_sss"][i], J["y_sss"][i], J["z_sss"][i]])
+        ta = float(t @ a)
+        if abs(ta) < 1e-3:
+            raise DynamicsError(f"the sliding end at s = {self.s[i]:.3g} has turned across its axis (t.a = {ta:.2g})")
+        return (p.A * float(a @ r3) - p.C * Om[i] * float(np.cross(t, r2) @ a)) / ta, p.A / ta
 
     def _flow_terms(self, rv, J):
         """(u on the grid, r'.d_s u, d_s[(curl u).r'/2] + (r' x r'').d_s u) of the background flow."""
@@ -362,7 +406,7 @@ class Filament:
         d_t r = N_r + B r'''' + E3 r''' + E2 r'' [+ g0 Omega_3 + g1 Omega_3'] and
         d_t Omega_3 = N_Omega + (C/zeta_r) Omega_3'' [+ k . d_s(B r'''' + g0 Omega_3 + g1 Omega_3')],
         k = r' x r'', where the displayed terms are taken implicitly (frozen, extrapolated
-        coefficients ops = (B, E3, E2, b_L, b_Ls, g0, g1, k)); the bracketed ones couple shape and
+        coefficients ops = (B, E3, E2, b_L, b_Ls, g0, g1, k, sliding-end tension offsets)); the bracketed ones couple shape and
         twist in one implicit solve (``twist=True``, C > 0), which keeps the shape-twist feedback
         stable at large amplitude."""
         p = self.params
@@ -401,7 +445,12 @@ class Filament:
                 Nt = Nt - np.sum(kb * ((Bu + gO) @ D1.T), axis=0)
             if utw is not None:
                 Nt = Nt + utw
-        return Nr, Nt, (B, E3, E2, bL, bLs, g0, g1, kb), Lam, v
+        # at a sliding end the new tension is Lambda + (A/t.a) a.(r'''_new - r'''): its explicit part
+        slide = np.zeros(n)
+        for end, i in ((self.base, 0), (self.tip, n - 1)):
+            if end.slide is not None:
+                slide[i] = self._slide_tension(end, i, J, Om)[1] * float(np.asarray(end.slide) @ j3[:, i])
+        return Nr, Nt, (B, E3, E2, bL, bLs, g0, g1, kb, slide), Lam, v
 
     def _twist_rate(self, J, Om, Lam):
         p = self.params
@@ -459,34 +508,57 @@ class Filament:
         return float(self.weights @ np.sqrt(J["x_s"] ** 2 + J["y_s"] ** 2 + J["z_s"] ** 2))
 
     # ------------------------------------------------------------------ implicit operators
-    def _bc_rows(self):
+    def _bc_rows(self, tangent=None):
         """Boundary rows (12, 3 (n + 4)) acting on the stacked representation, and a function t ->
-        their right-hand side."""
+        their right-hand side.
+
+        Six rows per end: free r'' = r''' = 0; clamped r and r' prescribed; hinged r prescribed and
+        r'' = 0.  A sliding end (``End.slide`` = axis a) keeps the two position rows across a and
+        replaces the axial one by an identity of the unit-speed rod, d . r'' = 0 at a clamped end
+        (r' = d) and t . r''' = -|r''|^2 = 0 at a hinged one (``tangent`` (3, n): the current or
+        extrapolated tangent); its tension condition is F . a = 0 (no axial force)."""
         n = self.params.n
         m = n + 4
+        E = np.eye(3)
         rows, vals = [], []
-        for end, j in ((self.base, 0), (self.tip, n - 1)):
-            if end.kind == "free":
-                orders = (2, 3)
-            elif end.kind == "clamped":
-                orders = (0, 1)
-            else:
-                orders = (0, 2)
+
+        def row(order, j, vec):
+            out = np.zeros(3 * m)
             for i in range(3):
-                for o in orders:
-                    row = np.zeros(3 * m)
-                    row[i * m:(i + 1) * m] = self._R[o][j]
-                    rows.append(row)
-                    vals.append((end, o, i))
+                if vec[i]:
+                    out[i * m:(i + 1) * m] = vec[i] * self._R[order][j]
+            return out
+
+        for end, j in ((self.base, 0), (self.tip, n - 1)):
+            if end.slide is None:
+                orders = {"free": (2, 3), "clamped": (0, 1), "hinged": (0, 2)}[end.kind]
+                for i in range(3):
+                    for o in orders:
+                        rows.append(row(o, j, E[i]))
+                        vals.append((end, o, E[i]))
+                continue
+            for e in _across(end.slide):
+                rows.append(row(0, j, e))
+                vals.append((end, 0, e))
+            o = 1 if end.kind == "clamped" else 2
+            for i in range(3):
+                rows.append(row(o, j, E[i]))
+                vals.append((end, o, E[i]))
+            if end.kind == "clamped":
+                rows.append(row(2, j, np.asarray(end.direction, dtype=float)))
+            else:
+                t = np.asarray(tangent[:, j], dtype=float)
+                rows.append(row(3, j, t / np.linalg.norm(t)))
+            vals.append((end, None, None))
 
         def rhs(t):
             b = np.zeros(len(vals))
-            for q, (end, o, i) in enumerate(vals):
+            for q, (end, o, e) in enumerate(vals):
                 if o == 0:
                     pos = end.motion(t) if end.motion is not None else end.position
-                    b[q] = pos[i]
+                    b[q] = e @ np.asarray(pos, dtype=float)
                 elif o == 1:
-                    b[q] = end.direction[i]
+                    b[q] = e @ np.asarray(end.direction, dtype=float)
             return b
         return np.array(rows), rhs
 
@@ -511,7 +583,7 @@ class Filament:
         p = self.params
         n = p.n
         m = n + 4
-        B, E3, E2, bL, bLs, g0, g1, kb = ops
+        B, E3, E2, bL, bLs, g0, g1, kb, slide = ops
         R = self._R
         D1, I = self.D[1], self.D[0]
         blocks = -(B[:, :, :, None] * R[4][None, None] + E3[:, :, :, None] * R[3][None, None]
@@ -555,6 +627,14 @@ class Filament:
             for end, j in ((self.base, 0), (self.tip, n - 1)):
                 if end.kind == "free":
                     Cyy[o_l + j, o_l + j] = 1.0
+                elif end.slide is not None:
+                    # no axial force: Lambda + dLambda = Lambda + (A/t*.a) a.(r'''_new - r''')
+                    a = np.asarray(end.slide)
+                    coef = p.A / float(tstar[:, j] @ a)
+                    Cyy[o_l + j, o_l + j] = 1.0
+                    for i in range(3):
+                        Cyx[o_l + j, i * m:(i + 1) * m] = -coef * a[i] * R[3][j]
+                    by[o_l + j] = -slide[j]
                 else:
                     tj = tstar[:, j]
                     Cyy[o_l + j, o_l:o_l + n] = (tj @ bL[:, j]) * I[j] + (tj @ bLs[:, j]) * D1[j]
@@ -648,9 +728,14 @@ class Filament:
             if end.kind == "clamped" and abs(np.linalg.norm(np.asarray(d, float)) - 1) > 1e-6:
                 raise DynamicsError(f"inconsistent boundary data: the clamped {which} direction {tuple(d)} is not a "
                                     "unit vector (the rod is inextensible)")
-            ends.append(End(end.kind, pos, d, end.omega, end.motion, end.velocity))
+            if end.slide is not None and end.kind == "clamped" and abs(np.dot(d, end.slide)) < 1e-3:
+                raise DynamicsError(f"inconsistent boundary data: the {which} slides along {end.slide}, across its "
+                                    f"clamped direction {tuple(d)}")
+            ends.append(replace(end, position=pos, direction=d))
         self.base, self.tip = ends
-        self._bcM, self._bcb = self._bc_rows()
+        # a sliding hinged end has a boundary row along the current tangent (rebuilt every step)
+        self._tangent_rows = any(e.slide is not None and e.kind == "hinged" for e in ends)
+        self._bcM, self._bcb = self._bc_rows(np.array([J["x_s"], J["y_s"], J["z_s"]]))
 
     # ------------------------------------------------------------------ time stepping
     def solve(self, r0: np.ndarray, Omega0: np.ndarray | None, t_end: float, dt: float, *,
@@ -706,6 +791,8 @@ class Filament:
             rhs_r = -sum(aj * e[0] for aj, e in zip(a, hist)) / h + sum(bj * e[2] for bj, e in zip(bx, hist))
             ops_x = tuple(sum(bj * e[4][q] for bj, e in zip(bx, hist)) for q in range(len(hist[0][4])))
             tstar = sum(bj * e[5] for bj, e in zip(bx, hist)) if implicit_tension else None
+            if self._tangent_rows:      # a sliding hinged end: its row t.r''' = 0 at the extrapolated tangent
+                self._bcM, self._bcb = self._bc_rows(sum(bj * e[5] for bj, e in zip(bx, hist)))
             coupled = hist[0][3] is not None and p.C > 0
             rhs_t = None
             if coupled:

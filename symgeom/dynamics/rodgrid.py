@@ -19,7 +19,8 @@ from ..errors import SymgeomError
 if TYPE_CHECKING:  # pragma: no cover
     from .filament import FilamentParams
 
-__all__ = ["clenshaw_curtis", "straight_state", "beam_mode", "planar_from_angle"]
+__all__ = ["clenshaw_curtis", "straight_state", "beam_mode", "linear_beam_mode", "beam_eigenvalue", "graph_state",
+           "planar_from_angle", "END_KINDS"]
 
 
 def _cheb(n: int, L: float):
@@ -97,6 +98,122 @@ def beam_mode(kind: str, s: np.ndarray, L: float) -> tuple[np.ndarray, float]:
         x = b * s / L
         return np.cosh(x) - np.cos(x) - sig * (np.sinh(x) - np.sin(x)), b
     raise SymgeomError(f"beam_mode: kind must be 'free-free' or 'clamped-free', got {kind!r}")
+
+
+END_KINDS = ("free", "clamped", "hinged")
+"""End conditions of a linear beam: free (h'' = h''' = 0), clamped (h = h' = 0), hinged (h = h'' = 0)."""
+
+_BC_ORDERS = {"free": (2, 3), "clamped": (0, 1), "hinged": (0, 2)}
+
+
+def _beam_matrix(ends, beta: float) -> np.ndarray:
+    """Boundary rows of h = c1 cos x + c2 sin x + c3 e^-x + c4 e^(x - beta), x = beta s/L (a basis
+    without overflow at large beta; the determinant differs from the cosh/sinh one by e^beta > 0)."""
+    def jets(x, k):
+        c, s = np.cos(x), np.sin(x)
+        trig = ((c, s), (-s, c), (-c, -s), (s, -c))[k]
+        return [trig[0], trig[1], (-1) ** k * np.exp(-x), np.exp(x - beta)]
+    rows = []
+    for kind, x in ((ends[0], 0.0), (ends[1], beta)):
+        rows += [jets(x, k) for k in _BC_ORDERS[kind]]
+    return np.array(rows, dtype=float)
+
+
+def _ends(ends) -> tuple:
+    if isinstance(ends, str):
+        ends = tuple(ends.split("-"))
+    ends = tuple(ends)
+    if len(ends) != 2 or any(e not in END_KINDS for e in ends):
+        raise SymgeomError(f"beam ends must be a (base, tip) pair of {', '.join(END_KINDS)}, got {ends!r}")
+    return ends
+
+
+def beam_eigenvalue(ends, mode: int = 1) -> float:
+    """beta_n L of the n-th bending mode (n = 1, 2, ...) of a linear beam with the given ends.
+
+    The RFT decay rate of the mode is (beta_n L)^4 A/(zeta_perp L^4).  Rigid motions (beta = 0: the
+    translations and rotation of a free-free beam, the rotation of a hinged-free one) are not
+    counted.  ``ends`` is a (base, tip) pair of 'free', 'clamped', 'hinged' or a string
+    'clamped-free'.  The roots of det M(beta) = 0 (the boundary rows of the general solution) are
+    bracketed on a grid from beta = 0.5 (every elastic root is above 1.8) and refined by brentq.
+
+    >>> round(beam_eigenvalue(("clamped", "free")), 10), round(beam_eigenvalue("hinged-hinged", 2), 10)
+    (1.8751040687, 6.2831853072)
+    """
+    from scipy.optimize import brentq
+    ends = _ends(ends)
+    if isinstance(mode, bool) or int(mode) != mode or mode < 1:
+        raise SymgeomError(f"beam mode must be an integer >= 1, got {mode!r}")
+    mode = int(mode)
+    det = lambda b: float(np.linalg.det(_beam_matrix(ends, b)))   # noqa: E731
+    grid = np.arange(0.5, (mode + 2) * np.pi, 0.01)
+    vals = np.array([det(b) for b in grid])
+    roots = []
+    for k in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
+        roots.append(brentq(det, grid[k], grid[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        if len(roots) == mode:
+            return float(roots[-1])
+    raise SymgeomError(f"beam_eigenvalue: mode {mode} of {ends} not found below {grid[-1]:.3g}")  # pragma: no cover
+
+
+def linear_beam_mode(ends, s: np.ndarray, L: float, mode: int = 1) -> tuple[np.ndarray, float]:
+    """The n-th bending eigenmode of a linear beam with the given ends: (shape at s, beta_n L).
+
+    The shape h(s) solves h'''' = beta^4 h with the end conditions of ``ends`` (a (base, tip) pair
+    of 'free', 'clamped', 'hinged'; base at s = 0, tip at s = L) and is normalised so that
+    max over [0, L] of |h| is 1, with h > 0 where |h| is largest (the first such point).  An
+    initial deflection ``amplitude * h`` therefore has the maximal transverse displacement
+    ``amplitude``.  See :func:`beam_eigenvalue` for beta and the rigid modes.
+
+    >>> import numpy as np
+    >>> h, b = linear_beam_mode(("hinged", "hinged"), np.array([0.25, 0.5]), 1.0)
+    >>> np.round(h, 12).tolist(), round(b / np.pi, 12)
+    ([0.707106781187, 1.0], 1.0)
+    """
+    from scipy.optimize import minimize_scalar
+    ends = _ends(ends)
+    b = beam_eigenvalue(ends, mode)
+    _, _, vt = np.linalg.svd(_beam_matrix(ends, b))
+    c = vt[-1]
+
+    def h(x):
+        x = np.asarray(x, dtype=float)
+        return c[0] * np.cos(x) + c[1] * np.sin(x) + c[2] * np.exp(-x) + c[3] * np.exp(x - b)
+
+    xs = np.linspace(0.0, b, 64 * (mode + 1) + 1)
+    k = int(np.argmax(np.abs(h(xs))))
+    x_max, h_max = xs[k], float(h(xs[k]))
+    if 0 < k < len(xs) - 1:            # an interior maximum: refine it
+        r = minimize_scalar(lambda x: -abs(float(h(x))), bounds=(xs[k - 1], xs[k + 1]), method="bounded",
+                            options={"xatol": 1e-13})
+        if abs(float(h(r.x))) > abs(h_max):
+            x_max, h_max = r.x, float(h(r.x))
+    return h(b * np.asarray(s, dtype=float) / L) / h_max, b
+
+
+def graph_state(params: FilamentParams, x: np.ndarray, y: np.ndarray | None = None) -> np.ndarray:
+    """A unit-speed centerline with the given transverse displacement: r(s) = (x(s), y(s), z(s)),
+    z(s) = int_0^s sqrt(1 - x'^2 - y'^2) ds (spectral derivative and integral on the grid).
+
+    The displacement is exactly ``x``, ``y`` at the grid points (so an initial deflection
+    ``amplitude * mode`` has the requested amplitude), and the end-to-end distance is shorter than
+    L by the shape's deficit ~ int (x'^2 + y'^2)/2 ds.
+
+    Raises
+    ------
+    SymgeomError
+        A slope |(x', y')| >= 1 somewhere: the shape is not a graph over the z axis.
+    """
+    s, D = _cheb(params.n, params.L)
+    x = np.asarray(x, dtype=float)
+    y = np.zeros_like(s) if y is None else np.asarray(y, dtype=float)
+    if x.shape != s.shape or y.shape != s.shape:
+        raise SymgeomError(f"graph_state: displacements must have the grid's shape {s.shape}, got {x.shape}, {y.shape}")
+    slope2 = (D @ x) ** 2 + (D @ y) ** 2
+    if not np.all(slope2 < 1):
+        raise SymgeomError(f"graph_state: the slope reaches {np.sqrt(slope2.max()):.3g} >= 1; the shape is not a graph "
+                           f"over the rod's axis (reduce the amplitude)")
+    return np.array([x, y, _integration(params.n, params.L) @ np.sqrt(1 - slope2)])
 
 
 def planar_from_angle(params: FilamentParams, theta: Callable) -> np.ndarray:

@@ -179,14 +179,40 @@ def _rename_keywords(text: str) -> str | None:
     return "".join(out)
 
 
+_ADDITIVE = (ast.Add, ast.Sub)
+_MULTIPLICATIVE = (ast.Mult, ast.Div)
+
+
+def _same_chain(parent, child) -> bool:
+    """Whether ``child`` continues the left-associative chain of ``parent`` (a + b + c, a*b/c)."""
+    if not (isinstance(parent, ast.BinOp) and isinstance(child, ast.BinOp) and child is parent.left):
+        return False
+    for group in (_ADDITIVE, _MULTIPLICATIVE):
+        if isinstance(parent.op, group) and isinstance(child.op, group):
+            return True
+    return False
+
+
+def _chain(node):
+    """``(first, [(op, operand), ...])`` of a left-associative chain of + - or * /."""
+    items = []
+    group = _ADDITIVE if isinstance(node.op, _ADDITIVE) else _MULTIPLICATIVE
+    while isinstance(node, ast.BinOp) and isinstance(node.op, group):
+        items.append((node.op, node.right))
+        node = node.left
+    items.reverse()
+    return node, items
+
+
 def _depth(tree) -> int:
+    """Nesting depth of the tree, a chain a + b + c ... (or a*b/c ...) counting as one level."""
     deepest, stack = 0, [(tree, 1)]
     while stack:
         node, d = stack.pop()
         deepest = max(deepest, d)
         if deepest > MAX_DEPTH:
             return deepest
-        stack.extend((c, d + 1) for c in ast.iter_child_nodes(node))
+        stack.extend((c, d if _same_chain(node, c) else d + 1) for c in ast.iter_child_nodes(node))
     return deepest
 
 
@@ -287,8 +313,20 @@ def _check(node, parsed: ParsedText, what: str, arity: dict, declared: frozenset
     if isinstance(node, ast.BinOp):
         if type(node.op) not in _BINOPS:
             _fail(what, f"forbidden operator {_BAD_OPS.get(type(node.op), type(node.op).__name__)}", text)
-        _check(node.left, parsed, what, arity, declared, names, called)
-        _check(node.right, parsed, what, arity, declared, names, called)
+        if isinstance(node.op, ast.Pow):
+            operands = [node.left, node.right]
+            e = node.right.operand if isinstance(node.right, ast.UnaryOp) else node.right
+            if isinstance(e, ast.Constant) and isinstance(e.value, (int, float)) and not isinstance(e.value, bool) \
+                    and abs(e.value) > MAX_EXPONENT:
+                _fail(what, f"exponent {ast.unparse(node.right)} is larger than {MAX_EXPONENT}", text)
+        else:  # walk a long chain a + b + c ... iteratively (no recursion per term)
+            first, items = _chain(node)
+            operands = [first] + [x for _, x in items]
+            for op, _ in items:
+                if type(op) not in _BINOPS:  # pragma: no cover - _chain only collects + - * /
+                    _fail(what, f"forbidden operator {type(op).__name__}", text)
+        for x in operands:
+            _check(x, parsed, what, arity, declared, names, called)
         return
     if isinstance(node, ast.UnaryOp):
         if not isinstance(node.op, (ast.USub, ast.UAdd)):
@@ -422,19 +460,25 @@ def _build(node, parsed, what, table, fun, const, floats=False):
     if isinstance(node, ast.UnaryOp):
         v = _build(node.operand, parsed, what, table, fun, const, floats)
         return -v if isinstance(node.op, ast.USub) else v
+    if isinstance(node, ast.BinOp) and not isinstance(node.op, ast.Pow):
+        first, items = _chain(node)
+        value = _build(first, parsed, what, table, fun, const, floats)
+        if isinstance(node.op, _ADDITIVE):
+            terms = [value] + [(-1 if isinstance(op, ast.Sub) else 1) * _build(x, parsed, what, table, fun, const, floats)
+                               for op, x in items]
+            return sp.Add(*terms)
+        for op, x in items:
+            b = _build(x, parsed, what, table, fun, const, floats)
+            if isinstance(op, ast.Div):
+                if b == 0:
+                    _fail(what, "division by zero", text)
+                value = value / b
+            else:
+                value = value * b
+        return value
     if isinstance(node, ast.BinOp):
         a = _build(node.left, parsed, what, table, fun, const, floats)
         b = _build(node.right, parsed, what, table, fun, const, floats)
-        if isinstance(node.op, ast.Add):
-            return a + b
-        if isinstance(node.op, ast.Sub):
-            return a - b
-        if isinstance(node.op, ast.Mult):
-            return a * b
-        if isinstance(node.op, ast.Div):
-            if b == 0:
-                _fail(what, "division by zero", text)
-            return a / b
         if b.is_Number and abs(b) > MAX_EXPONENT:
             _fail(what, f"exponent {ast.unparse(node.right)} is larger than {MAX_EXPONENT}", text)
         if a.is_Number and b.is_Number and a != 0:

@@ -44,7 +44,7 @@ from ..algebra import prove_zero
 from ..errors import FrameError, SymgeomError
 from ..jets import JetSymbol, RootSymbol, jets_of, total_diff, unknown
 from .surface import cross, dot
-from ..parsing import to_sympy
+from ..parsing import parse_expression, to_sympy
 
 __all__ = ["Curve", "CurveError", "generic_curve", "circle", "helix", "closed_root"]
 
@@ -104,8 +104,16 @@ def closed_root(name: str, square, reuse=()):
     return outside * RootSymbol(name, inside)
 
 
-def _vec(v):
-    return sp.ImmutableMatrix([to_sympy(e) for e in v])
+def _vec(v, parameter=None, name="curve"):
+    """Components as a column; strings are read by the safe parser with the parameter, the other
+    components' symbols (by name) and new names as parameters."""
+    table = {} if parameter is None else {parameter.name: parameter}
+    for e in v:
+        if not isinstance(e, str):
+            table.update({x.name: x for x in to_sympy(e, f"curve {name!r}: position").free_symbols
+                          if x.name not in table})
+    return sp.ImmutableMatrix([parse_expression(e, table, what=f"curve {name!r}: position[{i}]", undeclared="symbol")
+                               if isinstance(e, str) else to_sympy(e) for i, e in enumerate(v)])
 
 
 class Curve:
@@ -150,7 +158,7 @@ class Curve:
                 raise CurveError(f"curve {name!r}: position must be a sequence of 3 components, got {position!r}")
             if len(comps) != 3:
                 raise CurveError(f"curve {name!r}: position vector must have 3 components, got {len(comps)}")
-            r = _vec(comps)
+            r = _vec(comps, parameter, name)
             vel = total_diff(r, parameter)
         object.__setattr__(self, "name", name)
         object.__setattr__(self, "parameter", parameter)

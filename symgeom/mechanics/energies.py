@@ -140,9 +140,6 @@ def parse_density(text: str, fields=(), parameters=(), *, what: str = "energy de
 
 def _as_symbols(items, what, name):
     out = []
-    if isinstance(items, str):
-        raise EnergyError(f"energy {name!r}: {what} must be a tuple of names, got the string {items!r} "
-                          f"(write ({items!r},))")
     for s in items:
         s = _sym(s, f"energy {name!r}: {what}")
         if not isinstance(s, sp.Symbol):
@@ -199,6 +196,11 @@ class Energy:
 
     def __post_init__(self):
         name = self.name
+        for what in ("fields", "parameters", "conserved"):
+            items = getattr(self, what)
+            if isinstance(items, str):
+                raise EnergyError(f"energy {name!r}: {what} must be a tuple of names, got the string {items!r} "
+                                  f"(write ({items!r},))")
         if isinstance(self.density, str):
             dens = parse_density(self.density, self.fields, self.parameters, what=f"energy {name!r}")
         else:

@@ -40,12 +40,12 @@ from functools import cached_property
 
 import sympy as sp
 
-from ..errors import EnergyError
+from ..errors import EnergyError, ParseError
 from ..geometry.frames import S, T, DirectorFrame, frame_from_matrix, strain_vector_of, strains_of
 from ..geometry.frames import euler_rod_frame as euler_frame
 from ..geometry.surface import cross, dot
 from ..jets import unknown
-from ..parsing import to_sympy
+from ..parsing import parse_expression, symbol_name, to_sympy
 
 __all__ = [
     "S", "T", "OMEGA", "DirectorFrame", "euler_frame", "frame_from_matrix", "strain_vector_of",
@@ -157,11 +157,20 @@ class RodEnergy:
     name: str = "rod"
 
     def __post_init__(self):
-        try:
-            dens = to_sympy(self.density)
-        except (sp.SympifyError, TypeError) as e:
-            raise EnergyError(f"energy density is not a sympy expression: {e}") from e
-        mods = tuple(self.moduli)
+        if isinstance(self.moduli, str):
+            raise EnergyError(f"moduli must be a tuple, got the string {self.moduli!r} (write ({self.moduli!r},))")
+        mods = tuple(sp.Symbol(symbol_name(m, "rod modulus"), positive=True) if isinstance(m, str) else m
+                     for m in self.moduli)
+        if isinstance(self.density, str):
+            table = {w.name: w for w in OMEGA}
+            table.update({m.name: m for m in mods if isinstance(m, sp.Symbol)})
+            dens = parse_expression(self.density, table, what=f"rod energy {self.name!r}",
+                                    hint=" (declare it as a modulus: moduli=('{name}',))")
+        else:
+            try:
+                dens = to_sympy(self.density, f"rod energy {self.name!r}")
+            except ParseError as e:
+                raise EnergyError(str(e)) from None
         if not all(isinstance(m, sp.Symbol) for m in mods):
             raise EnergyError(f"moduli must be sympy Symbols, got {mods}")
         if set(mods) & set(OMEGA):

@@ -76,7 +76,7 @@ def test_figures_referenced_exist():
         assert (ROOT / "docs" / "figures" / f"{name}.png").exists(), name
 
 
-GUIDES = ("geometry.md", "membranes.md", "filaments.md", "codegen.md", "stability.md")
+GUIDES = ("geometry.md", "membranes.md", "filaments.md", "codegen.md", "stability.md", "expressions.md")
 
 
 def _guide_examples(path: Path) -> str:

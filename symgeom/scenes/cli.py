@@ -8,7 +8,9 @@
     symgeom scene sweep FILE|NAME --out DIR [--scheduler ADDRESS] [--processes N] [--keep-all]
 
 Errors (invalid scene, unknown key, missing parameter, unsupported model, solver failure) print
-one message on stderr naming the problem and return exit code 2, without a traceback.
+one message on stderr naming the problem and return exit code 2, without a traceback; a sweep
+with a failed point exits 1.  The plan's warnings (a given value no one reads) are printed by
+``plan`` (in the report) and on stderr by ``run`` and ``sweep``.
 """
 
 from __future__ import annotations
@@ -93,6 +95,7 @@ def _run(args, out) -> int:
     from .run import run_scene
 
     p = plan(_scene(args), keep_all=args.keep_all)
+    _warn(p.warnings)
     res = run_scene(p, out_dir=args.out, cache_dir=args.cache_dir, progress=args.progress)
     out.write(f"scene {p.scene.name}: model {p.model}\n")
     for k, v in res.summary.items():
@@ -100,6 +103,11 @@ def _run(args, out) -> int:
     for f in res.files:
         out.write(f"wrote {f}\n")
     return 0
+
+
+def _warn(warnings) -> None:
+    for w in warnings:
+        print(f"symgeom scene: warning: {w}", file=sys.stderr)
 
 
 def _sweep(args, out) -> int:
@@ -119,6 +127,10 @@ def _sweep(args, out) -> int:
               f"{len(res.failed)} failed -> {res.out_dir}\n")
     for k in res.failed:
         out.write(f"  failed: {k}\n")
+    seen = []
+    for pt in res.points:
+        seen += [w for w in (pt.get("plan") or {}).get("warnings", []) if w not in seen]
+    _warn(seen)
     return 1 if res.failed else 0
 
 

@@ -40,8 +40,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .models import (ModelOutput, _amplitude_figure, _filament, _kv, _num, _opt, _par, _solve, _twist_kept,
-                     _units)
+from .models import (ModelOutput, _amplitude_figure, _filament, _grid_points, _kv, _opt, _par, _solve, _times,
+                     _twist_kept, _units)
 from .scene import SceneError
 
 __all__ = ["run_flow"]
@@ -76,11 +76,9 @@ def run_flow(plan, ctx) -> ModelOutput:
     U = -G @ np.array([0.0, 0.0, 0.5])              # centre of the rod (z = L/2) at the stagnation point
     flow = LinearFlow(G=tuple(map(tuple, G)), U=tuple(U))
     twist = _twist_kept(plan)
-    n = _num(plan, "n", 20, int)
+    n = _grid_points(plan, 20)
     rod, p, kern = _filament(plan, ctx, twist=twist, base=End("free"), tip=End("free"), n=n, flow=flow)
-    T = _num(plan, "t_end", 5.0 / rate) / u.tau
-    steps = _num(plan, "steps", 200, int)
-    dt = _num(plan, "dt", T / steps * u.tau) / u.tau
+    T, dt = _times(plan, u, 5.0 / rate, 200)
     r0 = straight_state(p)
     Om0 = np.zeros(n) if twist else None
     res = _solve(rod, r0, Om0, T, dt, ctx, save_every=max(1, int(round(T / dt / 50))))

@@ -43,10 +43,12 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from ..errors import DynamicsError
+from ..errors import DynamicsError, SymgeomError
 from .scene import SceneError
 
-__all__ = ["Model", "ModelOutput", "RunContext", "MODELS", "get_model", "check_parameters"]
+__all__ = ["Model", "ModelOutput", "RunContext", "MODELS", "get_model", "check_parameters", "admit", "unused_inputs",
+           "tip_slides", "RELAXATION_ENDS", "POINTS_PER_MODE", "MIN_FILAMENT_POINTS", "MIN_TWIRLING_POINTS",
+           "AXIS"]
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,36 @@ class RunContext:
 
 @dataclass(frozen=True)
 class Model:
-    """A model id, its SI parameters (``required``, ``optional``) and its ``run(plan, ctx)``."""
+    """A model: what it reads, which scenes it can run, and its ``run(plan, ctx)``.
+
+    Parameters
+    ----------
+    id : str
+        The model id a plan names (``filament.relaxation``, ...).
+    required, optional : tuple of str
+        SI parameters the runner reads (required ones must be present and positive).
+    run : callable
+        ``run(plan, ctx) -> ModelOutput``.
+    description : str
+    recipes : callable, optional
+        ``recipes(plan)``: the generated-module recipes it needs.
+    options : tuple of str
+        The [question] options the runner reads.  A runner reading anything it does not declare
+        (parameter or option) is a programming error (:class:`~symgeom.errors.SymgeomError`), so the
+        declaration is what the runner uses.
+    boundaries : tuple of tuple, optional
+        The boundary conditions it runs, each a tuple of the object's boundary values in the order
+        of :data:`symgeom.scenes.spec.BOUNDARY` (filament: ``(base, tip)``); None: any the format
+        accepts.
+    boundary_note : str
+        Why other boundary conditions are refused (printed with the refusal).
+    check : callable, optional
+        ``check(plan) -> tuple of warnings``: the model's own plan-time checks (it raises
+        :class:`~symgeom.scenes.scene.SceneError` for what the runner cannot do).  The runner
+        calls the same setup code, so a plan that passes runs.
+    notes : tuple of (str, str)
+        Why the model does not read a value a user might give it (added to that value's warning).
+    """
 
     id: str
     required: tuple
@@ -84,14 +115,36 @@ class Model:
     run: Callable
     description: str = ""
     recipes: Callable = None
+    options: tuple = ()
+    boundaries: tuple | None = None
+    boundary_note: str = ""
+    check: Callable = None
+    notes: tuple = ()
 
     def modules(self, plan) -> tuple:
         """The generated-module recipes (:mod:`symgeom.scenes.cache`) this model needs for ``plan``."""
         return tuple(self.recipes(plan)) if self.recipes is not None else ()
 
+    @property
+    def consumes(self) -> frozenset:
+        """Every parameter and option name the runner may read."""
+        return frozenset(self.required) | frozenset(self.optional) | frozenset(self.options)
+
 
 # ------------------------------------------------------------------------------ helpers
+def _declared(plan, name, kind):
+    """The runner reads ``name``: it must be declared by the plan's model (or resolved by the plan)."""
+    m = MODELS.get(plan.model)
+    if m is None:
+        return
+    names = (m.required + m.optional) if kind == "parameter" else m.options
+    if name not in names and not (kind == "option" and name in plan.options):
+        raise SymgeomError(f"model {m.id} reads {kind} {name!r}, which it does not declare "
+                           f"({kind}s declared: {', '.join(names) or 'none'})")
+
+
 def _par(plan, name, default=None):
+    _declared(plan, name, "parameter")
     p = plan.scene.parameters
     if name in p:
         return float(p[name])
@@ -102,6 +155,7 @@ def _par(plan, name, default=None):
 
 def _opt(plan, name, default=None):
     """A run option: the plan's options first, then the scene's [question] options."""
+    _declared(plan, name, "option")
     if name in plan.options:
         return plan.options[name]
     return plan.scene.options.get(name, default)
@@ -207,6 +261,23 @@ def _boundary(plan, name, default):
     return str(plan.scene.boundary.get(name, default))
 
 
+MIN_TWIRLING_POINTS = 16
+"""Smallest collocation size of the twirling eigenproblem (n = 16: omega_c to 4e-4; n = 6 is off by 50 %)."""
+
+
+def _twirling_points(plan):
+    n = _num(plan, "n", 48, int)
+    if n < MIN_TWIRLING_POINTS:
+        raise SceneError(f"question.n: the twirling eigenproblem needs n >= {MIN_TWIRLING_POINTS} collocation points "
+                         f"(at n = 6 the onset is off by 50 %), got {n}")
+    return n
+
+
+def _check_twirling(plan):
+    _twirling_points(plan)
+    return ()
+
+
 def run_twirling(plan, ctx) -> ModelOutput:
     """Linear stability of a twirled filament (Sec. III F): onset and the mode at omega0.
 
@@ -219,9 +290,7 @@ def run_twirling(plan, ctx) -> ModelOutput:
     zr, w0 = _par(plan, "zeta_r"), _par(plan, "omega0")
     base = _boundary(plan, "base", "clamped")
     base = {"motor": "clamped"}.get(base, base)
-    if base not in tw.BOUNDARY_CONDITIONS:
-        raise SceneError(f"boundary.base: twirling supports {', '.join(tw.BOUNDARY_CONDITIONS)} (or motor), got {base!r}")
-    n = _num(plan, "n", 48, int)
+    n = _twirling_points(plan)
     wscale = u.A / (zr * u.L**2)            # omega = Wr * wscale
     o = tw.onset(n=n, base=base)
     W0 = w0 / wscale
@@ -259,9 +328,38 @@ def run_twirling(plan, ctx) -> ModelOutput:
     return ModelOutput(summary, arrays, (fig,))
 
 
+def _second_half(t):
+    """Start of the fit window: the second half of the saved times, at least two of them."""
+    return max(0, min(len(t) // 2, len(t) - 2))
+
+
 def _fit_rate(t, y):
-    k = len(t) // 2
+    k = _second_half(t)
     return float(np.polyfit(t[k:], np.log(np.abs(y[k:])), 1)[0])
+
+
+def _times(plan, u, t_end, steps, dt=None):
+    """(t_end, dt) in the solver's units from question.t_end / steps / dt (SI); defaults t_end, steps
+    (or dt when ``dt`` is given: the default step, SI)."""
+    T = _num(plan, "t_end", t_end) / u.tau
+    if dt is not None and "steps" not in plan.scene.options:
+        return T, _num(plan, "dt", dt) / u.tau
+    steps = _num(plan, "steps", steps, int)
+    return T, _num(plan, "dt", T * u.tau / steps) / u.tau
+
+
+def _twirling_dynamics_setup(plan):
+    u = _units(plan)
+    n = _grid_points(plan, 20)
+    amp = _amplitude(plan, u)
+    _, _, _, r0 = _initial_deflection(plan, ("clamped", "free"), 1, n, amp)
+    T, dt = _times(plan, u, 0.6 * u.tau, None, dt=2e-4 * u.tau)
+    return u, n, amp, r0, T, dt
+
+
+def _check_twirling_dynamics(plan):
+    _twirling_dynamics_setup(plan)
+    return ()
 
 
 def run_twirling_dynamics(plan, ctx) -> ModelOutput:
@@ -271,31 +369,24 @@ def run_twirling_dynamics(plan, ctx) -> ModelOutput:
     profile started at its steady state zeta_r omega0 (s - L)/C (eq. ExTwistProfile).  Returns the tip
     growth rate and precession (SI, fitted over the second half) vs the linear eigenproblem.
     """
-    from ..dynamics.filament import End, beam_mode, straight_state
+    from ..dynamics.filament import End
     from ..stability import twirling as tw
-    u = _units(plan)
+    u, n, amp, r0, T, dt = _twirling_dynamics_setup(plan)
     w0 = _par(plan, "omega0")
     zr = _par(plan, "zeta_r")
-    n = _num(plan, "n", 20, int)
     W = zr * w0 * u.L**2 / u.A
     rod, p, kern = _filament(plan, ctx, twist=True, base=End("clamped", omega=w0 * u.tau), tip=End("free"), n=n)
-    T = _num(plan, "t_end", 0.6 * u.tau) / u.tau
-    dt = _num(plan, "dt", 2e-4 * u.tau) / u.tau
-    amp = _num(plan, "amplitude", 1e-6)
-    phi, _ = beam_mode("clamped-free", rod.s, p.L)
-    r0 = straight_state(p)
-    r0[0] = amp * phi
     Om0 = p.zeta_r * (w0 * u.tau) * (rod.s - p.L) / p.C
     res = _solve(rod, r0, Om0, T, dt, ctx, save_every=max(1, int(round(0.01 / dt))))
     xi = res.r[:, 0, -1] + 1j * res.r[:, 1, -1]
     growth = _fit_rate(res.t, xi)
-    k = len(res.t) // 2
+    k = _second_half(res.t)
     prec = float(np.polyfit(res.t[k:], np.unwrap(np.angle(xi))[k:], 1)[0])
     ev = tw.spectrum(W, 48, "clamped")
     sig = ev[np.abs(ev) > tw.NEUTRAL_TOL][0]
     summary = _kv(growth_rate=growth / u.tau, precession=prec / u.tau, linear_growth_rate=-sig.imag / u.tau,
                   linear_precession=sig.real / u.tau, growth_rel_diff=_rel(growth, -sig.imag), Wr=W,
-                  steps=res.nsteps, dt=dt * u.tau, t_end=T * u.tau, n=n, max_length_drift=float(res.length_drift.max()),
+                  amplitude=amp * u.L, steps=res.nsteps, dt=dt * u.tau, t_end=T * u.tau, n=n, max_length_drift=float(res.length_drift.max()),
                   tau_b=u.tau)
     arrays = {"t": res.t * u.tau, "tip_amplitude": np.abs(xi) * u.L, "r": res.r * u.L, "Omega3": res.Omega3 / u.L}
     return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "tip amplitude |x + i y|(L) (m)"),))
@@ -322,51 +413,141 @@ def _amplitude_figure(arrays, ylabel, key="tip_amplitude", log=True):
     return fig
 
 
-_MODE_KINDS = {("clamped", "free"): "clamped-free", ("free", "free"): "free-free"}
+#: end conditions a relaxation runs, (base, tip); two pinned ends make the tip slide along the axis
+RELAXATION_ENDS = tuple((b, t) for b in ("free", "clamped", "hinged") for t in ("free", "clamped", "hinged"))
+_PINNED = ("clamped", "hinged")
+POINTS_PER_MODE = 8
+"""A relaxation from bending mode m needs question.n >= POINTS_PER_MODE m Chebyshev points (measured: at
+n = 8 m every end pair's decay rate of modes 1-4 is at the time-stepping error, 1.6e-7 with SBDF3 and 100
+steps; at n = 16 mode 3 is off by up to 5.5e-6, mode 4 by 6e-5)."""
+MIN_FILAMENT_POINTS = 8
+"""The filament solver's smallest grid (FilamentParams.n)."""
+AXIS = (0.0, 0.0, 1.0)
+"""The straight rod's axis: a sliding end slides along it."""
+
+
+def tip_slides(base: str, tip: str) -> bool:
+    """Both ends pinned (clamped or hinged): the tip slides along the axis.
+
+    An inextensible rod pinned at both ends a fixed distance apart cannot straighten: a bent shape
+    is shorter end to end than its length L (by ~ int h'^2/2 ds), so with both ends held it relaxes
+    to the Euler-buckled equilibrium of that end-to-end distance (tension -A (pi/L)^2 for hinged
+    ends), not to the straight rod.  The scenes therefore let the tip slide along the axis: its
+    transverse position (and, clamped, its direction) stays fixed, its axial position is free and
+    no axial force acts on it.  The transverse problem keeps the beam conditions of the two ends,
+    so the modes decay at the linear beam rates (e.g. (n pi/L)^4 A/zeta_perp for hinged-hinged).
+
+    >>> tip_slides("hinged", "hinged"), tip_slides("clamped", "free")
+    (True, False)
+    """
+    return base in _PINNED and tip in _PINNED
+
+
+def _grid_points(plan, default):
+    n = _num(plan, "n", default, int)
+    if n < MIN_FILAMENT_POINTS:
+        raise SceneError(f"question.n: the filament solver needs n >= {MIN_FILAMENT_POINTS} Chebyshev points, got {n}")
+    return n
+
+
+def _initial_deflection(plan, ends, mode, n, amp):
+    """(s, mode shape h with max |h| = 1, beta L, r0) on the solver grid (L = 1): the rod displaced by
+    amp * h across the axis, unit speed (:func:`symgeom.dynamics.rodgrid.graph_state`)."""
+    from ..dynamics.filament import FilamentParams
+    from ..dynamics.rodgrid import _cheb, graph_state, linear_beam_mode
+    s, _ = _cheb(n, 1.0)
+    h, beta = linear_beam_mode(ends, s, 1.0, mode)
+    grid = FilamentParams(A=1.0, C=0.0, zeta_perp=1.0, zeta_par=1.0, zeta_r=1.0, L=1.0, n=n)
+    try:
+        r0 = graph_state(grid, amp * h)
+    except SymgeomError as e:
+        raise SceneError(f"question.amplitude: {amp:g} L is too large for mode {mode} of a {'-'.join(ends)} rod: "
+                         f"{e}") from None
+    return s, h, beta, r0
+
+
+def _amplitude(plan, u):
+    """The requested deflection in the solver's units: question.amplitude (SI, m) / L; default 1e-6 L."""
+    return _num(plan, "amplitude", 1e-6 * u.L) / u.L
+
+
+def _relaxation_setup(plan):
+    """Ends, mode, grid and initial shape of a relaxation, checked (plan time and run time)."""
+    u = _units(plan)
+    ends = (_boundary(plan, "base", "clamped"), _boundary(plan, "tip", "free"))
+    mode = _num(plan, "mode", 1, int)
+    n = _grid_points(plan, 24)
+    need = max(MIN_FILAMENT_POINTS, POINTS_PER_MODE * mode)
+    if n < need:
+        raise SceneError(f"question.n: bending mode {mode} needs n >= {need} Chebyshev points ({POINTS_PER_MODE} per "
+                         f"mode) to resolve its shape and decay rate, got {n}")
+    amp = _amplitude(plan, u)
+    s, h, beta, r0 = _initial_deflection(plan, ends, mode, n, amp)
+    return u, ends, mode, n, amp, h, beta, r0
+
+
+def _check_relaxation(plan):
+    _relaxation_setup(plan)
+    return ()
 
 
 def run_relaxation(plan, ctx) -> ModelOutput:
-    """Relaxation of the lowest bending mode of a filament (Sec. III E; eq. reqn, nonlinear RFT).
+    """Relaxation of a bending mode of a filament (Sec. III E; eq. reqn, nonlinear RFT).
+
+    The rod starts displaced across its axis by ``amplitude`` times the n-th linear beam mode of its
+    (base, tip) ends (``question.mode``, default 1; max |displacement| = amplitude, SI metres) and
+    relaxes; the decay rate of its projection on the mode is compared with (beta_n L)^4 A/(zeta_perp L^4).
+    Both ends pinned (clamped or hinged): the tip slides along the axis (:func:`tip_slides`).
 
     Scaling: L = A = zeta_perp = 1, time tau_b = zeta_perp L^4/A; twist (C/A, zeta_r/(zeta_perp L^2))
     only when the plan keeps it -- otherwise the kernel is the bend-only one and Omega_3 is not
-    evolved.  Returns the measured decay rate (SI) vs the linear beta^4 A/(zeta_perp L^4), and E(t).
+    evolved.  Returns the measured decay rate (SI) vs the linear one, and E(t).
     """
-    from ..dynamics.filament import End, beam_mode, straight_state
-    u = _units(plan)
-    ends = (_boundary(plan, "base", "clamped"), _boundary(plan, "tip", "free"))
-    kind = _MODE_KINDS.get(ends)
-    if kind is None:
-        raise SceneError(f"boundary: filament relaxation supports base/tip clamped/free or free/free, got {ends}")
-    mode = _num(plan, "mode", 1, int)
-    if mode != 1:
-        raise SceneError(f"question.mode: only the lowest bending mode (1) is supported, got {mode}")
+    from ..dynamics.filament import End
+    u, ends, mode, n, amp, phi, beta, r0 = _relaxation_setup(plan)
     twist = _twist_kept(plan)
-    n = _num(plan, "n", 24, int)
-    rod, p, kern = _filament(plan, ctx, twist=twist, base=End(ends[0]), tip=End(ends[1]), n=n)
-    phi, beta = beam_mode(kind, rod.s, p.L)
-    T = _num(plan, "t_end", u.tau / beta**4) / u.tau
-    steps = _num(plan, "steps", 200, int)
-    dt = _num(plan, "dt", T / steps * u.tau) / u.tau
-    amp = _num(plan, "amplitude", 1e-6)
-    r0 = straight_state(p)
-    r0[0] = amp * phi
+    slides = tip_slides(*ends)
+    rod, p, kern = _filament(plan, ctx, twist=twist, base=End(ends[0]),
+                             tip=End(ends[1], slide=AXIS if slides else None), n=n)
+    T, dt = _times(plan, u, u.tau / beta**4, 200)
     res = _solve(rod, r0, None, T, dt, ctx, save_every=max(1, int(round(T / dt / 20))))
     w = rod.weights                  # Clenshaw-Curtis weights of the solver's grid
-    proj = np.array([w @ (r[0] * phi) for r in res.r])
+    norm = float(w @ (phi * phi))
+    proj = np.array([w @ (r[0] * phi) for r in res.r]) / norm       # = amp at t = 0 (r0[0] = amp phi)
     measured = -np.log(proj[-1] / proj[0]) / res.t[-1]
     energy = np.array([rod.energy(r, Om) for r, Om in zip(res.r, res.Omega3)])
     lin = beta**4
     summary = _kv(decay_rate=measured / u.tau, linear_decay_rate=lin / u.tau, rel_diff=_rel(measured, lin),
-                  decay_rate_dimensionless=measured, beta=beta, mode=kind, twist=twist, steps=res.nsteps,
-                  dt=dt * u.tau, t_end=T * u.tau, n=n, amplitude=amp * u.L,
+                  decay_rate_dimensionless=measured, beta=beta, mode=mode, ends="-".join(ends), tip_slides=slides,
+                  twist=twist, steps=res.nsteps, dt=dt * u.tau, t_end=T * u.tau, n=n, amplitude=amp * u.L,
                   max_length_drift=float(res.length_drift.max()), tau_b=u.tau,
                   energy_ratio=float(energy[-1] / energy[0]) if energy[0] else "nan",
-                  kernel=kern.name)
+                  kernel=kern.name,
+                  note="amplitude: max transverse displacement of the initial shape amplitude x mode (m); "
+                       "mode_amplitude: projection int x h ds / int h^2 ds on the mode h (max |h| = 1)")
     arrays = {"t": res.t * u.tau, "mode_amplitude": proj * u.L, "energy": energy * u.A / u.L,
               "r": res.r * u.L, "s": rod.s * u.L}
     return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "mode amplitude (m)", "mode_amplitude"),
                                          _amplitude_figure(arrays, "bending energy (J)", "energy")))
+
+
+def _driven_setup(plan):
+    n = _grid_points(plan, 20)
+    periods = _num(plan, "periods", 2, int)
+    if periods < 2:
+        raise SceneError(f"question.periods: the mean force is averaged over the last period after at least one "
+                         f"period of start-up (the run's own velocity needs the step before it): need periods >= 2, "
+                         f"got {periods}")
+    spp = _num(plan, "steps_per_period", 200, int)
+    if spp < 8:
+        raise SceneError(f"question.steps_per_period: need >= 8 steps to resolve a period (the force is averaged by "
+                         f"the trapezoid rule over the saved steps), got {spp}")
+    return n, periods, spp
+
+
+def _check_driven(plan):
+    _driven_setup(plan)
+    return ()
 
 
 def run_driven(plan, ctx) -> ModelOutput:
@@ -383,9 +564,7 @@ def run_driven(plan, ctx) -> ModelOutput:
     eps = amp / u.L
     Sp = u.L * (u.zeta_perp * omega / u.A) ** 0.25
     twist = _twist_kept(plan)
-    n = _num(plan, "n", 20, int)
-    periods = _num(plan, "periods", 2, int)
-    spp = _num(plan, "steps_per_period", 200, int)
+    n, periods, spp = _driven_setup(plan)
     w = Sp**4
     base = End("clamped", position=(eps, 0.0, 0.0), direction=(0.0, 0.0, 1.0),
                motion=lambda t: (eps * np.cos(w * t), 0.0, 0.0),
@@ -413,7 +592,8 @@ def run_driven(plan, ctx) -> ModelOutput:
     g = float(np.sum(0.5 * (Fz[1:] + Fz[:-1])) / (len(Fz) - 1) / eps**2)
     g_lin = linear_force(Sp, zeta_ratio=p.zeta_par)
     scale = u.A * amp**2 / u.L**4
-    summary = _kv(sperm_number=Sp, mean_force=g * scale, linear_mean_force=g_lin * scale, g=g, g_linear=g_lin,
+    summary = _kv(sperm_number=Sp, amplitude=amp, mean_force=g * scale, linear_mean_force=g_lin * scale, g=g,
+                  g_linear=g_lin,
                   rel_diff=_rel(g, g_lin), twist=twist, n=n, periods=periods, steps_per_period=spp,
                   max_length_drift=float(res.length_drift.max()), tau_b=u.tau,
                   note="<F_z> is the force the filament exerts on the fluid along z, averaged over the last period")
@@ -430,11 +610,10 @@ def run_flow(plan, ctx) -> ModelOutput:
 
 # ------------------------------------------------------------------------------ flat membrane
 def _q_values(plan):
+    """The ripple's wavenumbers (1/m): question.q, else the first question.modes box modes 2 pi k/L."""
     q = _opt(plan, "q")
     if q is not None:
         q = np.atleast_1d(np.asarray(q, dtype=float))
-    elif "q" in plan.scene.parameters:
-        q = np.array([_par(plan, "q")])
     else:
         Lb = _box(plan)
         modes = _num(plan, "modes", 8, int)
@@ -444,13 +623,17 @@ def _q_values(plan):
     return q
 
 
+def _check_ripple(plan):
+    _q_values(plan)
+    if "q" in plan.scene.options and "modes" in plan.scene.options:
+        return ("question.modes: not used -- question.q lists the wavenumbers (modes counts box modes "
+                "2 pi k/L only when q is not given)",)
+    return ()
+
+
 def _box(plan):
-    for k in ("L", "box", "lx"):
-        if k in plan.scene.parameters:
-            return _par(plan, k)
-    v = _opt(plan, "box")
-    if v is not None:
-        return float(v)
+    if "L" in plan.scene.parameters:
+        return _par(plan, "L")
     raise SceneError(f"model {plan.model}: the box size (parameter L) or the wavenumbers (question.q) are needed")
 
 
@@ -494,6 +677,31 @@ def run_ripple(plan, ctx) -> ModelOutput:
     return ModelOutput(summary, arrays, (fig,))
 
 
+def _flat_points(plan):
+    n = _num(plan, "n", 16, int)
+    if n < 4 or n % 2:
+        raise SceneError(f"question.n: the periodic membrane grid needs an even n >= 4 points per side, got {n}")
+    return n
+
+
+def _flat_modes(plan, n):
+    modes = _opt(plan, "modes", [[1, 0], [2, 1]])
+    try:
+        modes = [tuple(int(v) for v in md) for md in modes]
+    except (TypeError, ValueError):
+        raise SceneError(f"question.modes: a list of [mx, my] pairs expected, got {modes!r}") from None
+    for md in modes:
+        if max(abs(md[0]), abs(md[1])) >= n // 2:
+            raise SceneError(f"question.modes: mode {list(md)} is not resolved by n = {n} points per side "
+                             f"(|mx|, |my| < n/2 = {n // 2}); raise question.n")
+    return modes
+
+
+def _check_flat_dynamics(plan):
+    _flat_modes(plan, _flat_points(plan))
+    return ()
+
+
 def run_flat_dynamics(plan, ctx) -> ModelOutput:
     """Nonlinear relaxation of a periodic Monge membrane (:mod:`symgeom.dynamics.monge`).
 
@@ -508,18 +716,14 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     ell = Lb / (2 * np.pi)
     tscale = eta * ell**3 / kappa
     gamma = _par(plan, "gamma", 0.0) * ell**2 / kappa if tension else 0.0
-    n = _num(plan, "n", 16, int)
+    n = _flat_points(plan)
     kern = ctx.cache.get(monge_recipe(tension=tension))
     extras = None
     if not tension:
         extras = {"membrane_forces": _no_tension_forces(kern.module)}
     m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n),
                       kernel=kern.adapter(extras))
-    modes = _opt(plan, "modes", [[1, 0], [2, 1]])
-    try:
-        modes = [tuple(int(v) for v in md) for md in modes]
-    except (TypeError, ValueError):
-        raise SceneError(f"question.modes: a list of [mx, my] pairs expected, got {modes!r}") from None
+    modes = _flat_modes(plan, n)
     amp = _num(plan, "amplitude", 1e-6 * Lb) / ell
     rows = []
     with ctx.bar(len(modes) + 1, "membrane modes") as bar:
@@ -545,7 +749,8 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     e_lin = excess[0] * e_lin / e_lin[0]
     summary = _kv(modes=[[r[0], r[1]] for r in rows], measured_rates=[r[2] for r in rows],
                   linear_rates=[r[3] for r in rows], max_rel_diff=max(_rel(r[2], r[3]) for r in rows),
-                  tension=tension, n=n, box=Lb, time_unit=tscale, steps=res.steps, t_end=T * tscale,
+                  tension=tension, n=n, box=Lb, amplitude=amp * ell, time_unit=tscale, steps=res.steps,
+                  t_end=T * tscale,
                   excess_energy_ratio=float(excess[-1] / excess[0]) if excess[0] else "nan",
                   linear_excess_energy_ratio=float(e_lin[-1] / e_lin[0]),
                   flat_energy=flat * kappa, kernel=kern.name,
@@ -587,6 +792,25 @@ def _pbar(plan):
     raise SceneError(f"model {plan.model}: one of the parameters pbar, p or gamma is needed")
 
 
+def _tube_qa(plan):
+    """The q a values of the growth-rate curve: question.q_range (or the plan's), question.points."""
+    qr = _opt(plan, "q_range", [1e-3, 3.0])
+    npts = _num(plan, "points", 400, int)
+    try:
+        lo, hi = (float(v) for v in qr)
+    except (TypeError, ValueError):
+        raise SceneError(f"question.q_range: [min, max] of q a expected, got {qr!r}") from None
+    if not (0 < lo < hi):
+        raise SceneError(f"question.q_range: need 0 < min < max, got {qr!r}")
+    return np.linspace(lo, hi, npts)
+
+
+def _check_tube(plan):
+    _tube_qa(plan)
+    _pbar(plan)
+    return ()
+
+
 def run_tube(plan, ctx) -> ModelOutput:
     """Pearling (pbar > 0) or buckling (pbar < 0) of a membrane tube (Sec. IV E, eq. polygrowth).
 
@@ -607,15 +831,7 @@ def run_tube(plan, ctx) -> ModelOutput:
     if eta == 0 and mu == 0:
         raise SceneError(f"model {plan.model}: no dissipation left (eta and eta_s both zero or dropped)")
     pbar = _pbar(plan)
-    qr = _opt(plan, "q_range", [1e-3, 3.0])
-    npts = _num(plan, "points", 400, int)
-    try:
-        lo, hi = (float(v) for v in qr)
-    except (TypeError, ValueError):
-        raise SceneError(f"question.q_range: [min, max] of q a expected, got {qr!r}") from None
-    if not (0 < lo < hi):
-        raise SceneError(f"question.q_range: need 0 < min < max, got {qr!r}")
-    x = np.linspace(lo, hi, npts)
+    x = _tube_qa(plan)
     E = x**4 + pbar * (x - 1) * (x + 1) + 1
     if eta > 0:                   # the solvent's dynamical factor: the generated tube module
         kern = ctx.cache.get(tube_recipe()).module
@@ -691,27 +907,55 @@ def _tube_modules(plan):
 
 
 _FIL = ("L", "A", "zeta_perp")
+_DYN_TIMES = ("t_end", "dt", "steps")
+_TWIRL_ENDS = (("motor", "free"), ("clamped", "free"), ("hinged", "free"))
 MODELS: Mapping[str, Model] = MappingProxyType({m.id: m for m in (
     Model("filament.twirling", _FIL + ("zeta_r", "omega0"), ("C", "zeta_par"), run_twirling,
-          "linear stability of a twirled filament: onset omega_c, whirl rate chi, the mode at omega0"),
+          "linear stability of a twirled filament: onset omega_c, whirl rate chi, the mode at omega0",
+          options=("n", "points"), boundaries=_TWIRL_ENDS, check=_check_twirling,
+          boundary_note="the twirling eigenproblem has a motor base (clamped or hinged) and a free tip (Sec. III F)"),
     Model("filament.twirling.dynamics", _FIL + ("C", "zeta_r", "omega0"), ("zeta_par",), run_twirling_dynamics,
-          "nonlinear run of a motor-driven filament: tip growth rate vs the eigenproblem", _filament_modules),
+          "nonlinear run of a motor-driven filament: tip growth rate vs the eigenproblem", _filament_modules,
+          options=("n", "amplitude") + _DYN_TIMES, boundaries=_TWIRL_ENDS[:2], check=_check_twirling_dynamics,
+          boundary_note="the nonlinear run spins a clamped base and compares with the clamped eigenproblem; a "
+                        "hinged motor base is only in the linear model (question = \"stability\")"),
     Model("filament.relaxation", _FIL, ("zeta_par", "C", "zeta_r"), run_relaxation,
-          "relaxation of the lowest bending mode: decay rate vs beta^4 A/(zeta_perp L^4)", _filament_modules),
+          "relaxation of a bending mode: decay rate vs (beta_n L)^4 A/(zeta_perp L^4)", _filament_modules,
+          options=("n", "amplitude", "mode") + _DYN_TIMES, boundaries=RELAXATION_ENDS, check=_check_relaxation,
+          boundary_note="a relaxation has neither a motor (base = \"motor\" needs omega0 > 0: the twirling "
+                        "models) nor a driven base (base = \"driven\" needs omega: filament.driven)"),
     Model("filament.driven", _FIL + ("omega", "amplitude"), ("zeta_par", "C", "zeta_r"), run_driven,
-          "propulsive force of a filament with an oscillated base vs the linear theory", _filament_modules),
+          "propulsive force of a filament with an oscillated base vs the linear theory", _filament_modules,
+          options=("n", "periods", "steps_per_period"), boundaries=(("driven", "free"), ("clamped", "free")),
+          check=_check_driven,
+          boundary_note="the driven filament has a clamped base oscillated across the axis and a free tip "
+                        "(the linear theory it is compared with)"),
     Model("filament.flow", _FIL, ("zeta_par", "C", "zeta_r", "shear_rate", "strain_rate"), run_flow,
           "a free filament in a linear flow: rotation in shear vs arctan(rate t), tension in extension",
-          _filament_modules),
-    Model("membrane.ripple", ("kappa", "eta"), ("gamma", "q", "L"), run_ripple,
-          "relaxation rate of a ripple on a flat membrane"),
-    Model("membrane.flat.dynamics", ("kappa", "eta"), ("gamma", "L"), run_flat_dynamics,
-          "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", _monge_modules),
+          _filament_modules, options=("n",) + _DYN_TIMES, boundaries=(("free", "free"),),
+          notes=(("amplitude", "the rod starts straight along z: Jeffery's orbit and the extensional tension are "
+                               "the straight rod's; bending would need a perturbed shape this model does not set"),
+                 ("mode", "the rod starts straight")),
+          boundary_note="a filament in a background flow is free at both ends (boundary.base = \"free\", "
+                        "tip = \"free\")"),
+    Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L"), run_ripple,
+          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), boundaries=(("periodic",),),
+          check=_check_ripple),
+    Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma",), run_flat_dynamics,
+          "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", _monge_modules,
+          options=("n", "amplitude", "modes") + _DYN_TIMES, boundaries=(("periodic",),), check=_check_flat_dynamics),
     Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
-          "growth-rate curve of the pearling instability of a membrane tube", _tube_modules),
+          "growth-rate curve of the pearling instability of a membrane tube", _tube_modules,
+          options=("q_range", "points"), boundaries=(("infinite",),), check=_check_tube,
+          boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
+                        "periodic tube's discrete wavenumbers are not modelled"),
     Model("tube.buckling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
-          "growth-rate curve of the buckling instability of a membrane tube", _tube_modules),
-    Model("tube.tether", ("kappa", "gamma"), (), run_tether, "radius and force of a membrane tether"),
+          "growth-rate curve of the buckling instability of a membrane tube", _tube_modules,
+          options=("q_range", "points"), boundaries=(("infinite",),), check=_check_tube,
+          boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
+                        "periodic tube's discrete wavenumbers are not modelled"),
+    Model("tube.tether", ("kappa", "gamma"), (), run_tether, "radius and force of a membrane tether",
+          boundaries=(("infinite",),), boundary_note="a tether is a long tube pulled from a reservoir vesicle"),
 )})
 
 
@@ -722,3 +966,81 @@ def get_model(model_id: str) -> Model:
     except KeyError:
         raise SceneError(f"unknown model {model_id!r}; known: {', '.join(sorted(MODELS))}") from None
 
+
+
+def _boundary_values(scene) -> tuple:
+    """The scene's boundary values in the order of spec.BOUNDARY (the format's defaults where not given)."""
+    from .spec import _BOUNDARY_DEFAULT, BOUNDARY
+    return tuple(scene.boundary.get(k, _BOUNDARY_DEFAULT[scene.object][k]) for k in BOUNDARY[scene.object])
+
+
+def _closure(scene, names) -> set:
+    """``names`` and every given parameter they are computed from (written expressions, derived formulas)."""
+    import re
+
+    from .expr import parse_value
+    params = set(scene.parameters)
+    todo, seen = [n for n in names if n in params], set()
+    while todo:
+        k = todo.pop()
+        if k in seen:
+            continue
+        seen.add(k)
+        if k in scene.derived:
+            todo += [w for w in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", scene.derived[k]) if w in params]
+        elif k in scene.given:
+            try:
+                todo += [w for w in parse_value(k, scene.given[k]).names if w in params]
+            except SymgeomError:
+                pass
+    return seen
+
+
+def unused_inputs(plan, used=()) -> tuple:
+    """Warnings for every value the scene gives that neither the plan's analysis (``used``: the names
+    it read) nor the plan's model reads: such a value would have no effect on the run.
+
+    Parameters count as used when the model declares them (required, optional or as an option) or
+    when a used value is computed from them; [question] options when the model declares them.
+    """
+    model = get_model(plan.model)
+    sc = plan.scene
+    used = set(used)
+    consumed = _closure(sc, set(model.consumes) | used)
+    notes = dict(model.notes)
+    out = []
+    for k in sc.parameters:
+        if k in sc.derived or k in consumed:
+            continue
+        out.append(f"{k}: given but not used -- model {model.id} does not read it and the plan's analysis does not "
+                   f"depend on it, so it has no effect on this run" + (f" ({notes[k]})" if k in notes else ""))
+    for k in sc.options:
+        if k == "base_state" or k in sc.parameters or k in model.options or k in used:
+            continue
+        out.append(f"question.{k}: given but not used by model {model.id} (it reads "
+                   f"{', '.join(model.options) or 'no [question] option'}), so it has no effect on this run"
+                   + (f" ({notes[k]})" if k in notes else ""))
+    return tuple(out)
+
+
+def admit(plan, used=()) -> tuple:
+    """Check at plan time that the plan's model runs this scene; returns the plan's warnings.
+
+    Raises :class:`~symgeom.scenes.scene.SceneError` (naming the key and the supported values) for a
+    boundary condition the model does not declare, a missing or non-positive required parameter,
+    or whatever the model's own ``check`` refuses (the same setup code its runner uses).  Returns
+    the model's warnings and :func:`unused_inputs`.
+    """
+    model = check_parameters(plan)
+    if model.boundaries is not None:
+        from .spec import BOUNDARY
+        keys = tuple(BOUNDARY[plan.scene.object])
+        got = _boundary_values(plan.scene)
+        if got not in model.boundaries:
+            def fmt(v):
+                return "/".join(v)
+            raise SceneError(f"boundary: model {model.id} runs {'/'.join(keys)} = "
+                             f"{', '.join(fmt(b) for b in model.boundaries)}; got {fmt(got)}"
+                             + (f" ({model.boundary_note})" if model.boundary_note else ""))
+    warnings = tuple(model.check(plan)) if model.check is not None else ()
+    return warnings + unused_inputs(plan, used)

@@ -20,7 +20,7 @@ False
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
 
@@ -96,7 +96,22 @@ class Scale:
 
 @dataclass(frozen=True)
 class Plan:
-    """The model chosen for a scene (see :func:`plan`)."""
+    """The model chosen for a scene (see :func:`plan`).
+
+    Parameters
+    ----------
+    scene : Scene
+    model : str
+        The model id (:data:`symgeom.scenes.models.MODELS`).
+    terms, scales : tuple of Term, Scale
+    options : mapping
+        What the plan decided for the runner (twist, base, tip, pbar, ...).
+    keep_all : bool
+    warnings : tuple of str
+        Given values no one reads (a parameter or [question] option the model does not use and the
+        analysis does not depend on) and the model's own warnings: printed by ``symgeom scene plan``
+        and ``scene run``, recorded in result.json -- never silently ignored.
+    """
 
     scene: Scene
     model: str
@@ -104,11 +119,13 @@ class Plan:
     scales: tuple = ()
     options: Mapping = field(default_factory=dict)
     keep_all: bool = False
+    warnings: tuple = ()
 
     def __post_init__(self):
         object.__setattr__(self, "terms", tuple(self.terms))
         object.__setattr__(self, "scales", tuple(self.scales))
         object.__setattr__(self, "options", MappingProxyType(dict(self.options)))
+        object.__setattr__(self, "warnings", tuple(str(w) for w in self.warnings))
 
     def kept(self) -> tuple:
         """Names of the terms kept (constraints excluded)."""
@@ -133,7 +150,7 @@ class Plan:
     def to_dict(self) -> dict:
         return {"scene": self.scene.name, "model": self.model, "keep_all": self.keep_all,
                 "terms": [t.to_dict() for t in self.terms], "scales": [s.to_dict() for s in self.scales],
-                "options": dict(self.options)}
+                "options": dict(self.options), "warnings": list(self.warnings)}
 
     def text(self) -> str:
         """The printed report of ``symgeom scene plan``."""
@@ -151,6 +168,8 @@ class Plan:
             lines.append(f"  {t.name:<{wn}}  {t.status:<10}  {t.reason}{flag}")
         if self.options:
             lines += ["", "model options: " + ", ".join(f"{k}={v}" for k, v in self.options.items())]
+        if self.warnings:
+            lines += ["", "warnings:"] + [f"  [WARNING] {w}" for w in self.warnings]
         return "\n".join(lines)
 
 
@@ -164,12 +183,23 @@ def plan(scene: Scene, *, keep_all: bool = False) -> Plan:
         Force every term the model can carry (e.g. twist in a filament relaxation) -- the benchmark
         compares a plan with its keep-all version.
 
+    Returns
+    -------
+    Plan
+        Only ever naming a model that runs the scene: the model's declaration
+        (:func:`symgeom.scenes.models.admit`: its boundary conditions, required parameters and its
+        own checks, which share the runner's setup code) is consulted before the plan is returned.
+        Values nobody reads are listed in :attr:`Plan.warnings`.
+
     Raises
     ------
     SceneError
-        A parameter the model needs is missing, or the object/question combination is unsupported.
+        A parameter the model needs is missing, the object/question combination is unsupported, or
+        the model cannot run the scene (the message names the key and what is supported).
     """
+    from .models import admit
     from .rules import analyse
 
-    model, terms, scales, options = analyse(scene, keep_all=keep_all)
-    return Plan(scene=scene, model=model, terms=terms, scales=scales, options=options, keep_all=keep_all)
+    model, terms, scales, options, used = analyse(scene, keep_all=keep_all)
+    p = Plan(scene=scene, model=model, terms=terms, scales=scales, options=options, keep_all=keep_all)
+    return replace(p, warnings=admit(p, used))

@@ -80,10 +80,33 @@ def _dropped(name, ratio, what, *, threshold=DROP):
                 flagged=ratio >= threshold / FLAG)
 
 
+class _Reads(dict):
+    """A dict that records the keys read by ``[]`` and ``get`` (not by ``in``): what the analysis used."""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.read = set()
+
+    def __getitem__(self, key):
+        self.read.add(key)
+        return super().__getitem__(key)
+
+    def get(self, key, default=None):
+        if key in self:
+            self.read.add(key)
+        return super().get(key, default)
+
+
 class _Ctx:
     def __init__(self, scene, keep_all):
-        self.scene, self.p, self.keep_all = scene, dict(scene.parameters), keep_all
+        self.scene, self.p, self.keep_all = scene, _Reads(scene.parameters), keep_all
+        self.o = _Reads(scene.options)          # the [question] options
         self.scales, self.terms, self.options = [], [], {}
+
+    @property
+    def used(self) -> tuple:
+        """Names of the parameters and options the analysis read."""
+        return tuple(sorted(self.p.read | self.o.read))
 
     def has(self, *names):
         return all(n in self.p for n in names)
@@ -96,7 +119,9 @@ class _Ctx:
         self.terms.append(Term(*a, **k))
 
     def require(self, model):
-        missing = [k for k in REQUIRED[model] if k not in self.p]
+        from .models import get_model
+        need = REQUIRED[model] + tuple(k for k in get_model(model).required if k not in REQUIRED[model])
+        missing = [k for k in need if k not in self.p]
         if missing:
             raise SceneError(f"parameters: scene {self.scene.name!r} (model {model}) needs {', '.join(missing)}")
 
@@ -155,13 +180,7 @@ def _filament(c: _Ctx):
     else:
         raise SceneError(f"scene.question: {s.question!r} is not supported for a filament (stability: twirling; "
                          f"dynamics: relaxation, driven, twirling)")
-    if model == "filament.driven" and base not in ("driven", "clamped"):
-        raise SceneError(f"boundary.base: a driven filament has a driven (clamped, oscillated) base, got {base!r}")
-    if model == "filament.flow" and (base, s.boundary.get("tip", "free")) != ("free", "free"):
-        raise SceneError(f"boundary: a filament in a background flow is free at both ends (boundary.base = \"free\", "
-                         f"tip = \"free\"), got base {base!r}, tip {s.boundary.get('tip', 'free')!r}")
-    if model.startswith("filament.twirling") and base not in ("motor", "clamped", "hinged"):
-        raise SceneError(f"boundary.base: a twirled filament needs a motor base (motor/clamped/hinged), got {base!r}")
+    # the boundary conditions each model runs are its declaration (symgeom.scenes.models), checked by the plan
     c.require(model)
     L, A, zp = p["L"], p["A"], p["zeta_perp"]
     tau_b = c.scale("bend relaxation time", "tau_b", sc.tau_bend_rft(zp, L, A).value, "s",
@@ -200,10 +219,15 @@ def _filament(c: _Ctx):
                "constraint (Sec. II B)", None, False)
 
     # twist
-    amp = p.get("amplitude", s.options.get("amplitude"))
+    from .models import get_model, tip_slides
+    amp = p.get("amplitude") if "amplitude" in get_model(model).consumes else None   # the model's deflection
+    forced = c.o.get("twist")                                                       # question.twist
     if model.startswith("filament.twirling"):
         if "twist" not in s.energy:
             raise SceneError("energy.terms: a twirled filament needs 'twist' (the motor drives twist, Sec. III F)")
+        if forced is False:
+            raise SceneError("question.twist: false is not possible for a motor-driven filament: the motor drives "
+                             "the twist (Sec. III F)")
         Wr = p["zeta_r"] * w0 * L**2 / A
         wc_est = c.scale("critical rate (estimate 8.9 A/(zeta_r L^2))", "omega_c~", 8.9 * A / (p["zeta_r"] * L**2),
                          "1/s", "eq. ExOmegaCritExact")
@@ -215,7 +239,17 @@ def _filament(c: _Ctx):
         c.options["base"] = "clamped" if base == "motor" else base
     else:
         c.options["twist"] = False
-        if "twist" not in s.energy and not c.keep_all:
+        if forced is True:
+            if "twist" not in s.energy or not c.has("C", "zeta_r"):
+                raise SceneError("question.twist: true needs 'twist' in energy.terms and the parameters C and zeta_r "
+                                 "(zeta_r is derived from eta and a)")
+            c.term("twist", "kept", "question.twist = true: kept as the scene asks"
+                   + (f" (tau_t/tau_b = {_f(tau_t / tau_b)})" if tau_t else ""), tau_t / tau_b if tau_t else None, False)
+            c.options["twist"] = True
+        elif forced is False:
+            c.term("twist", "dropped", "question.twist = false: dropped as the scene asks"
+                   + (" (keep-all does not override it)" if c.keep_all else ""), None, False)
+        elif "twist" not in s.energy and not c.keep_all:
             c.term("twist", "dropped", "not in the scene's energy; no twist imposed", None, False)
         elif c.keep_all and c.has("C", "zeta_r"):
             c.term("twist", "kept", "keep-all: forced" + (f" (tau_t/tau_b = {_f(tau_t / tau_b)})" if tau_t else ""),
@@ -230,6 +264,17 @@ def _filament(c: _Ctx):
             c.term("twist", "dropped", why, coupling, bool(coupling is not None and coupling >= DROP / FLAG))
         c.options["base"] = base
         c.options["tip"] = s.boundary.get("tip", "free")
+        if model == "filament.relaxation" and tip_slides(base, c.options["tip"]):
+            c.term("ends", "constraint", f"base {base} and tip {c.options['tip']} both pinned: an inextensible rod held "
+                   "at both ends a fixed distance apart cannot straighten (a bent shape is shorter end to end than L, "
+                   "by ~ int h'^2/2 ds), it would stay Euler-buckled -> the tip slides along the axis (transverse "
+                   "position" + (" and direction" if c.options["tip"] == "clamped" else "") + " kept, axial position "
+                   "free, no axial force)", None, False)
+            c.options["tip_slides"] = True
+    if model in ("filament.relaxation", "filament.twirling.dynamics") and amp is not None and amp / L >= DROP:
+        c.terms.append(Term("amplitude", "kept", f"amplitude/L = {_f(amp / L)}: beyond the small-amplitude theory "
+                            f"the {'decay' if model == 'filament.relaxation' else 'growth'} rate is compared with",
+                            amp / L, True))
     if model == "filament.flow":
         kind = "shear_rate" if "shear_rate" in p else "strain_rate"
         rate = p[kind]
@@ -365,7 +410,7 @@ def _tube(c: _Ctx):
            "solvent set the long-wave rate (Sec. IV E)", 1 / r, False)
     c.options["pbar"] = pbar
     c.options["regime"] = ("pearling" if pbar > 1 else "buckling" if pbar < -2 * (1 + math.sqrt(2)) else "stable")
-    if "q_range" not in s.options:
+    if "q_range" not in c.o:
         disc = pbar * pbar + 4 * pbar - 4
         x_hi = math.sqrt(max((-pbar + math.sqrt(disc)) / 2, 0.0)) if disc >= 0 else 0.0
         c.options["q_range"] = (1e-3, max(3.0, 1.5 * x_hi))
@@ -385,10 +430,10 @@ def _flat(c: _Ctx):
                          "the equilibrium); ask 'stability' or 'dynamics'")
     c.require(model)
     kappa, eta = p["kappa"], p["eta"]
-    if "q" in s.options:
-        qs = s.options["q"]
+    if "q" in c.o:
+        qs = c.o["q"]
     elif "L" in p:
-        m = int(s.options.get("modes", 8)) if model == "membrane.ripple" else 4
+        m = int(c.o.get("modes", 8)) if model == "membrane.ripple" else 4
         qs = tuple(2 * math.pi * k / p["L"] for k in range(1, m + 1))
     else:
         raise SceneError("question.q: give the wavenumbers (question.q) or the box size (geometry.L)")
@@ -427,7 +472,8 @@ def _flat(c: _Ctx):
 
 
 def analyse(scene, *, keep_all: bool = False):
-    """(model id, terms, scales, options) of ``scene`` (see the module docstring for the rules)."""
+    """(model id, terms, scales, options, used) of ``scene`` (see the module docstring for the rules);
+    ``used`` names the parameters and [question] options the analysis read."""
     c = _Ctx(scene, keep_all)
     model = {"filament": _filament, "tube": _tube, "flat-membrane": _flat}[scene.object](c)
-    return model, tuple(c.terms), tuple(c.scales), c.options
+    return model, tuple(c.terms), tuple(c.scales), c.options, c.used

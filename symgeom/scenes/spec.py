@@ -406,9 +406,16 @@ def _options(obj, question, table, env) -> dict:
             if key == "q_range" and (len(vals) != 2 or not vals[0] < vals[1]):
                 raise SceneError(f"{where}: expected [min, max] of q a with min < max, got {v!r}")
             out[key] = vals
-    if "dt" in out and "t_end" in out and out["dt"] > out["t_end"]:
-        raise SceneError(f"question.dt: time step {out['dt']:g} s exceeds t_end = {out['t_end']:g} s")
+    _check_times(out)
     return out
+
+
+def _check_times(options) -> None:
+    """t_end, dt and steps: dt <= t_end, and not both dt and steps (t_end = steps x dt is over-determined)."""
+    if "dt" in options and "t_end" in options and options["dt"] > options["t_end"]:
+        raise SceneError(f"question.dt: time step {options['dt']:g} s exceeds t_end = {options['t_end']:g} s")
+    if "dt" in options and "steps" in options:
+        raise SceneError("question.steps: give question.dt or question.steps, not both (the run has t_end = steps x dt)")
 
 
 def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
@@ -569,7 +576,12 @@ def set_values(scene: Scene, texts: Mapping) -> Scene:
     given.update({k: str(texts[k]) for k in values})
     options = dict(scene.options)
     if opts:
-        options.update(_options(obj, scene.question, opts, {k: (v, spec[k][0]) for k, v in params.items()}))
+        new = _options(obj, scene.question, opts, {k: (v, spec[k][0]) for k, v in params.items()})
+        for a, b in (("dt", "steps"), ("steps", "dt")):     # --set of one replaces the other
+            if a in new:
+                options.pop(b, None)
+        options.update(new)
+        _check_times(options)
     diss = {k: params[k] for k in DISSIPATION_KEYS if k in params}
     derived = {k: v for k, v in scene.derived.items() if k not in values and k in params}
     return replace(scene, parameters=params, given=given, options=options, dissipation=diss, derived=derived)

@@ -31,6 +31,9 @@ def test_atomic_write_leaves_target_untouched_on_error(tmp_path, monkeypatch):
 
 
 # ------------------------------------------------------------------ packaging: pyproject, LICENSE
+import ast
+import json
+import os
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -44,6 +47,17 @@ def _pyproject() -> dict:
     return tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
 
 
+def test_packages_list_names_every_package_under_symgeom():
+    """The explicit packages list (needed for the symgeom.generated mapping) misses no subpackage."""
+    st = _pyproject()["tool"]["setuptools"]
+    on_disk = {".".join(p.parent.relative_to(ROOT).parts) for p in (ROOT / "symgeom").rglob("__init__.py")
+               if "__pycache__" not in p.parts}
+    assert set(st["packages"]) == on_disk | {"symgeom.generated"}, set(st["packages"]) ^ (on_disk | {"symgeom.generated"})
+    assert len(st["packages"]) == len(set(st["packages"]))
+    assert st["package-dir"] == {"symgeom.generated": "generated"}
+    assert (ROOT / "generated" / "__init__.py").is_file() and not (ROOT / "symgeom" / "generated").exists()
+
+
 def test_license_file_is_mit_and_referenced():
     proj = _pyproject()["project"]
     assert proj["license"] == "MIT" and proj["license-files"] == ["LICENSE"]
@@ -53,4 +67,120 @@ def test_license_file_is_mit_and_referenced():
     # PEP 639 metadata needs setuptools >= 77 (build requirement and the test extra agree)
     assert _pyproject()["build-system"]["requires"] == ["setuptools>=77"]
     assert "setuptools>=77" in proj["optional-dependencies"]["test"]
+    assert any(d.startswith("platformdirs") for d in proj["dependencies"])
 
+
+# ------------------------------------------------------------------ symgeom.generated
+def test_generated_modules_import_as_symgeom_generated():
+    import symgeom.codegen as cg
+    import symgeom.generated as g
+
+    assert cg.generated_dir() == Path(g.__file__).resolve().parent
+    for name in g.__all__:
+        m = cg.load(name)
+        assert m.__name__ == f"symgeom.generated.{name}" and sys.modules[m.__name__] is m
+        assert Path(m.__file__).resolve() == cg.generated_dir() / f"{name}.py"
+    assert sorted(g.__all__) == sorted(p.stem for p in cg.generated_dir().glob("*.py") if p.stem != "__init__")
+    assert "symgeom.generated" in g.__doc__ and "from generated import" not in g.__doc__
+
+
+def test_load_refuses_bad_and_unknown_names(tmp_path):
+    from symgeom.codegen import load
+    from symgeom.errors import SymgeomError
+
+    for bad in ("../tube", "tube.py", "", 3):
+        with pytest.raises(SymgeomError, match="not a Python identifier"):
+            load(bad)
+    with pytest.raises(SymgeomError, match="no generated module 'nosuch' in .*generated"):
+        load("nosuch")
+    with pytest.raises(SymgeomError, match="no generated module 'tube' in"):
+        load("tube", tmp_path)
+
+
+@pytest.mark.parametrize("path", sorted(p.name for p in (ROOT / "generated").glob("*.py")))
+def test_generated_files_import_numpy_and_scipy_only(path):
+    """Module-level imports of every generated file: numpy, scipy and the standard library
+    (numba only lazily, inside the fast path)."""
+    tree = ast.parse((ROOT / "generated" / path).read_text(encoding="utf-8"))
+    top = set()
+    for node in tree.body:
+        if isinstance(node, ast.Import):
+            top |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            top.add((node.module or "").split(".")[0])
+    assert top <= {"functools", "numpy", "scipy"}, top
+    lazy = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names} - top
+    assert lazy <= {"numba"}, lazy
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "generated").glob("*.py") if p.stem != "__init__"))
+def test_importing_a_generated_module_loads_no_sympy(name):
+    code = (f"import json, sys, symgeom.generated.{name}; "
+            "print(json.dumps([sorted(k for k in ('sympy', 'mpmath', 'jinja2', 'numba') if k in sys.modules), "
+            "sorted(k for k in sys.modules if k.startswith('symgeom'))]))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    heavy, ours = json.loads(out.stdout)
+    assert heavy == []
+    assert ours == sorted(["symgeom", "symgeom._version", "symgeom.generated", f"symgeom.generated.{name}"])
+
+
+def test_source_tree_without_install_still_imports_symgeom_generated():
+    """symgeom found on sys.path from a checkout (no install, no site: python -S) registers the
+    checkout's generated/ as symgeom.generated."""
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import symgeom.codegen as cg; "
+            "d = cg.generated_dir(); import symgeom.generated as g; "
+            "print(d, g.__name__, 'membrane_monge' in g.__all__, cg.checkout_root())")
+    out = subprocess.run([sys.executable, "-S", "-c", code, str(ROOT)], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == [str(ROOT / "generated"), "symgeom.generated", "True", str(ROOT)]
+
+
+# ------------------------------------------------------------------ where `symgeom generate` writes
+def test_default_target_is_the_checkout_here():
+    import symgeom.codegen as cg
+    from symgeom.codegen.render import default_out_dir
+
+    assert cg.checkout_root() == ROOT
+    assert default_out_dir() == ROOT / "generated"
+    assert cg.installed_location(ROOT / "generated") is None
+
+
+def test_default_target_outside_a_checkout_is_the_user_cache(tmp_path, monkeypatch):
+    import symgeom.codegen as cg
+    from symgeom.codegen.render import default_out_dir
+
+    monkeypatch.setattr(cg, "checkout_root", lambda: None)
+    monkeypatch.setenv("SYMGEOM_CACHE", str(tmp_path / "cache"))
+    assert default_out_dir() == cg.user_generated_dir() == tmp_path / "cache"
+    monkeypatch.delenv("SYMGEOM_CACHE")
+    if sys.platform.startswith("linux"):
+        monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+        assert default_out_dir() == tmp_path / "xdg" / "symgeom" / "generated"
+
+
+def test_read_only_checkout_falls_back_to_the_user_cache(tmp_path, monkeypatch):
+    import symgeom.codegen.render as R
+
+    real = os.access
+    monkeypatch.setattr(R.os, "access", lambda p, mode: False if Path(p) == ROOT / "generated" else real(p, mode))
+    monkeypatch.setenv("SYMGEOM_CACHE", str(tmp_path / "cache"))
+    assert R.default_out_dir() == tmp_path / "cache"
+
+
+def test_generate_refuses_site_packages(tmp_path, monkeypatch, capsys):
+    import symgeom.codegen as cg
+    from symgeom.cli import main
+    from symgeom.codegen.render import WriteError, generate
+
+    site = tmp_path / "site-packages"
+    monkeypatch.setattr(cg, "_site_dirs", lambda: [site.resolve()])
+    with pytest.raises(WriteError, match="refusing to write generated modules into .*site-packages/symgeom/generated"):
+        generate(site / "symgeom" / "generated")
+    assert main(["generate", "--out", str(site / "x")]) == 2
+    err = capsys.readouterr().err
+    assert "refusing to write" in err and "site-packages" in err and "choose another --out" in err
+    assert not site.exists()
+    # outside a checkout the installed package itself is refused too, wherever it lives
+    monkeypatch.setattr(cg, "checkout_root", lambda: None)
+    assert cg.installed_location(ROOT / "symgeom" / "x.py") == ROOT / "symgeom"
+    assert cg.installed_location(ROOT / "generated") == ROOT / "generated"
+    assert cg.installed_location(tmp_path / "elsewhere") is None

@@ -1,8 +1,11 @@
 """``symgeom generate [--out DIR] [--check] [--only NAME ...] [--list]``.
 
-Writes every module of the catalogue (:mod:`symgeom.codegen.catalog`) into ``generated/``
-atomically; with ``--check`` writes nothing and exits 1 naming the stale files if regeneration
-would change anything.
+Writes every module of the catalogue (:mod:`symgeom.codegen.catalog`) atomically into the
+checkout's ``generated/`` (the package ``symgeom.generated``) when symgeom runs from a writable
+source checkout, else into the user cache (:func:`symgeom.codegen.user_generated_dir`); it never
+writes into site-packages.  ``--check`` writes nothing and exits 1 naming the stale files if
+regeneration would change anything; without ``--out`` it checks the shipped modules.  Exit
+status 2: bad arguments or a target that cannot (or must not) be written.
 """
 
 from __future__ import annotations
@@ -12,7 +15,9 @@ import time
 
 
 def add_arguments(p):
-    p.add_argument("--out", metavar="DIR", help="target directory (default: the repository's generated/)")
+    p.add_argument("--out", metavar="DIR",
+                   help="target directory (default: the checkout's generated/ in a source checkout, else the "
+                        "user cache, $SYMGEOM_CACHE or ~/.cache/symgeom/generated; --check: the shipped modules)")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 naming the files that are missing or would change")
     p.add_argument("--only", nargs="+", metavar="NAME", help="generate only these catalogue modules")
@@ -22,16 +27,15 @@ def add_arguments(p):
 def main(args) -> int:
     from ..errors import SymgeomError
     from .catalog import entries
-    from .render import default_out_dir, generate
+    from .render import generate
 
     if args.list:
         for e in entries():
             print(e.name)
         return 0
-    out = args.out or default_out_dir()
     t0 = time.perf_counter()
     try:
-        res = generate(out, check=args.check, only=args.only)
+        res = generate(args.out, check=args.check, only=args.only)
     except SymgeomError as e:
         print(f"symgeom generate: {e}", file=sys.stderr)
         return 2
@@ -49,4 +53,12 @@ def main(args) -> int:
           f"in {res.out_dir} ({dt:.1f} s)")
     for w in res.written:
         print(f"  {w}")
+    if args.out is None:
+        from pathlib import Path
+
+        from . import generated_dir
+        if Path(res.out_dir).resolve() != generated_dir():
+            print(f"symgeom generate: the shipped modules ({generated_dir()}) are not in a writable source "
+                  f"checkout, so these went to the user cache; load one with "
+                  f"symgeom.codegen.load(name, {res.out_dir!r})")
     return 0

@@ -6,7 +6,9 @@ common-subexpression elimination over all outputs of a function (:func:`~symgeom
 Rendering is a pure function of the spec, so regeneration is byte-identical across runs and hash
 seeds.  Files are written through a temporary file in the target directory and ``os.replace``;
 :func:`write_atomic` refuses paths outside the target directory and directories that are not
-writable (:class:`WriteError`).
+writable (:class:`WriteError`); :func:`generate` never writes into an installed package
+(site-packages).
+
 
 Examples
 --------
@@ -190,7 +192,7 @@ def _render(m: ModuleSpec) -> str:
 
 
 def render_package_init(modules) -> str:
-    """``generated/__init__.py``: makes the generated tree importable as the package ``generated``."""
+    """``generated/__init__.py``: the package ``symgeom.generated`` (its docstring lists ``modules``)."""
     env = _environment()
     return env.get_template("package_init.j2").render(
         symgeom_version=__version__, sympy_version=sp.__version__, template="package_init.j2",
@@ -252,18 +254,64 @@ class Outcome:
 
 
 def default_out_dir() -> Path:
-    """``generated/`` next to the ``symgeom`` package (the repository root in a checkout)."""
-    return Path(__file__).resolve().parent.parent.parent / "generated"
+    """Where ``symgeom generate`` writes by default.
+
+    The checkout's ``generated/`` when ``symgeom.generated`` lives in a writable source checkout
+    (:func:`symgeom.codegen.checkout_root`), else the user cache
+    (:func:`symgeom.codegen.user_generated_dir`), never site-packages.
+    """
+    from . import checkout_root, generated_dir, user_generated_dir
+
+    d = generated_dir()
+    if checkout_root() is not None and os.access(d, os.W_OK | os.X_OK):
+        return d
+    return user_generated_dir()
+
+
+def _refuse_installed(out: Path) -> None:
+    from . import installed_location
+
+    where = installed_location(out)
+    if where is not None:
+        raise WriteError(f"refusing to write generated modules into {Path(out).resolve()}: it is inside {where}, an "
+                         "installed location (symgeom never writes into site-packages or its installed package); "
+                         f"choose another --out, or omit it to write into {default_out_dir()}")
 
 
 def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool = True) -> Outcome:
     """Render every catalogue module; write the changed ones (or, with ``check``, only compare).
 
-    Returns an :class:`Outcome` whose ``stale`` lists files that are missing or would change.
+    Parameters
+    ----------
+    out_dir : path, optional
+        Default :func:`default_out_dir` (``check``: the shipped modules, :func:`symgeom.codegen.generated_dir`).
+    check : bool
+        Write nothing; report in ``stale`` the files that are missing or would change.
+    only : iterable of str, optional
+        Catalogue module names (no ``__init__.py`` then).
+    package_init : bool
+        Also render ``__init__.py`` (the package ``symgeom.generated``).
+
+    Returns
+    -------
+    Outcome
+        The files written, unchanged and (``check``) stale, i.e. missing or that would change.
+
+    Raises
+    ------
+    SpecError
+        Unknown names in ``only``.
+    WriteError
+        ``out_dir`` is inside site-packages or the installed package (when writing), or cannot be
+        written.
     """
+    from . import generated_dir
     from .catalog import entries
 
-    out = Path(out_dir) if out_dir is not None else default_out_dir()
+    if out_dir is not None:
+        out = Path(out_dir)
+    else:
+        out = generated_dir() if check else default_out_dir()
     chosen = [e for e in entries() if only is None or e.name in only]
     if only is not None:
         unknown = sorted(set(only) - {e.name for e in chosen})
@@ -271,19 +319,18 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
             from ..errors import SpecError
             raise SpecError(f"unknown catalogue module(s) {', '.join(unknown)}; "
                             f"known: {', '.join(e.name for e in entries())}")
-    texts = {}
-    specs = []
-    for e in chosen:
-        m = e.build()
-        specs.append(m)
-        texts[f"{m.name}.py"] = render_module(m)
+    if not check:
+        _refuse_installed(out)
+    specs = [e.build() for e in chosen]
+    files = [(f"{m.name}.py", m) for m in specs]
     if package_init and only is None:
-        texts["__init__.py"] = render_package_init(specs)
+        files.append(("__init__.py", None))
     written, unchanged, stale = [], [], []
-    for rel, text in texts.items():
+    for rel, m in files:
         _resolve_target(out, rel)
         path = out / rel
         old = path.read_text(encoding="utf-8") if path.is_file() else None
+        text = render_package_init(specs) if m is None else render_module(m)
         if old == text:
             unchanged.append(rel)
             continue

@@ -1,6 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: ca7c9ab74382d6d3d280d0aeef1b0dd2631ccc4b578d06272d385f816b708c63
+# content signature: caeb15d89f57ccdedb06372bae601af6a2507a92423c2f2f93be693051bdce12
 """Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
 
 Right-hand-side pieces of the equations of motion of an inextensible, twistable Kirchhoff rod

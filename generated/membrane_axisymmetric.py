@@ -1,6 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: 4c5b1fa929e7df99ed8949f1c3eb50a24fa47599000e6b80b6045198de307a70
+# content signature: 9c6c10bb0de966714dc423805b29e47b06290d27f19ef83321b991cdff3d25d3
 """Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z),

@@ -1,6 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: e3ade13f87829c751f60ccc7504a8da176e28df352b9b10d5399a006c1aff15a
+# content signature: 99737e3bed5d8f8e3c10eca81a8d5a6b06ba94ccd2e1c8d52e1a97c5330375ae
 """Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a Monge patch z = h(x, y), derived from symgeom.geometry

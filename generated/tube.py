@@ -1,6 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template tube_module.j2
 # spec signature: 39a4afd3ea4fa67cdd1dbcf436ce6ce5a5aed5836c540fbc8c9bd53e6b7bb78e
+# content signature: 41e02a3a87a34d9cc4bed6c0df7106af5504f0cb6299490f5e77c6f7be2bc0e9
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,

@@ -4,8 +4,10 @@ Writes every module of the catalogue (:mod:`symgeom.codegen.catalog`) atomically
 checkout's ``generated/`` (the package ``symgeom.generated``) when symgeom runs from a writable
 source checkout, else into the user cache (:func:`symgeom.codegen.user_generated_dir`); it never
 writes into site-packages.  ``--check`` writes nothing and exits 1 naming the stale files if
-regeneration would change anything; without ``--out`` it checks the shipped modules.  Exit
-status 2: bad arguments or a target that cannot (or must not) be written.
+regeneration would change anything; without ``--out`` it checks the shipped modules.  A file
+generated with another SymPy version is compared by its content signature, not its text (see
+:mod:`symgeom.codegen.render`), and the output says so.  Exit status 2: bad arguments or a target
+that cannot (or must not) be written.
 """
 
 from __future__ import annotations
@@ -22,6 +24,11 @@ def add_arguments(p):
                    help="write nothing; exit 1 naming the files that are missing or would change")
     p.add_argument("--only", nargs="+", metavar="NAME", help="generate only these catalogue modules")
     p.add_argument("--list", action="store_true", help="list the catalogue and exit")
+
+
+def _not_compared(res) -> str:
+    return (f"generated with SymPy {', '.join(res.recorded_sympy)}, this is SymPy {res.sympy}, so their code text "
+            "was not compared, only their content signatures (spec content, templates, symgeom version)")
 
 
 def main(args) -> int:
@@ -42,12 +49,15 @@ def main(args) -> int:
     dt = time.perf_counter() - t0
     if args.check:
         if res.stale:
-            import sympy
-            print(f"symgeom generate --check: stale in {res.out_dir}: {', '.join(res.stale)} "
-                  f"(regenerate with `symgeom generate`; this environment has SymPy {sympy.__version__})",
-                  file=sys.stderr)
+            sig_stale = [f for f in res.stale if f in res.by_signature]
+            why = (f"; content signature differs from the spec: {', '.join(sig_stale)} ({_not_compared(res)})"
+                   if sig_stale else f" (this environment has SymPy {res.sympy})")
+            print(f"symgeom generate --check: stale in {res.out_dir}: {', '.join(res.stale)}{why}; "
+                  "regenerate with `symgeom generate`", file=sys.stderr)
             return 1
         print(f"symgeom generate --check: {len(res.unchanged)} files fresh in {res.out_dir} ({dt:.1f} s)")
+        if res.by_signature:
+            print(f"symgeom generate --check: {', '.join(res.by_signature)}: {_not_compared(res)}")
         return 0
     print(f"symgeom generate: wrote {len(res.written)} file(s), {len(res.unchanged)} unchanged, "
           f"in {res.out_dir} ({dt:.1f} s)")

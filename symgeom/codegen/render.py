@@ -9,6 +9,17 @@ seeds.  Files are written through a temporary file in the target directory and `
 writable (:class:`WriteError`); :func:`generate` never writes into an installed package
 (site-packages).
 
+Freshness
+---------
+Every generated file records ``provenance: symgeom X, SymPy Y`` and two digests: the ``spec
+signature`` (:meth:`~symgeom.codegen.spec.ModuleSpec.signature`, the key of the scene kernel cache)
+and the ``content signature`` (:func:`content_signature`).  ``generate(check=True)`` compares the
+full text when the running SymPy is the recorded one; under another SymPy version the text may
+differ only because SymPy prints or simplifies differently, so it compares the content signature
+instead: a digest of the spec's symbolic content (expression trees hashed by their structure, the
+arguments of sums and products as sets, numbers exactly), its metadata, the templates' source and
+the symgeom version.  It does not use ``sympy.srepr``, whose argument order is the printer's
+(``as_ordered_terms``) and may change between SymPy releases.
 
 Examples
 --------
@@ -24,7 +35,9 @@ True
 
 from __future__ import annotations
 
+import hashlib
 import os
+import re
 import textwrap
 from dataclasses import dataclass
 from functools import lru_cache
@@ -39,7 +52,7 @@ from .printer import NumPyCodePrinter, count_flops, cse
 from .spec import FunctionSpec, ModuleSpec
 
 __all__ = ["WriteError", "render_module", "render_package_init", "write_atomic", "function_context",
-           "flops_of", "Outcome", "generate", "default_out_dir"]
+           "flops_of", "Outcome", "generate", "default_out_dir", "content_signature", "provenance"]
 
 
 class WriteError(SymgeomError, OSError):
@@ -182,6 +195,7 @@ def _render(m: ModuleSpec) -> str:
         sympy_version=sp.__version__,
         template=m.template,
         signature=m.signature(),
+        content_signature=content_signature(m),
         summary=m.summary,
         description=_wrap(m.description, 0),
         review=_wrap("Review: T. R. Powers, Rev. Mod. Phys. 82, 1607 (2010)" +
@@ -241,16 +255,167 @@ def write_atomic(root, relname: str, text: str) -> Path:
 
 @dataclass(frozen=True)
 class Outcome:
-    """Result of :func:`generate`: files ``written`` (or that would be) and ``stale`` ones."""
+    """Result of :func:`generate`: files ``written`` (or that would be), ``unchanged`` and ``stale``.
+
+    ``by_signature`` lists the modules whose code text was not compared (``check``: they were
+    generated with another SymPy version, ``recorded_sympy``, and were compared by content
+    signature, :func:`content_signature`); they are also in ``unchanged`` or ``stale``.  An
+    ``__init__.py`` from another SymPy version is compared by its text without the provenance line.
+    """
 
     out_dir: str
     written: tuple
     unchanged: tuple
     stale: tuple
+    by_signature: tuple = ()
+    recorded_sympy: tuple = ()
+    sympy: str = sp.__version__
 
     @property
     def fresh(self) -> bool:
         return not self.stale
+
+
+# ------------------------------------------------------------------ content signature
+_COMMUTATIVE = (sp.Add, sp.core.operations.LatticeOp)   # sums; Max/Min/And/Or hold argument sets
+
+
+def _atom_token(e) -> str:
+    if isinstance(e, sp.Symbol):
+        given = getattr(e, "_assumptions_orig", None)
+        given = sorted((str(k), bool(v)) for k, v in (e.assumptions0 if given is None else given).items())
+        return f"{type(e).__name__} {e.name} {given}"
+    if isinstance(e, sp.Rational):          # Integer, the singletons One, Half, ... too
+        return f"Q {e.p} {e.q}"
+    if isinstance(e, sp.Float):
+        r = sp.Rational(e)                  # the exact binary value
+        return f"F {r.p} {r.q} {e._prec}"
+    if isinstance(type(e), sp.core.singleton.Singleton):   # pi, E, I, oo, zoo, nan, true, ...
+        return type(e).__name__
+    return f"{type(e).__name__} {sp.srepr(e)}"   # other atoms: none occurs in the catalogue
+
+
+def _digest(e, memo: dict) -> bytes:
+    """SHA-256 of the tree of ``e``: class names and atoms, commutative arguments as a sorted set."""
+    key = (type(e), e)     # the type first: some SymPy versions have Float(0.5) == Rational(1, 2)
+    d = memo.get(key)
+    if d is not None:
+        return d
+    if not e.args:
+        d = hashlib.sha256(b"A " + _atom_token(e).encode()).digest()
+    else:
+        kids = [_digest(a, memo) for a in e.args]
+        if isinstance(e, _COMMUTATIVE) or (isinstance(e, sp.Mul) and e.is_commutative):
+            kids.sort()
+        h = hashlib.sha256(f"N {type(e).__name__} {len(kids)}".encode())
+        for k in kids:
+            h.update(k)
+        d = h.digest()
+    memo[key] = d
+    return d
+
+
+def _template_names(name: str) -> list:
+    """``name`` and every template it extends or includes, sorted."""
+    import jinja2.meta
+
+    env = _environment()
+    seen, todo = set(), [name]
+    while todo:
+        n = todo.pop()
+        if n in seen:
+            continue
+        seen.add(n)
+        src = env.loader.get_source(env, n)[0]
+        todo.extend(t for t in jinja2.meta.find_referenced_templates(env.parse(src)) if t)
+    return sorted(seen)
+
+
+@lru_cache(maxsize=None)
+def _templates_digest(name: str) -> str:
+    env = _environment()
+    h = hashlib.sha256()
+    for n in _template_names(name):
+        h.update(f"{n}\n{env.loader.get_source(env, n)[0]}\n".encode())
+    return h.hexdigest()
+
+
+@lru_cache(maxsize=16)
+def content_signature(m: ModuleSpec) -> str:
+    """Hex SHA-256 of what a generated module is made of, independent of how SymPy prints.
+
+    It covers the symgeom version, the source of the module's templates (with those it extends),
+    the module metadata and, per function, its kind, docs, inputs (names, roles, units,
+    descriptions), the derived lines and the outputs as :attr:`FunctionSpec.prepared` has them.
+    Expressions enter through a structural digest: class names, symbols by name (and the
+    assumptions they were created with), numbers exactly, the arguments of sums and commutative
+    products as a set.  Unlike :meth:`ModuleSpec.signature` it does not go through
+    ``sympy.srepr`` (printer term order), so a SymPy release that prints the same trees
+    differently leaves it unchanged.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
+    >>> x, y = sp.symbols('x y')
+    >>> mod = lambda e: ModuleSpec('demo', 'Demo.', (FunctionSpec('f', (Input('x', x), Input('y', y)),
+    ...                            (Output('z', e),), summary='Demo.'),))
+    >>> content_signature(mod(x + 2*y)) == content_signature(mod(2*y + x))
+    True
+    >>> content_signature(mod(x + 2*y)) == content_signature(mod(x + 3*y))
+    False
+    """
+    if not isinstance(m, ModuleSpec):
+        raise TypeError(f"content_signature needs a ModuleSpec, got {type(m).__name__}")
+    memo: dict = {}
+    h = hashlib.sha256()
+
+    def put(text: str, *exprs):
+        h.update(text.encode())
+        for e in exprs:
+            h.update(b" " + _digest(e, memo).hex().encode())
+        h.update(b"\n")
+
+    put(f"content signature 1; symgeom {__version__}; templates {_templates_digest(m.template)}")
+    put(f"module {m.name!r} {m.template!r} {m.fast} {m.summary!r} {m.section!r} {m.description!r}")
+    for k, v in m.data:
+        put(f"data {k!r} {[repr(x) for x in v]}")
+    for f in m.functions:
+        put(f"function {f.name!r} {f.kind!r} {f.summary!r} {f.equation!r} {f.notes!r} {f.tuple_name!r}")
+        for i in f.inputs:
+            put(f"input {i.name!r} {i.role!r} {i.symbol.name!r} {i.units!r} {i.description!r}")
+        P = f.prepared
+        for n, e in P.derived:
+            put(f"derived {n!r}", e)
+        for o, e in zip(f.outputs, P.outputs):
+            put(f"output {o.name!r} {o.units!r} {o.description!r}", e)
+    return h.hexdigest()
+
+
+_PROVENANCE = re.compile(r"^# provenance: symgeom (?P<symgeom>\S+), SymPy (?P<sympy>\S+), template (?P<template>\S+)$")
+_HEADER = re.compile(r"^# (?P<key>spec signature|content signature): (?P<value>[0-9a-f]+)$")
+
+
+def provenance(text: str) -> dict:
+    """The header of a generated file: ``symgeom``, ``sympy`` and ``template`` of the provenance
+    line and the ``spec signature`` / ``content signature`` it records (keys absent if missing).
+
+    >>> provenance("# generated\\n# provenance: symgeom 0.1.0, SymPy 1.14.0, template t.j2\\n")
+    {'symgeom': '0.1.0', 'sympy': '1.14.0', 'template': 't.j2'}
+    """
+    out = {}
+    for line in text.splitlines()[:6]:
+        m = _PROVENANCE.match(line)
+        if m:
+            out.update(m.groupdict())
+        m = _HEADER.match(line)
+        if m:
+            out[m["key"]] = m["value"]
+    return out
+
+
+def _without_provenance(text: str) -> str:
+    return "\n".join(line for line in text.splitlines() if not _PROVENANCE.match(line))
 
 
 def default_out_dir() -> Path:
@@ -286,7 +451,10 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
     out_dir : path, optional
         Default :func:`default_out_dir` (``check``: the shipped modules, :func:`symgeom.codegen.generated_dir`).
     check : bool
-        Write nothing; report in ``stale`` the files that are missing or would change.
+        Write nothing; report in ``stale`` the files that are missing or would change.  A file
+        generated with the running SymPy version is compared in full; one generated with another
+        SymPy version by its content signature (:func:`content_signature`; listed in
+        ``by_signature``), since SymPy may print the same expressions differently.
     only : iterable of str, optional
         Catalogue module names (no ``__init__.py`` then).
     package_init : bool
@@ -325,11 +493,21 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
     files = [(f"{m.name}.py", m) for m in specs]
     if package_init and only is None:
         files.append(("__init__.py", None))
-    written, unchanged, stale = [], [], []
+    written, unchanged, stale, by_sig, recorded = [], [], [], [], set()
     for rel, m in files:
         _resolve_target(out, rel)
         path = out / rel
         old = path.read_text(encoding="utf-8") if path.is_file() else None
+        head = provenance(old) if old is not None else {}
+        if check and old is not None and head.get("sympy", sp.__version__) != sp.__version__:
+            if m is None:   # module names and summaries only: the text minus the provenance line
+                same = _without_provenance(old) == _without_provenance(render_package_init(specs))
+            else:
+                by_sig.append(rel)
+                recorded.add(head["sympy"])
+                same = head.get("content signature") == content_signature(m)
+            (unchanged if same else stale).append(rel)
+            continue
         text = render_package_init(specs) if m is None else render_module(m)
         if old == text:
             unchanged.append(rel)
@@ -338,4 +516,5 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
         if not check:
             write_atomic(out, rel, text)
             written.append(rel)
-    return Outcome(str(out), tuple(written), tuple(unchanged), tuple(stale) if check else ())
+    return Outcome(str(out), tuple(written), tuple(unchanged), tuple(stale) if check else (), tuple(by_sig),
+                   tuple(sorted(recorded)))

@@ -1,9 +1,14 @@
 """``symgeom reproduce [--json] [--figures DIR] [--only PREFIX]``: every quantitative result of the
 review, computed by symgeom's chain, next to the value the review states.
 
-Prints a table (id, quantity, review value, computed, rel_diff, status, seconds) and exits 0;
-``--json`` prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes
-the pearling and buckling growth-rate figures (needs matplotlib: the ``plot`` extra).
+Prints a table (id, quantity, review value, computed, rel_diff, status, seconds); ``--json``
+prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes the pearling
+and buckling growth-rate figures (needs matplotlib: the ``plot`` extra).
+
+Exit status: 0 when every row computed (``agrees``, ``differs`` or ``new``: a value that differs
+from the review's is a result); 1 when any row has status ``error`` (every row is still reported;
+a summary line on stderr names the failed rows) or when ``--figures`` could not write the figures
+(matplotlib missing); 2 when ``--only`` matches no row.
 """
 
 from __future__ import annotations
@@ -47,6 +52,9 @@ def main(args) -> int:
     t0 = time.perf_counter()
     ctx: dict = {}
     rows = [r for r in all_rows() if not getattr(args, "only", None) or r.id.startswith(args.only)]
+    if not rows:
+        print(f"symgeom reproduce: no row id starts with {args.only!r}", file=sys.stderr)
+        return 2
     results = [evaluate(r, ctx) for r in rows]
     fig_msg = None
     if getattr(args, "figures", None):
@@ -61,4 +69,11 @@ def main(args) -> int:
               + ", ".join(f"{s} {sum(r['status'] == s for r in results)}" for s in ("agrees", "differs", "new", "error")))
     if fig_msg:
         print(fig_msg, file=sys.stderr)
-    return 0
+    failed = [r["id"] for r in results if r["status"] == "error"]
+    if failed:
+        print(f"symgeom reproduce: {len(failed)} of {len(results)} rows failed (status error): {', '.join(failed)}",
+              file=sys.stderr)
+    if fig_msg and not fig_msg.startswith("figures written"):
+        print("symgeom reproduce: the figures asked for with --figures were not written", file=sys.stderr)
+        return 1
+    return 1 if failed else 0

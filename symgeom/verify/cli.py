@@ -1,4 +1,10 @@
-"""``symgeom verify [--json] [--chart NAME] [--identity NAME]``."""
+"""``symgeom verify [--json] [--chart NAME] [--identity NAME]``.
+
+Exit status: 0 when every check is ``proved`` (exact), ``passed`` (numerical, within its
+tolerance) or ``skipped`` (marked slow, without ``--all``); 1 when any check is not proved
+(``failed``, ``unproved``, ``timeout``, ``error``): every check is still reported, and a summary
+line on stderr names the failed ones; 2 for an unknown chart or identity.
+"""
 
 from __future__ import annotations
 
@@ -50,4 +56,8 @@ def main(args) -> int:
             counts[r.status] = counts.get(r.status, 0) + 1
         summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
         print(f"\n{len(results)} checks: {summary}; total {total:.1f} s")
-    return 1 if bad else 0
+    if bad:
+        print(f"symgeom verify: {len(bad)} of {len(results)} checks not proved: "
+              + ", ".join(f"{r.identity} on {r.chart} ({r.status})" for r in bad), file=sys.stderr)
+        return 1
+    return 0

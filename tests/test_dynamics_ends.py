@@ -184,3 +184,31 @@ def test_graph_state_and_bad_slides():
     with pytest.raises(SymgeomError, match="3-vector"):
         End("hinged", slide=(0, 0))
     assert End("hinged", slide=(0, 0, 2)).slide == (0.0, 0.0, 1.0)
+
+
+def test_initial_state_off_its_end_conditions_is_moved_onto_them():
+    """The driven filament's linear periodic state at Sp = 6 on n = 16 points misses the free-tip rows by
+    its interpolation error (r''(L) ~ 6e-3); the homogeneous projection stalls at |r'|^2 - 1 ~ 1e-7
+    (the run used to stop there), so solve() projects onto the end conditions as well and runs."""
+    from symgeom.dynamics.driven import linear_solution
+    from symgeom.dynamics.filament import planar_from_angle
+    Sp, eps = 6.0, 0.05
+    P = FilamentParams(A=1.0, C=0.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=16)
+    w = Sp**4
+    H = linear_solution(Sp, 1.0)
+    base = End("clamped", position=(eps, 0.0, 0.0), direction=(0.0, 0.0, 1.0),
+               motion=lambda t: (eps * np.cos(w * t), 0.0, 0.0), velocity=lambda t: (-eps * w * np.sin(w * t), 0.0, 0.0))
+    rod = Filament(P, base=base, tip=End("free"), twist=False)
+    r0 = planar_from_angle(P, lambda s: np.arctan(eps * np.real(H(s, 1))))
+    r0[0] += eps
+    rod._fix_ends(r0)
+    rep = rod.represent(r0)
+    assert np.max(np.abs(rod._bcM @ np.concatenate(rep, axis=1).ravel() - rod._bcb(0.0))) > 1e-3
+    from symgeom.errors import DynamicsError
+    with pytest.raises(DynamicsError, match="did not converge"):
+        rod.project(rep)
+    fixed, _ = rod.project(rep, t=0.0)
+    assert np.max(np.abs(rod._bcM @ np.concatenate(fixed, axis=1).ravel() - rod._bcb(0.0))) < 1e-10
+    period = 2 * np.pi / w
+    res = rod.solve(r0, None, period, period / 50, save_every=50)
+    assert res.length_drift.max() < 1e-9 and np.all(np.isfinite(res.r))

@@ -663,12 +663,18 @@ class Filament:
         return (cu[:, :4].copy(), cu[:, 4:].copy(), y[o_l:o_l + n] if tn else None,
                 y[o_t:o_t + n] if tw else None)
 
-    def project(self, rep, tol: float = 1e-10, maxit: int = 10, strict: bool = True):
+    def project(self, rep, tol: float = 1e-10, maxit: int = 10, strict: bool = True, t: float | None = None):
         """Restore |r'| = 1 at every point: Newton iterations of the minimum-norm correction of the
         representation (c, u) subject to the linearised constraint r'.dr' = (1 - |r'|^2)/2 and to the
         (homogeneous) boundary rows, so the boundary conditions are kept exactly.  Used on the initial
         state (a least-norm representation of unit-speed values is unit speed only to ~1e-7); the
         time steps keep |r'| = 1 through the implicit tension.
+
+        With ``t`` the boundary rows at time t are imposed as well (inhomogeneous): the state is moved
+        onto its end conditions, which a shape given by its values meets only to its interpolation
+        error (r''(L) ~ 6e-3 for a driven filament's linear shape at Sp = 6, n = 16, where the
+        homogeneous projection stalls at |r'|^2 - 1 ~ 1e-7); :meth:`solve` falls back to it when the
+        homogeneous projection of the initial state does not converge.
 
         Returns (representation, number of iterations).  Raises DynamicsError if it does not converge
         (``strict``; otherwise the last iterate is returned).
@@ -683,7 +689,8 @@ class Filament:
         for it in range(maxit + 1):
             T = cu @ R1.T                                   # (3, n) tangents
             g = 0.5 * (np.sum(T * T, axis=0) - 1.0)
-            gmax = float(np.max(np.abs(g)))
+            bres = np.zeros(self._bcM.shape[0]) if t is None else self._bcb(t) - self._bcM @ cu.ravel()
+            gmax = float(max(np.max(np.abs(g)), np.max(np.abs(bres)) / self.params.L))
             if gmax <= tol or (gmax <= 100 * tol and gmax > 0.5 * gprev):   # converged, or at its floor
                 return (cu[:, :4].copy(), cu[:, 4:].copy()), it
             gprev = gmax
@@ -692,7 +699,7 @@ class Filament:
             # at a clamped end r' is prescribed by a boundary row: its constraint row is redundant
             G = np.concatenate([T[i][keep, None] * R1[keep] for i in range(3)], axis=1)
             Acon = np.concatenate([G, self._bcM], axis=0)
-            rhs = np.concatenate([-g[keep], np.zeros(self._bcM.shape[0])])
+            rhs = np.concatenate([-g[keep], bres])
             # minimum-norm step in the metric sum_k h^2k |d r^(k)|^2 (k = 0..4, h = L/n^2): a smooth
             # correction of the curve, not of the hidden coefficients of the representation
             Li = self._metric_inv_chol()
@@ -701,7 +708,8 @@ class Filament:
             cu = cu + z @ Li.T
         if not strict:
             return (cu[:, :4].copy(), cu[:, 4:].copy()), maxit
-        raise DynamicsError(f"inextensibility projection did not converge (max | |r'|^2 - 1 |/2 = {np.max(np.abs(g)):.2e})")
+        raise DynamicsError(f"inextensibility projection did not converge (max | |r'|^2 - 1 |/2 = {np.max(np.abs(g)):.2e}"
+                            + (f", boundary rows off by {np.max(np.abs(bres)):.2e}" if t is not None else "") + ")")
 
     def _metric_inv_chol(self):
         """R^-1 with R^T R = H = sum_k h^2k R_k^T R_k (k = 0..4, h = L/n^2), per component (from a
@@ -815,8 +823,13 @@ class Filament:
         if implicit_tension:
             try:
                 rep, _ = self.project(rep)
-            except DynamicsError as e:
-                raise DynamicsError(f"initial state: {e}") from None
+            except DynamicsError:
+                # the values miss their end conditions (interpolation error of a given shape, e.g. the
+                # driven filament's linear state at large Sp): move them onto the end conditions as well
+                try:
+                    rep, _ = self.project(rep, t=0.0)
+                except DynamicsError as e:
+                    raise DynamicsError(f"initial state: {e}") from None
         L0 = self.length(rep)
         ts, rs, Os, ds, ls = [0.0], [r.copy()], [Om.copy()], [drift(rep)], [0.0]
         hist = []

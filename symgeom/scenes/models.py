@@ -47,7 +47,7 @@ from ..errors import DynamicsError, SymgeomError
 from .scene import SceneError
 
 __all__ = ["Model", "ModelOutput", "RunContext", "MODELS", "get_model", "check_parameters", "admit", "unused_inputs",
-           "tip_slides", "RELAXATION_ENDS", "POINTS_PER_MODE", "MIN_FILAMENT_POINTS", "MIN_TWIRLING_POINTS",
+           "tip_slides", "RELAXATION_ENDS", "POINTS_PER_MODE", "MAX_RATE_STEP", "DRIVEN_MAX_AMPLITUDE", "MIN_FILAMENT_POINTS", "MIN_TWIRLING_POINTS",
            "AXIS"]
 
 
@@ -424,6 +424,9 @@ MIN_FILAMENT_POINTS = 8
 """The filament solver's smallest grid (FilamentParams.n)."""
 AXIS = (0.0, 0.0, 1.0)
 """The straight rod's axis: a sliding end slides along it."""
+MAX_RATE_STEP = 0.5
+"""A relaxation needs (decay rate) x dt <= 0.5: beyond it the second-order step's amplification factor of
+the mode is complex (BDF2: 1 + 2 rate dt < 0 in z = -rate dt), the amplitude oscillates and can change sign."""
 
 
 def tip_slides(base: str, tip: str) -> bool:
@@ -467,8 +470,9 @@ def _initial_deflection(plan, ends, mode, n, amp):
 
 
 def _amplitude(plan, u):
-    """The requested deflection in the solver's units: question.amplitude (SI, m) / L; default 1e-6 L."""
-    return _num(plan, "amplitude", 1e-6 * u.L) / u.L
+    """The requested deflection in the solver's units: the amplitude (a length, SI metres; written in
+    [parameters] or [question]) over L; default 1e-6 L."""
+    return _par(plan, "amplitude", 1e-6 * u.L) / u.L
 
 
 def _relaxation_setup(plan):
@@ -483,7 +487,13 @@ def _relaxation_setup(plan):
                          f"mode) to resolve its shape and decay rate, got {n}")
     amp = _amplitude(plan, u)
     s, h, beta, r0 = _initial_deflection(plan, ends, mode, n, amp)
-    return u, ends, mode, n, amp, h, beta, r0
+    T, dt = _times(plan, u, u.tau / beta**4, 200)
+    if beta**4 * dt > MAX_RATE_STEP:
+        raise SceneError(f"question.{'dt' if 'dt' in plan.scene.options else 'steps'}: the mode decays at rate "
+                         f"{beta**4 / u.tau:.3g} 1/s, and rate x dt = {beta**4 * dt:.3g} > {MAX_RATE_STEP:g}: the "
+                         f"time stepping would not follow the decay (its amplitude factor per step turns "
+                         f"oscillatory); use dt <= {MAX_RATE_STEP / beta**4 * u.tau:.3g} s")
+    return u, ends, mode, n, amp, h, beta, r0, T, dt
 
 
 def _check_relaxation(plan):
@@ -504,12 +514,11 @@ def run_relaxation(plan, ctx) -> ModelOutput:
     evolved.  Returns the measured decay rate (SI) vs the linear one, and E(t).
     """
     from ..dynamics.filament import End
-    u, ends, mode, n, amp, phi, beta, r0 = _relaxation_setup(plan)
+    u, ends, mode, n, amp, phi, beta, r0, T, dt = _relaxation_setup(plan)
     twist = _twist_kept(plan)
     slides = tip_slides(*ends)
     rod, p, kern = _filament(plan, ctx, twist=twist, base=End(ends[0]),
                              tip=End(ends[1], slide=AXIS if slides else None), n=n)
-    T, dt = _times(plan, u, u.tau / beta**4, 200)
     res = _solve(rod, r0, None, T, dt, ctx, save_every=max(1, int(round(T / dt / 20))))
     w = rod.weights                  # Clenshaw-Curtis weights of the solver's grid
     norm = float(w @ (phi * phi))
@@ -531,7 +540,19 @@ def run_relaxation(plan, ctx) -> ModelOutput:
                                          _amplitude_figure(arrays, "bending energy (J)", "energy")))
 
 
+DRIVEN_MAX_AMPLITUDE = 0.2
+"""Largest driving amplitude / L of ``filament.driven``: it starts on the linear periodic state and compares
+the force with the amplitude^2 theory; at 0.3 L that start is far from a state of the rod and runs at
+coarse steps blow up (flagged from 0.1 L)."""
+
+
 def _driven_setup(plan):
+    u = _units(plan)
+    eps = _par(plan, "amplitude") / u.L
+    if eps > DRIVEN_MAX_AMPLITUDE:
+        raise SceneError(f"parameters.amplitude: {eps:.3g} L exceeds {DRIVEN_MAX_AMPLITUDE:g} L -- the driven filament starts "
+                         f"on the linear periodic state and compares its force with the small-amplitude theory "
+                         f"(amplitude^2); at this amplitude that start is not a state of the rod")
     n = _grid_points(plan, 20)
     periods = _num(plan, "periods", 2, int)
     if periods < 2:
@@ -724,7 +745,7 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n),
                       kernel=kern.adapter(extras))
     modes = _flat_modes(plan, n)
-    amp = _num(plan, "amplitude", 1e-6 * Lb) / ell
+    amp = _par(plan, "amplitude", 1e-6 * Lb) / ell
     rows = []
     with ctx.bar(len(modes) + 1, "membrane modes") as bar:
         for mx, my in modes:
@@ -914,14 +935,14 @@ MODELS: Mapping[str, Model] = MappingProxyType({m.id: m for m in (
           "linear stability of a twirled filament: onset omega_c, whirl rate chi, the mode at omega0",
           options=("n", "points"), boundaries=_TWIRL_ENDS, check=_check_twirling,
           boundary_note="the twirling eigenproblem has a motor base (clamped or hinged) and a free tip (Sec. III F)"),
-    Model("filament.twirling.dynamics", _FIL + ("C", "zeta_r", "omega0"), ("zeta_par",), run_twirling_dynamics,
-          "nonlinear run of a motor-driven filament: tip growth rate vs the eigenproblem", _filament_modules,
-          options=("n", "amplitude") + _DYN_TIMES, boundaries=_TWIRL_ENDS[:2], check=_check_twirling_dynamics,
+    Model("filament.twirling.dynamics", _FIL + ("C", "zeta_r", "omega0"), ("zeta_par", "amplitude"),
+          run_twirling_dynamics, "nonlinear run of a motor-driven filament: tip growth rate vs the eigenproblem",
+          _filament_modules, options=("n",) + _DYN_TIMES, boundaries=_TWIRL_ENDS[:2], check=_check_twirling_dynamics,
           boundary_note="the nonlinear run spins a clamped base and compares with the clamped eigenproblem; a "
                         "hinged motor base is only in the linear model (question = \"stability\")"),
-    Model("filament.relaxation", _FIL, ("zeta_par", "C", "zeta_r"), run_relaxation,
+    Model("filament.relaxation", _FIL, ("zeta_par", "C", "zeta_r", "amplitude"), run_relaxation,
           "relaxation of a bending mode: decay rate vs (beta_n L)^4 A/(zeta_perp L^4)", _filament_modules,
-          options=("n", "amplitude", "mode") + _DYN_TIMES, boundaries=RELAXATION_ENDS, check=_check_relaxation,
+          options=("n", "mode") + _DYN_TIMES, boundaries=RELAXATION_ENDS, check=_check_relaxation,
           boundary_note="a relaxation has neither a motor (base = \"motor\" needs omega0 > 0: the twirling "
                         "models) nor a driven base (base = \"driven\" needs omega: filament.driven)"),
     Model("filament.driven", _FIL + ("omega", "amplitude"), ("zeta_par", "C", "zeta_r"), run_driven,
@@ -941,9 +962,9 @@ MODELS: Mapping[str, Model] = MappingProxyType({m.id: m for m in (
     Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L"), run_ripple,
           "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), boundaries=(("periodic",),),
           check=_check_ripple),
-    Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma",), run_flat_dynamics,
+    Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma", "amplitude"), run_flat_dynamics,
           "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", _monge_modules,
-          options=("n", "amplitude", "modes") + _DYN_TIMES, boundaries=(("periodic",),), check=_check_flat_dynamics),
+          options=("n", "modes") + _DYN_TIMES, boundaries=(("periodic",),), check=_check_flat_dynamics),
     Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
           "growth-rate curve of the pearling instability of a membrane tube", _tube_modules,
           options=("q_range", "points"), boundaries=(("infinite",),), check=_check_tube,

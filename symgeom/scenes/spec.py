@@ -468,6 +468,7 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
     if "amplitude" in opts_table and "amplitude" in exprs:
         raise SceneError("question.amplitude: already given in [parameters]")
     if "amplitude" in opts_table and "amplitude" in spec:
+        # question.amplitude is the parameter amplitude (a length): one value, swept and set like the others
         v = opts_table.pop("amplitude")
         where["amplitude"], exprs["amplitude"] = "question.", parse_value("question.amplitude", v)
         raw["amplitude"] = v if isinstance(v, str) else repr(v)
@@ -511,8 +512,6 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
     # -- question options (values may reference parameters)
     env = {k: (v, spec[k][0]) for k, v in params.items()}
     options = _options(obj, question, opts_table, env)
-    if "amplitude" in params and "amplitude" in OPTIONS[(obj, question)]:
-        options["amplitude"] = params["amplitude"]
     options["base_state"] = base
 
     # -- sweep

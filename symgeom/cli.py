@@ -15,7 +15,7 @@ import sys
 SUBCOMMANDS = {
     "verify": ("symgeom.verify.cli", "prove the identity catalogue (identity x chart table)"),
     "derive": ("symgeom.mechanics.cli", "derive stresses and forces (e.g. derive membrane --energy helfrich)"),
-    "generate": ("symgeom.codegen.cli", "write the generated NumPy modules into generated/ (--check: stale?)"),
+    "generate": ("symgeom.codegen.cli", "write the generated NumPy modules (a checkout's generated/, else the user cache; --check: stale?)"),
     "bench": ("symgeom.bench.cli", "speed-against-error benchmarks (geometry, membrane, codegen, ...)"),
     "reproduce": ("symgeom.reproduce.cli", "reproduce every quantitative result of the review"),
     "audit": ("symgeom.audit.cli", "the equation ledger: check every equation of the review"),

@@ -127,6 +127,31 @@ def test_printer_rejects_unknown():
         NumPyCodePrinter().doprint(F(x))
 
 
+def test_printer_functions_constants_and_declared_calls():
+    """What SymPy's NumPy printer supplies (functions, constants, relationals, general powers) and
+    declared calls evaluate to the mpmath value; names are written np.<name>."""
+    from scipy import special
+    p = NumPyCodePrinter(calls={"ive": lambda n, t: f"special.ive({n}, {t})"})
+    ive = sp.Function("ive")
+    rng = np.random.default_rng(2)
+    exprs = [sp.tanh(x) + sp.asin(y / 3) - sp.log(z), sp.atan2(x, y) * sp.pi + sp.E, sp.Abs(x - 2 * y),
+             x**sp.Rational(1, 3) * (y + z)**sp.Rational(-2, 5), x**y, sp.cosh(x)**z, sp.exp(-x) * sp.sinh(y)]
+    for e in exprs:
+        s = p.doprint(e)
+        assert "numpy." not in s
+        f = sp.lambdify((x, y, z), e, "mpmath")
+        for _ in range(5):
+            v = rng.uniform(0.2, 2.0, 3)
+            got = eval(s, {"np": np}, dict(zip("xyz", v)))
+            ref = float(f(*v))
+            assert abs(got - ref) <= 1e-14 * (1 + abs(ref)), (e, s)
+    s = p.doprint(x**2 * ive(1, x) + ive(0, x))
+    got = eval(s, {"np": np, "special": special}, {"x": 1.7})
+    assert abs(got - (1.7**2 * special.ive(1, 1.7) + special.ive(0, 1.7))) <= 1e-15
+    cond = p.doprint(x <= 2)
+    assert list(eval(cond, {"np": np}, {"x": np.array([1.0, 2.0, 3.0])})) == [True, True, False]
+
+
 def test_count_flops():
     assert count_flops(x * y + z) == {"add": 1, "mul": 1, "div": 0, "sqrt": 0, "call": 0}
     assert count_flops(x**3 / y) == {"add": 0, "mul": 2, "div": 1, "sqrt": 0, "call": 0}

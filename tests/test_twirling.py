@@ -8,7 +8,7 @@ from scipy.optimize import brentq
 from symgeom.algebra import prove_zero
 from symgeom.errors import SymgeomError
 from symgeom.jets import JetSymbol
-from symgeom.solvers.evp import BoundaryCondition, EvpError, PolyOdeEvp
+from symgeom.numerics.evp import BoundaryCondition, EvpError, PolyOdeEvp
 from symgeom.stability import twirling as T
 
 @pytest.fixture(scope="module")

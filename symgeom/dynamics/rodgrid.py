@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Callable
 import numpy as np
 
 from ..errors import SymgeomError
+from ..numerics.spectral import chebyshev_differentiation, chebyshev_points
 
 if TYPE_CHECKING:  # pragma: no cover
     from .filament import FilamentParams
@@ -24,7 +25,6 @@ __all__ = ["clenshaw_curtis", "straight_state", "beam_mode", "linear_beam_mode",
 
 
 def _cheb(n: int, L: float):
-    from ..solvers.spectral import chebyshev_differentiation, chebyshev_points
     x = chebyshev_points(n)          # +1 .. -1
     s = (1 - x) * L / 2              # 0 .. L
     D = -(2.0 / L) * chebyshev_differentiation(n)
@@ -38,7 +38,6 @@ def _fact(k):
 def _integration(n: int, L: float) -> np.ndarray:
     """Matrix Q with (Q f)(s_j) = int_0^{s_j} f ds on the Chebyshev points (exact for polynomials of
     degree < n; bounded norm, unlike powers of the differentiation matrix)."""
-    from ..solvers.spectral import chebyshev_points
     x = chebyshev_points(n)
     V = np.cos(np.outer(np.arccos(np.clip(x, -1, 1)), np.arange(n)))   # V[j, k] = T_k(x_j)
     Vinv = np.linalg.inv(V)

@@ -1,11 +1,17 @@
-"""Well-conditioned spectral discretisations and eigenproblems for linear stability.
+"""The numerics engine: spectral discretisations and eigenproblems (no physics of any problem).
 
-:mod:`~symgeom.solvers.spectral` holds the ultraspherical (Olver-Townsend) operators and the plain
-Chebyshev collocation baseline; :mod:`~symgeom.solvers.evp` poses polynomial-coefficient ODE
+:mod:`~symgeom.numerics.spectral` holds the ultraspherical (Olver-Townsend) operators and the plain
+Chebyshev collocation baseline; :mod:`~symgeom.numerics.evp` poses polynomial-coefficient ODE
 eigenproblems sum_k p_k(u) f^(k) = sigma sum_k r_k(u) f^(k) on [0, 1] with boundary conditions and
 solves them (ultraspherical with boundary-condition elimination, collocation, shooting).
+
+Examples
+--------
+>>> from symgeom.numerics import BoundaryCondition
+>>> BoundaryCondition(0, 2).order
+2
 """
 
-from .evp import PolyOdeEvp, BoundaryCondition
+from .evp import BoundaryCondition, PolyOdeEvp
 
 __all__ = ["PolyOdeEvp", "BoundaryCondition"]

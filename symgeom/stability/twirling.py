@@ -9,7 +9,7 @@ the polynomial-coefficient eigenproblem (normal mode xi = f(s) e^{i sigma t}, s 
     f'''' - i Wr [(u - 1) f'']' = -i sigma~ f,  Wr = zeta_r omega_0 L^2 / A,
     sigma~ = sigma zeta_perp L^4 / A,
 
-solved by the ultraspherical method (:mod:`symgeom.solvers.evp`).  The onset is the rotation
+solved by the ultraspherical method (:mod:`symgeom.numerics.evp`).  The onset is the rotation
 rate Wr = omega_c zeta_r L^2 / A at which the least-stable eigenvalue is real (Im sigma = 0); the
 whirl rate chi = Re sigma there.
 
@@ -70,7 +70,7 @@ from scipy.optimize import brentq
 from ..errors import SymgeomError
 from ..jets import JetSymbol, total_diff, unknown
 from ..linearize import LinearOperator, NormalMode, Perturbation
-from ..solvers.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
+from ..numerics.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
            "onset", "onset_by", "collocation_onset", "shooting_onset", "Onset", "OnsetError", "marginal_curve",
@@ -353,7 +353,7 @@ def spectrum(Wr: float, n: int = 48, base: str = "clamped", sigma_max: float = S
     """Eigenvalues sigma~ (sorted by Im; Im < 0 is growth since xi ~ e^{i sigma t}).
 
     sigma = shift + 1/mu with mu the eigenvalues of (A(Wr) - shift B)^-1 B (see
-    :mod:`symgeom.solvers.evp`).
+    :mod:`symgeom.numerics.evp`).
     """
     A0, A1, B = _pencil(int(n), base)
     shift = SHIFTS[base]

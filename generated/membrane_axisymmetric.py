@@ -111,7 +111,7 @@ def _jit(name):
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d63fd599f6176331d93798f51625a6c743d2f5e61fe936540a4d62eb09766d45
-# flops per point: add 46, mul 104, div 1, sqrt 1, call 0; total 152; 33 common subexpressions
+# flops per point: add 46, mul 104, div 1, sqrt 1, call 0; total 152; 32 common subexpressions
 
 _ARGS_bending_force_normal = ("rho", "rho_z", "rho_zz", "rho_zzz", "rho_zzzz", "kappa", )
 
@@ -173,8 +173,7 @@ def bending_force_normal(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, check_
     _c2 = rho_z*rho_z
     _c3 = _c2 + 1
     _c4 = -_c1 + _c3
-    _c5 = g
-    _c6 = _c5*ginv
+    _c6 = g*ginv
     _c7 = _c0*ginv
     _c8 = _c7*rho_zz
     _c9 = _c1 + _c3
@@ -184,7 +183,7 @@ def bending_force_normal(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, check_
     _c13 = 4*_c12
     _c14 = _c11*_c4
     _c15 = _c10*rho_zzz
-    _c16 = 0.5*_c5
+    _c16 = 0.5*g
     _c17 = _c16*rho_z
     _c18 = 2*_c1
     _c19 = -_c18
@@ -220,8 +219,7 @@ def _bending_force_normal_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_r
         _c2 = rho_z*rho_z
         _c3 = _c2 + 1
         _c4 = -_c1 + _c3
-        _c5 = g
-        _c6 = _c5*ginv
+        _c6 = g*ginv
         _c7 = _c0*ginv
         _c8 = _c7*rho_zz
         _c9 = _c1 + _c3
@@ -231,7 +229,7 @@ def _bending_force_normal_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_r
         _c13 = 4*_c12
         _c14 = _c11*_c4
         _c15 = _c10*rho_zzz
-        _c16 = 0.5*_c5
+        _c16 = 0.5*g
         _c17 = _c16*rho_z
         _c18 = 2*_c1
         _c19 = -_c18
@@ -268,8 +266,7 @@ def _bending_force_normal_loop_p(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a
         _c2 = rho_z*rho_z
         _c3 = _c2 + 1
         _c4 = -_c1 + _c3
-        _c5 = g
-        _c6 = _c5*ginv
+        _c6 = g*ginv
         _c7 = _c0*ginv
         _c8 = _c7*rho_zz
         _c9 = _c1 + _c3
@@ -279,7 +276,7 @@ def _bending_force_normal_loop_p(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a
         _c13 = 4*_c12
         _c14 = _c11*_c4
         _c15 = _c10*rho_zzz
-        _c16 = 0.5*_c5
+        _c16 = 0.5*g
         _c17 = _c16*rho_z
         _c18 = 2*_c1
         _c19 = -_c18
@@ -670,7 +667,7 @@ def sqrt_g_fast(*, rho, rho_z, check_finite=False):
 
 # ---------------------------------------------------------------------------------------------
 # membrane_forces: pointwise, eq. fmembrane, fsoap; signature df4e52380c3ba2fc88cd402dfb3b09e23b60674855b568043f011ff09e499ea9
-# flops per point: add 46, mul 116, div 1, sqrt 1, call 0; total 164; 37 common subexpressions
+# flops per point: add 46, mul 116, div 1, sqrt 1, call 0; total 164; 36 common subexpressions
 
 class MembraneForces(tuple):
     """Outputs of :func:`membrane_forces`: ``bending_force_normal``, ``tension_force_normal``, ``mean_curvature``, ``gaussian_curvature``, ``sqrt_g``."""
@@ -781,8 +778,7 @@ def membrane_forces(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, chec
     _c5 = _c4 + 1
     _c6 = -_c3 + _c5
     _c7 = g*rho_zz
-    _c8 = g
-    _c9 = _c8*ginv
+    _c9 = g*ginv
     _c10 = _c1*ginv
     _c11 = _c10*rho_zz
     _c12 = _c3 + _c5
@@ -792,7 +788,7 @@ def membrane_forces(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, chec
     _c16 = 4*_c15
     _c17 = _c14*_c6
     _c18 = _c13*rho_zzz
-    _c19 = 0.5*_c8
+    _c19 = 0.5*g
     _c20 = _c19*rho_z
     _c21 = 2*_c3
     _c22 = -_c21
@@ -833,8 +829,7 @@ def _membrane_forces_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_zz
         _c5 = _c4 + 1
         _c6 = -_c3 + _c5
         _c7 = g*rho_zz
-        _c8 = g
-        _c9 = _c8*ginv
+        _c9 = g*ginv
         _c10 = _c1*ginv
         _c11 = _c10*rho_zz
         _c12 = _c3 + _c5
@@ -844,7 +839,7 @@ def _membrane_forces_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_zz
         _c16 = 4*_c15
         _c17 = _c14*_c6
         _c18 = _c13*rho_zzz
-        _c19 = 0.5*_c8
+        _c19 = 0.5*g
         _c20 = _c19*rho_z
         _c21 = 2*_c3
         _c22 = -_c21
@@ -890,8 +885,7 @@ def _membrane_forces_loop_p(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_
         _c5 = _c4 + 1
         _c6 = -_c3 + _c5
         _c7 = g*rho_zz
-        _c8 = g
-        _c9 = _c8*ginv
+        _c9 = g*ginv
         _c10 = _c1*ginv
         _c11 = _c10*rho_zz
         _c12 = _c3 + _c5
@@ -901,7 +895,7 @@ def _membrane_forces_loop_p(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_
         _c16 = 4*_c15
         _c17 = _c14*_c6
         _c18 = _c13*rho_zzz
-        _c19 = 0.5*_c8
+        _c19 = 0.5*g
         _c20 = _c19*rho_z
         _c21 = 2*_c3
         _c22 = -_c21

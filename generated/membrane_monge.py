@@ -110,7 +110,7 @@ def _jit(name):
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d40cec9e70a2999bcce6127515c7cec57a3948882bf5efa89019860a14ab7cb0
-# flops per point: add 109, mul 187, div 1, sqrt 1, call 0; total 298; 63 common subexpressions
+# flops per point: add 109, mul 185, div 1, sqrt 1, call 0; total 296; 62 common subexpressions
 
 _ARGS_bending_force_normal = ("h_x", "h_y", "h_xx", "h_xy", "h_yy", "h_xxx", "h_xxy", "h_xyy", "h_yyy", "h_xxxx", "h_xxxy", "h_xxyy", "h_xyyy", "h_yyyy", "kappa", )
 
@@ -192,7 +192,6 @@ def bending_force_normal(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_y
     _c3 = 2*h_x
     _c4 = _c0*h_yy + _c1*h_xx - _c2*_c3 + h_xx + h_yy
     _c5 = h_xy*h_xy
-    _c6 = g
     _c7 = _c1 + 1
     _c8 = _c0 + 1
     _c9 = h_x*h_y
@@ -249,7 +248,7 @@ def bending_force_normal(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_y
     _c60 = -_c17*_c56 + _c52
     _c61 = 2*_c30*h_xx - _c50 - _c51 - _c58*h_xy + _c7*h_xxx + _c8*h_xyy
     _c62 = _c28*h_x
-    return _finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*_c6*ginv*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*_c6*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8))), _shape, _dtype, False)
+    return _finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*g*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8))), _shape, _dtype, False)
 
 
 def _bending_force_normal_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xxx, _a_h_xxy, _a_h_xyy, _a_h_yyy, _a_h_xxxx, _a_h_xxxy, _a_h_xxyy, _a_h_xyyy, _a_h_yyyy, _a_kappa, _o_bending_force_normal):
@@ -278,7 +277,6 @@ def _bending_force_normal_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a
         _c3 = 2*h_x
         _c4 = _c0*h_yy + _c1*h_xx - _c2*_c3 + h_xx + h_yy
         _c5 = h_xy*h_xy
-        _c6 = g
         _c7 = _c1 + 1
         _c8 = _c0 + 1
         _c9 = h_x*h_y
@@ -335,7 +333,7 @@ def _bending_force_normal_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a
         _c60 = -_c17*_c56 + _c52
         _c61 = 2*_c30*h_xx - _c50 - _c51 - _c58*h_xy + _c7*h_xxx + _c8*h_xyy
         _c62 = _c28*h_x
-        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*_c6*ginv*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*_c6*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8)))
+        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*g*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8)))
 
 
 def _bending_force_normal_loop_p(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xxx, _a_h_xxy, _a_h_xyy, _a_h_yyy, _a_h_xxxx, _a_h_xxxy, _a_h_xxyy, _a_h_xyyy, _a_h_yyyy, _a_kappa, _o_bending_force_normal):
@@ -365,7 +363,6 @@ def _bending_force_normal_loop_p(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, 
         _c3 = 2*h_x
         _c4 = _c0*h_yy + _c1*h_xx - _c2*_c3 + h_xx + h_yy
         _c5 = h_xy*h_xy
-        _c6 = g
         _c7 = _c1 + 1
         _c8 = _c0 + 1
         _c9 = h_x*h_y
@@ -422,7 +419,7 @@ def _bending_force_normal_loop_p(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, 
         _c60 = -_c17*_c56 + _c52
         _c61 = 2*_c30*h_xx - _c50 - _c51 - _c58*h_xy + _c7*h_xxx + _c8*h_xyy
         _c62 = _c28*h_x
-        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*_c6*ginv*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*_c6*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8)))
+        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*g*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8)))
 
 
 def bending_force_normal_fast(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, check_finite=False):
@@ -824,7 +821,7 @@ def sqrt_g_fast(*, h_x, h_y, check_finite=False):
 
 # ---------------------------------------------------------------------------------------------
 # membrane_forces: pointwise, eq. fmembrane, fsoap; signature 22ede53574f3b6004590f0bf80e5c6eda3bc5273077c6b1292ca85ffe051f8e3
-# flops per point: add 114, mul 197, div 1, sqrt 1, call 0; total 313; 68 common subexpressions
+# flops per point: add 114, mul 197, div 1, sqrt 1, call 0; total 313; 67 common subexpressions
 
 class MembraneForces(tuple):
     """Outputs of :func:`membrane_forces`: ``bending_force_normal``, ``tension_force_normal``, ``mean_curvature``, ``gaussian_curvature``, ``sqrt_g``."""
@@ -956,7 +953,6 @@ def membrane_forces(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h
     _c7 = h_xx*h_yy
     _c8 = h_xy*h_xy
     _c9 = ginv*ginv
-    _c10 = g
     _c11 = _c2 + 1
     _c12 = _c0 + 1
     _c13 = h_x*h_y
@@ -1014,7 +1010,7 @@ def membrane_forces(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h
     _c65 = _c11*h_xxx + _c12*h_xyy + 2*_c34*h_xx - _c54 - _c55 - _c62*h_xy
     _c66 = _c32*h_x
     _c67 = _c9*sqrtg*(0.5*_c1 + 0.5*_c3 - _c4*h_x + 0.5*h_xx + 0.5*h_yy)
-    return MembraneForces(_finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(-2*_c10*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27)) + _c6*(_c10*_c6*_c6*_c9 - 4*_c7 + 4*_c8)), _shape, _dtype, False), _finish(2*_c67*gamma, _shape, _dtype, False), _finish(_c67, _shape, _dtype, False), _finish(_c9*(_c7 - _c8), _shape, _dtype, False), _finish(sqrtg, _shape, _dtype, False), )
+    return MembraneForces(_finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c6*(_c6*_c6*_c9*g - 4*_c7 + 4*_c8) - 2*g*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27))), _shape, _dtype, False), _finish(2*_c67*gamma, _shape, _dtype, False), _finish(_c67, _shape, _dtype, False), _finish(_c9*(_c7 - _c8), _shape, _dtype, False), _finish(sqrtg, _shape, _dtype, False), )
 
 
 def _membrane_forces_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xxx, _a_h_xxy, _a_h_xyy, _a_h_yyy, _a_h_xxxx, _a_h_xxxy, _a_h_xxyy, _a_h_xyyy, _a_h_yyyy, _a_kappa, _a_gamma, _o_bending_force_normal, _o_tension_force_normal, _o_mean_curvature, _o_gaussian_curvature, _o_sqrt_g):
@@ -1048,7 +1044,6 @@ def _membrane_forces_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xx
         _c7 = h_xx*h_yy
         _c8 = h_xy*h_xy
         _c9 = ginv*ginv
-        _c10 = g
         _c11 = _c2 + 1
         _c12 = _c0 + 1
         _c13 = h_x*h_y
@@ -1106,7 +1101,7 @@ def _membrane_forces_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xx
         _c65 = _c11*h_xxx + _c12*h_xyy + 2*_c34*h_xx - _c54 - _c55 - _c62*h_xy
         _c66 = _c32*h_x
         _c67 = _c9*sqrtg*(0.5*_c1 + 0.5*_c3 - _c4*h_x + 0.5*h_xx + 0.5*h_yy)
-        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(-2*_c10*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27)) + _c6*(_c10*_c6*_c6*_c9 - 4*_c7 + 4*_c8))
+        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c6*(_c6*_c6*_c9*g - 4*_c7 + 4*_c8) - 2*g*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27)))
         _o_tension_force_normal[_i] = 2*_c67*gamma
         _o_mean_curvature[_i] = _c67
         _o_gaussian_curvature[_i] = _c9*(_c7 - _c8)
@@ -1145,7 +1140,6 @@ def _membrane_forces_loop_p(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_
         _c7 = h_xx*h_yy
         _c8 = h_xy*h_xy
         _c9 = ginv*ginv
-        _c10 = g
         _c11 = _c2 + 1
         _c12 = _c0 + 1
         _c13 = h_x*h_y
@@ -1203,7 +1197,7 @@ def _membrane_forces_loop_p(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_
         _c65 = _c11*h_xxx + _c12*h_xyy + 2*_c34*h_xx - _c54 - _c55 - _c62*h_xy
         _c66 = _c32*h_x
         _c67 = _c9*sqrtg*(0.5*_c1 + 0.5*_c3 - _c4*h_x + 0.5*h_xx + 0.5*h_yy)
-        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(-2*_c10*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27)) + _c6*(_c10*_c6*_c6*_c9 - 4*_c7 + 4*_c8))
+        _o_bending_force_normal[_i] = -0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c6*(_c6*_c6*_c9*g - 4*_c7 + 4*_c8) - 2*g*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27)))
         _o_tension_force_normal[_i] = 2*_c67*gamma
         _o_mean_curvature[_i] = _c67
         _o_gaussian_curvature[_i] = _c9*(_c7 - _c8)

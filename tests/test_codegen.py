@@ -168,6 +168,41 @@ def test_cse_over_all_outputs():
     assert [sp.expand(b - e) for b, e in zip(back, (e1, e2))] == [0, 0]
 
 
+def test_trivial_cse_aliases_are_substituted():
+    """A CSE line that only names a symbol or a number (after the sqrt(g) power reduction) is
+    substituted into the later lines and the outputs; the values are unchanged."""
+    from symgeom.codegen.printer import drop_aliases
+    from symgeom.codegen.spec import Prepared
+    g, sq, gi = sp.symbols("g sqrtg ginv")
+    c0, c1, c2, c3 = sp.symbols("_c0:4")
+    P = Prepared((), (), (), ((sq, g, gi, 1),))
+    reps = [(c0, sq**2), (c1, c0 * x + 1), (c2, 2 * c0 * gi), (c3, c1 * c2 + c0)]
+    kept, red = drop_aliases(reps, [c3 * c0 + c2, c1], P.reduce_powers)
+    assert [s for s, _ in kept] == [c1, c3]
+    assert all(not (e.is_Symbol or e.is_Number) for _, e in kept)
+    assert kept[0][1] == g * x + 1 and red[1] == c1
+    # numerically: the kept lines and outputs equal the original chain at a point
+    G = 2.25
+    point = {x: 0.7, sq: G**0.5, g: G, gi: 1 / G}
+
+    def run(lines, outs):
+        env = dict(point)
+        for s, e in lines:
+            env[s] = float(e.xreplace(env))
+        return [float(o.xreplace(env)) for o in outs]
+    ref = run(reps, [c3 * c0 + c2, c1])
+    assert np.allclose(run(kept, red), ref, rtol=1e-15)
+
+
+def test_catalogue_has_no_alias_lines():
+    from symgeom.codegen.render import function_context
+    for e in entries():
+        for f in e.build().functions:
+            for name, text in function_context(f)["lines"]:
+                if name.startswith("_c"):
+                    assert not text.isidentifier() and not text.replace(".", "").isdigit(), (f.name, name, text)
+
+
 def test_azimuth_free():
     phi, a = sp.symbols("phi a")
     assert sp.expand(azimuth_free(a * sp.sin(phi)**2 + a * sp.cos(phi)**2 + 1, phi) - (a + 1)) == 0

@@ -180,7 +180,7 @@ def cse(exprs):
     ``basic`` pre-optimisations.  The renderer then re-applies the sqrt(g) power reduction of
     :meth:`symgeom.codegen.spec.Prepared.reduce_powers` to every line and drops the lines that
     became aliases (:func:`drop_aliases`); for the Monge bending force this takes the count from
-    499 flops without optimisations to 298, with one division and one sqrt.
+    499 flops without optimisations to 296, with one division and one sqrt.
     """
     syms = sp.numbered_symbols(CSE_PREFIX)
     return sp.cse(list(exprs), symbols=syms, order="canonical", optimizations="basic")
@@ -212,7 +212,7 @@ def drop_aliases(replacements, reduced, simplify=lambda e: e):
             sub[s] = e
         else:
             kept.append((s, e))
-    return kept, [simplify(r.xreplace(sub)) if sub else r for r in reduced]
+    return kept, [simplify(r.xreplace(sub)) if sub else simplify(r) for r in reduced]
 
 
 def count_flops(expr) -> dict:

@@ -48,7 +48,7 @@ import sympy as sp
 from .._version import __version__
 from ..errors import SymgeomError
 from .fast import loop_names
-from .printer import NumPyCodePrinter, count_flops, cse
+from .printer import NumPyCodePrinter, count_flops, cse, drop_aliases
 from .spec import FunctionSpec, ModuleSpec
 
 __all__ = ["WriteError", "render_module", "render_package_init", "write_atomic", "function_context",
@@ -122,9 +122,7 @@ def function_context(f: FunctionSpec, *, fast: bool = True) -> dict:
     """Everything the template needs for one function (printed lines, docs, example)."""
     printer = NumPyCodePrinter()
     P = f.prepared
-    reps, reduced = cse(P.outputs)
-    reps = [(s, P.reduce_powers(e)) for s, e in reps]
-    reduced = [P.reduce_powers(e) for e in reduced]
+    reps, reduced = drop_aliases(*cse(P.outputs), P.reduce_powers)
     lines_expr = list(P.derived) + [(s.name, e) for s, e in reps]
     lines = [(n, printer.doprint(e)) for n, e in lines_expr]
     input_names = {i.name for i in f.inputs}

@@ -20,6 +20,7 @@ SUBCOMMANDS = {
     "reproduce": ("symgeom.reproduce.cli", "reproduce every quantitative result of the review"),
     "audit": ("symgeom.audit.cli", "the equation ledger: check every equation of the review"),
     "scene": ("symgeom.scenes.cli", "describe a physical problem, plan the model, run it"),
+    "problems": ("symgeom.cli_problems", "the registered physical problems: problems list [--json]"),
     "docs": ("symgeom.doctools.cli", "the API reference, the review's figures and the doc checks (docs api [--check], docs figures, docs check)"),
 }
 

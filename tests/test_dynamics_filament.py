@@ -13,7 +13,7 @@ P = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0,
 
 def decay_rate(kind, base, steps=100, order=3):
     """(measured, linear) decay rates of the lowest mode, via the reproduce row's helper."""
-    from symgeom.dynamics.rows import filament_decay
+    from symgeom.problems.filament_relaxation.rows import filament_decay
     return filament_decay(kind, steps, order)
 
 
@@ -169,7 +169,7 @@ def test_implicit_tension_converges_at_second_order_at_large_amplitude():
 def test_twist_false_freezes_the_twist_and_matches_twist_true():
     """Filament(..., twist=False): Omega_3 stays at its initial profile; near onset (linear order)
     the twirling growth and precession are the same as with the twist equation."""
-    from symgeom.dynamics.rows import twirl_growth
+    from symgeom.problems.twirling.rows import twirl_growth
     g1, w1, _, _ = twirl_growth(1.05, T=0.3, dt=4e-3)
     g0, w0, _, _ = twirl_growth(1.05, T=0.3, dt=4e-3, twist=False)
     assert abs(g0 / g1 - 1) < 1e-6 and abs(w0 / w1 - 1) < 1e-6
@@ -232,7 +232,8 @@ def test_blow_up_and_inconsistent_ends_raise_and_keep_the_last_good_state(tmp_pa
     rod = Filament(P, base=End("free"), tip=End("free"))
     r0 = planar_from_angle(P, lambda s: 0.8 * np.sin(2.0 * s) + 0.3 * s**2)
     ck = str(tmp_path / "last")
-    with pytest.raises(DynamicsError, match="last good state") as info:
+    with pytest.raises(DynamicsError, match=r"the filament run: blew up .* at t = 0.1 \(step 2\); last good state "
+                                            r"at t = 0.05 written to .*last.npz") as info:
         rod.solve(r0, None, 1.0, 5e-2, implicit_tension=False, checkpoint=ck)
     r_good, Om_good, t_good = info.value.state
     assert np.all(np.isfinite(r_good)) and t_good < 1.0
@@ -258,3 +259,26 @@ def test_fun_gives_the_closed_form_rates_in_a_straining_flow():
     v, tw = f[:3 * p.n].reshape(3, p.n), f[3 * p.n:]
     assert np.abs(v[:2]).max() < 1e-10 and np.abs(v[2] - eps * 0.3).max() < 1e-7
     assert np.abs(tw).max() < 1e-9
+
+
+def test_progress_and_periodic_checkpoints(tmp_path, capsys):
+    """One progress mechanism (a callback; True draws the bar on stderr) and checkpoints every k
+    steps written to the checkpoint path, through the shared time-stepping layer."""
+    rod = Filament(P, base=End("clamped"), tip=End("free"))
+    phi, beta = beam_mode("clamped-free", rod.s, P.L)
+    r0 = straight_state(P)
+    r0[0] = 1e-3 * phi
+    reports = []
+    ck = str(tmp_path / "run")
+    res = rod.solve(r0, None, 0.007, 1e-3, order=3, progress=reports.append, checkpoint=ck, checkpoint_every=3)
+    assert [(r.step, r.total) for r in reports] == [(k, 7) for k in range(1, 8)]
+    assert reports[-1].t == pytest.approx(0.007) and reports[-1].t_end == pytest.approx(0.007)
+    saved = np.load(ck + ".npz")                      # the newest checkpoint: step 6
+    assert saved["t"][0] == pytest.approx(0.006) and np.array_equal(saved["r"][0], res.r[6])
+    assert '"success": true' in open(ck + ".json").read()
+    capsys.readouterr()
+    rod.solve(r0, None, 0.004, 1e-3, progress=True)
+    err = capsys.readouterr().err
+    assert err.count("\r[") == 4 and err.endswith("100.0%  t = 0.004\n")
+    with pytest.raises(DynamicsError, match="checkpoint_every needs checkpoint"):
+        rod.solve(r0, None, 0.004, 1e-3, checkpoint_every=2)

@@ -25,7 +25,7 @@ def test_reproduce_exits_1_when_a_row_errors(monkeypatch, capsys):
     rows = [r for r in all_rows() if r.id.startswith("tube.buckling")]
     assert len(rows) == 2
     broken = (dataclasses.replace(rows[0], compute=_boom), rows[1])
-    monkeypatch.setattr(cli, "all_rows", lambda: broken)
+    monkeypatch.setattr(cli, "select", lambda only: broken)
     assert cli.main(_ns(json=True, figures=None, only="tube.buckling")) == 1
     cap = capsys.readouterr()
     res = {r["id"]: r for r in json.loads(cap.out)["results"]}
@@ -37,7 +37,7 @@ def test_reproduce_exits_1_when_a_row_errors(monkeypatch, capsys):
     cap = capsys.readouterr()
     assert rows[1].id in cap.out and "error 1" in cap.out and rows[0].id in cap.err
 
-    monkeypatch.setattr(cli, "all_rows", lambda: rows)     # the same rows, none failing
+    monkeypatch.setattr(cli, "select", lambda only: rows)     # the same rows, none failing
     assert cli.main(_ns(json=True, figures=None, only="tube.buckling")) == 0
     assert capsys.readouterr().err == ""
 
@@ -55,7 +55,7 @@ def test_reproduce_figures_that_cannot_be_written_are_a_failure(monkeypatch, cap
 def test_reproduce_unknown_prefix_is_an_error(capsys):
     from symgeom.reproduce import cli
     assert cli.main(_ns(json=True, figures=None, only="no.such.row")) == 2
-    assert "no row id starts with 'no.such.row'" in capsys.readouterr().err
+    assert "no problem is 'no.such.row' and no row id starts with it" in capsys.readouterr().err
 
 
 # ------------------------------------------------------------------ verify

@@ -144,7 +144,7 @@ def test_whirl_sense_from_first_order_theory_and_mirror_symmetry(base):
     s1 = (0.5 * quad(lambda u: fp(u) ** 2, 0, 1, epsabs=1e-13)[0] - 0.5 * fp(0) ** 2) / \
         quad(lambda u: f(u) ** 2, 0, 1, epsabs=1e-13)[0]
     W = 1e-4
-    ev = T._least_stable(W, 48, base)
+    ev = T.least_stable_mode(W, 48, base)
     assert abs(ev.imag - k**4) < 1e-3 * k**4
     assert abs(ev.real / W - s1) < 1e-4 * abs(s1)
     assert (s1 > 0) == (base == "clamped")

@@ -119,7 +119,7 @@ def euler_lagrange(forms, params):
 # ------------------------------------------------------------------ Sec. II
 
 
-def _small_monge():
+def small_monge_patch():
     from ..geometry.surface import Surface
 
     x, y = sp.symbols("x y", real=True)
@@ -130,7 +130,7 @@ def _small_monge():
 
 def monge_quadratic_energy(forms, params):
     """kappa/2 (2H)^2 sqrt(g) on the Monge chart with h -> eps h, to O(eps^2), against the form."""
-    S, h, xy, eps = _small_monge()
+    S, h, xy, eps = small_monge_patch()
     kappa = sym("kappa")
     dens = explicit(kappa / 2 * (2 * S.mean_curvature) ** 2 * S.sqrt_g)
     quad = sp.series(dens, eps, 0, 3).removeO().coeff(eps, 2)
@@ -139,7 +139,7 @@ def monge_quadratic_energy(forms, params):
 
 def monge_normal_first_order(forms, params):
     """The Monge normal to first order in the slope, against the form (a 3-vector)."""
-    S, h, xy, eps = _small_monge()
+    S, h, xy, eps = small_monge_patch()
     n = explicit(S.normal).applyfunc(lambda c: sp.series(c, eps, 0, 2).removeO().subs(eps, 1))
     if params.get("zhat"):
         n = n - sp.Matrix([0, 0, 1])

@@ -113,9 +113,9 @@ def logdet(forms, params):
 # ------------------------------------------------------------------ small-slope Monge (Sec. IV D)
 @lru_cache(maxsize=1)
 def _small_monge_lin():
-    from .exact_checks import _small_monge
+    from .exact_checks import small_monge_patch
 
-    S, h, xy, eps = _small_monge()
+    S, h, xy, eps = small_monge_patch()
     H = S.mean_curvature
     kappa = sym("kappa")
     fbend_n = -2 * kappa * (S.laplace_beltrami(H) + 2 * H ** 3 - 2 * H * S.gaussian_curvature)  # eq. fmembrane
@@ -374,10 +374,10 @@ def viscous_stress_tensor(forms, params):
 
 @lru_cache(maxsize=1)
 def _tube_stokes_factor():
-    from ..stability.stokes_tube import TubeStokes, _bessel_symbols
+    from ..stability.stokes_tube import TubeStokes, bessel_symbols
 
     D = TubeStokes()
-    derived, syms = _bessel_symbols(D.dynamical_factor, D.x)
+    derived, syms = bessel_symbols(D.dynamical_factor, D.x)
     return derived, syms, D.x
 
 
@@ -398,9 +398,9 @@ def tube_dynamical_factor(forms, params):
 def tube_E(forms, params):
     """E(q) derived by symgeom.stability.tube_linear (n.(f_bend + f_s) to first order = -E(q) h, with
     the base tension from the normal balance, p = pbar kappa/a^3) against the form."""
-    from ..stability.tube_linear import _tube
+    from ..stability.tube_linear import shared_linearization
 
-    T = _tube()
+    T = shared_linearization()
     derived = T.E
     byname = {s.name: s for s in derived.free_symbols}
     rhs = forms[0][1]

@@ -327,10 +327,9 @@ def _check_names(cmd, ns) -> str | None:
         from ..scenes.scene import builtin_names
         return _unknown("built-in scene", [ns.scene], builtin_names())
     if cmd == "reproduce" and ns.only and not _placeholder(ns.only):
-        from ..reproduce.rows import all_rows
-        ids = [r.id for r in all_rows()]
-        if not any(i.startswith(ns.only) for i in ids):
-            return f"no reproduce row starts with {ns.only!r}"
+        from ..reproduce.rows import select
+        if not select(ns.only):
+            return f"no problem is {ns.only!r} and no reproduce row starts with it"
     return None
 
 

@@ -47,7 +47,7 @@ __all__ = [
 ]
 
 
-def _surface(surface) -> Surface:
+def as_surface(surface) -> Surface:
     if isinstance(surface, str):
         from ..geometry import charts
         return charts.get(surface)
@@ -133,7 +133,7 @@ class MembraneMechanics:
     """
 
     def __init__(self, surface, energy: Energy, fields: dict | None = None, *, max_order: int = 5):
-        S = _surface(surface)
+        S = as_surface(surface)
         if not isinstance(energy, Energy):
             raise EnergyError(f"expected an Energy, got {type(energy).__name__}")
         vals = {}

@@ -39,7 +39,7 @@ from ..errors import ChartError
 from ..geometry.surface import dot
 from ..jets import JetSymbol
 from .energies import Energy
-from .membrane import JetRingFrame, MembraneMechanics, _surface
+from .membrane import JetRingFrame, MembraneMechanics, as_surface
 
 __all__ = ["DirectVariation", "euler_lagrange", "partial", "direct_variation"]
 
@@ -93,7 +93,7 @@ class DirectVariation:
     """
 
     def __init__(self, surface, energy: Energy, fields: dict | None = None):
-        S = _surface(surface)
+        S = as_surface(surface)
         if not S.polynomial_mode or not S.jets:
             raise ChartError(f"chart {S.name!r}: direct variation needs a chart with unknown functions "
                              f"(monge, revolution, perturbed_tube, generic)")
@@ -144,7 +144,7 @@ def direct_variation(surface, energy: Energy, fields: dict | None = None, *, con
     >>> direct_variation('monge', stretching(), conserved_as='N')
     [0]
     """
-    S = _surface(surface)
+    S = as_surface(surface)
     fields = dict(fields or {})
     if conserved_as is not None:
         from ..jets import unknown

@@ -36,7 +36,7 @@ import sympy as sp
 from ..errors import IndexPositionError
 from ..jets import unknown
 from ..tensor import Tensor
-from .membrane import MembraneForce, _surface, frame
+from .membrane import MembraneForce, as_surface, frame
 from ..parsing import to_sympy
 
 __all__ = ["ViscousMechanics", "viscous_stress", "viscous_force", "viscous_normal_force", "review_fvisint"]
@@ -57,7 +57,7 @@ class ViscousMechanics:
     """
 
     def __init__(self, surface, V=None, Vn=None, mu="mu", *, max_order: int = 5):
-        S = _surface(surface)
+        S = as_surface(surface)
         if V is None:
             V = (unknown("V1", *S.coords, real=True), unknown("V2", *S.coords, real=True))
         elif isinstance(V, Tensor):

@@ -1,5 +1,6 @@
 """``symgeom reproduce [--json] [--figures DIR] [--only PREFIX]``: every quantitative result of the
-review, computed by symgeom's chain, next to the value the review states.
+review (and of every registered problem), computed by symgeom's chain, next to the value the review
+states.  ``--only`` takes a problem id (``symgeom problems list``) or a row-id prefix.
 
 Prints a table (id, quantity, review value, computed, rel_diff, status, seconds); ``--json``
 prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes the pearling
@@ -8,7 +9,7 @@ and buckling growth-rate figures (needs matplotlib: the ``plot`` extra).
 Exit status: 0 when every row computed (``agrees``, ``differs`` or ``new``: a value that differs
 from the review's is a result); 1 when any row has status ``error`` (every row is still reported;
 a summary line on stderr names the failed rows) or when ``--figures`` could not write the figures
-(matplotlib missing); 2 when ``--only`` matches no row.
+(matplotlib missing); 2 when ``--only`` matches no problem and no row.
 """
 
 from __future__ import annotations
@@ -17,13 +18,13 @@ import json
 import sys
 import time
 
-from .rows import all_rows, evaluate
+from .rows import evaluate, select
 
 
 def add_arguments(p):
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--figures", metavar="DIR", help="write the growth-rate figures into DIR (needs matplotlib)")
-    p.add_argument("--only", metavar="PREFIX", help="only rows whose id starts with PREFIX")
+    p.add_argument("--only", metavar="PREFIX", help="only the rows of the problem PREFIX, or whose id starts with PREFIX")
 
 
 def _fmt(v):
@@ -51,9 +52,9 @@ def table(results) -> str:
 def main(args) -> int:
     t0 = time.perf_counter()
     ctx: dict = {}
-    rows = [r for r in all_rows() if not getattr(args, "only", None) or r.id.startswith(args.only)]
+    rows = select(getattr(args, "only", None))
     if not rows:
-        print(f"symgeom reproduce: no row id starts with {args.only!r}", file=sys.stderr)
+        print(f"symgeom reproduce: no problem is {args.only!r} and no row id starts with it", file=sys.stderr)
         return 2
     results = [evaluate(r, ctx) for r in rows]
     fig_msg = None

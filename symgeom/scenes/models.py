@@ -991,8 +991,8 @@ def get_model(model_id: str) -> Model:
 
 def _boundary_values(scene) -> tuple:
     """The scene's boundary values in the order of spec.BOUNDARY (the format's defaults where not given)."""
-    from .spec import _BOUNDARY_DEFAULT, BOUNDARY
-    return tuple(scene.boundary.get(k, _BOUNDARY_DEFAULT[scene.object][k]) for k in BOUNDARY[scene.object])
+    from .spec import BOUNDARY_DEFAULTS, BOUNDARY
+    return tuple(scene.boundary.get(k, BOUNDARY_DEFAULTS[scene.object][k]) for k in BOUNDARY[scene.object])
 
 
 def _closure(scene, names) -> set:

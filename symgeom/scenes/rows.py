@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 
-from ..reproduce.rows import Computed, Row
+from ..registry import Computed, Row
 
 __all__ = ["ROWS"]
 

@@ -151,7 +151,7 @@ BOUNDARY = {
     "tube": {"ends": ("infinite", "periodic")},
     "flat-membrane": {"edges": ("periodic",)},
 }
-_BOUNDARY_DEFAULT = {"filament": {"base": "clamped", "tip": "free"}, "tube": {"ends": "infinite"},
+BOUNDARY_DEFAULTS = {"filament": {"base": "clamped", "tip": "free"}, "tube": {"ends": "infinite"},
                      "flat-membrane": {"edges": "periodic"}}
 
 BASE_STATES = {"filament": ("straight",), "tube": ("cylinder",), "flat-membrane": ("flat",)}
@@ -507,7 +507,7 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
         if k not in BOUNDARY[obj]:
             raise _unknown("boundary", k, BOUNDARY[obj])
         _expect_str("boundary", k, v, BOUNDARY[obj][k])
-    boundary = {**_BOUNDARY_DEFAULT[obj], **bd}
+    boundary = {**BOUNDARY_DEFAULTS[obj], **bd}
 
     # -- question options (values may reference parameters)
     env = {k: (v, spec[k][0]) for k, v in params.items()}

@@ -56,7 +56,7 @@ def reduce_bessel(expr):
     return e
 
 
-def _bessel_symbols(expr, x):
+def bessel_symbols(expr, x):
     """Replace I_0(x), I_1(x), K_0(x), K_1(x) by plain symbols (algebraically independent)."""
     I0, I1, K0, K1 = sp.symbols("I0 I1 K0 K1")
     return expr.xreplace({sp.besseli(0, x): I0, sp.besseli(1, x): I1, sp.besselk(0, x): K0,
@@ -122,7 +122,7 @@ class TubeStokes:
         for fl in (self.inner, self.outer):
             for res in self.residuals(fl):
                 e = sp.expand(res / self.mode)
-                e, _ = _bessel_symbols(e, self.q * self.rho)
+                e, _ = bessel_symbols(e, self.q * self.rho)
                 out.append(sp.cancel(e) == 0)
         return all(out)
 
@@ -166,6 +166,6 @@ class TubeStokes:
     def agrees_with_review(self) -> bool:
         """Exact comparison with :func:`review_dynamical_factor` (Wronskian used to remove K_1)."""
         x = self.x
-        diff, (I0, I1, K0, K1) = _bessel_symbols(self.dynamical_factor - review_dynamical_factor(x), x)
+        diff, (I0, I1, K0, K1) = bessel_symbols(self.dynamical_factor - review_dynamical_factor(x), x)
         diff = diff.subs(K1, (1 / x - I1 * K0) / I0)       # I0 K1 + I1 K0 = 1/x
         return prove_zero(sp.together(diff)).proved

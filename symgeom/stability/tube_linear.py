@@ -36,7 +36,7 @@ from ..linearize import NormalMode, Perturbation
 from ..tensor import Tensor
 from ..parsing import to_sympy
 
-__all__ = ["TubeLinearization", "scaling_degree"]
+__all__ = ["TubeLinearization", "scaling_degree", "shared_linearization"]
 
 
 def _trig_normal(e):
@@ -325,7 +325,7 @@ def fastest_growth_with_tension_perturbation(pbar, lsd_over_a, *, dps: int = 20)
     (mpmath on the derived expression; l_SD = inf exactly, where it is a polynomial)."""
     import mpmath as mp
 
-    T = _tube()
+    T = shared_linearization()
     x, il = T.x, sp.Symbol("il", nonnegative=True)
     g = T.growth_rate_with_tension_perturbation.subs({T.pbar: sp.nsimplify(pbar), T.a: 1, T.mu: 1})
     if lsd_over_a == float("inf"):
@@ -366,7 +366,7 @@ def fastest_growth(pbar, lsd_over_a, *, dps: int = 30) -> dict:
     import mpmath as mp
 
     from .stokes_tube import TubeStokes
-    T = _tube()
+    T = shared_linearization()
     x = T.x
     La, l = sp.symbols("Lambda_a l", positive=True)
     g = T.growth_rate.subs(T.pbar, sp.nsimplify(pbar))
@@ -407,6 +407,6 @@ def fastest_growth(pbar, lsd_over_a, *, dps: int = 30) -> dict:
 
 
 @lru_cache(maxsize=1)
-def _tube() -> TubeLinearization:
+def shared_linearization() -> TubeLinearization:
     """A TubeLinearization shared by the helpers of this module (built on first use)."""
     return TubeLinearization()

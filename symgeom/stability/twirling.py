@@ -74,7 +74,7 @@ from ..numerics.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
            "onset", "onset_by", "collocation_onset", "shooting_onset", "Onset", "OnsetError", "marginal_curve",
-           "branches", "eigenfunction", "SIGMA_MAX"]
+           "branches", "eigenfunction", "least_stable_mode", "SIGMA_MAX"]
 
 
 class OnsetError(SymgeomError, RuntimeError):
@@ -367,7 +367,7 @@ def _nonneutral(ev):
     return ev[np.abs(ev) > NEUTRAL_TOL]
 
 
-def _least_stable(Wr, n, base):
+def least_stable_mode(Wr, n, base):
     """The least-stable eigenvalue (smallest Im), the neutral pivot mode excluded."""
     return _nonneutral(spectrum(Wr, n, base))[0]
 
@@ -384,7 +384,7 @@ class Onset:
 
 def _coarse_onset(base: str, bracket, n0: int = 16, least_stable=None):
     """First sign change of Im sigma_min on a grid, then brentq, at low resolution n0."""
-    ls = least_stable or (lambda W: _least_stable(W, n0, base))
+    ls = least_stable or (lambda W: least_stable_mode(W, n0, base))
     g = lambda W: ls(W).imag
     grid = np.linspace(bracket[0], bracket[1], 24)
     prev = g(grid[0])
@@ -421,7 +421,7 @@ def onset(n: int = 48, base: str = "clamped", bracket=(1.0, 30.0), xtol: float =
     the first sign change of Im sigma_min (refined by brentq to 1e-9); then at n coefficients
     brentq solves Im sigma_min(Wr) = 0 on a bracket of width 0.02 around it to ``xtol``.
     """
-    return onset_by(lambda W: _least_stable(W, n, base), base, bracket, xtol, n)
+    return onset_by(lambda W: least_stable_mode(W, n, base), base, bracket, xtol, n)
 
 
 def collocation_onset(n: int, base: str = "clamped", xtol: float = 1e-14) -> Onset:
@@ -465,7 +465,7 @@ def eigenfunction(o: Onset, u=None):
 def marginal_curve(base: str = "clamped", n: int = 48, W_values=None):
     """Im sigma_min (growth if < 0) and Re sigma_min against the rotation rate Wr."""
     W_values = np.linspace(0.5, 20.0, 40) if W_values is None else np.asarray(W_values)
-    ev = np.array([_least_stable(W, n, base) for W in W_values])
+    ev = np.array([least_stable_mode(W, n, base) for W in W_values])
     return W_values, ev.imag, ev.real
 
 

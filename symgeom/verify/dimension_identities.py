@@ -124,9 +124,9 @@ def _has(module: str) -> bool:
 def tube_dimensions(name):
     """Results of symgeom.stability.tube_linear: E(q) is energy/length^4 (E(q) h a pressure); the growth
     rate (in units kappa/(mu a^2), variables x = q a, Lambda/a, l_SD/a) and p_0 a^3/kappa are pure numbers."""
-    from ..stability.tube_linear import _tube
+    from ..stability.tube_linear import shared_linearization
 
-    T = _tube()
+    T = shared_linearization()
     reg = default_registry("membrane").with_(a="length", q="1/length", pbar="dimensionless", x="dimensionless",
                                              gamma_1="force/length", Lambda="length", Lambda_a="dimensionless",
                                              l="dimensionless")

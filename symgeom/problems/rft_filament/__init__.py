@@ -1,0 +1,19 @@
+"""The Kirchhoff rod in resistive force theory: the filament equations of motion (Sec. III A-E).
+
+:func:`symgeom.mechanics.rod_motion.rft_equations` derives the elastic force density, the
+velocity, the tension equation and the twist rate of an inextensible rod with the energy
+A/2 (Omega_1^2 + Omega_2^2) + C/2 Omega_3^2 (eq. st_rodE); they are generated into the kernel
+``filament_rft`` that the RFT filament solver (:mod:`symgeom.dynamics.filament`) and every
+filament problem (twirling, relaxation, driven, in a flow) run on.
+"""
+
+from ...registry import Kernel, Problem
+
+
+def _filament_spec():
+    from ...codegen.catalog import filament_rft
+    return filament_rft()
+
+
+PROBLEM = Problem(id="rft_filament", title="equations of motion of an inextensible Kirchhoff rod in RFT",
+                  order=20, reference="Sec. III A-E", kernels=(Kernel("filament_rft", _filament_spec, shipped=True),))

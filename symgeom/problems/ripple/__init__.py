@@ -1,0 +1,11 @@
+"""Relaxation of a ripple on a flat membrane (Sec. IV D of the review).
+
+The Stokes flow above and below a membrane h = h_q e^{iqx} is derived in
+:mod:`symgeom.stability.ripple`: hdot = -(kappa q^3 + gamma q) h/(4 eta).
+"""
+
+from ...registry import Problem
+from .rows import ROWS
+
+PROBLEM = Problem(id="ripple", title="relaxation rate of a ripple on a flat membrane", order=80, reference="Sec. IV D",
+                  rows=ROWS, models=("membrane.ripple",))

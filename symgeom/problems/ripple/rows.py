@@ -1,0 +1,23 @@
+"""Reproduce row of the ripple: hdot/h in units of kappa q^3/eta (eq. bendrelaxtime)."""
+
+from __future__ import annotations
+
+from ...registry import Computed, Row
+
+__all__ = ["ROWS"]
+
+
+def _rate(ctx):
+    import sympy as sp
+
+    from ...stability.ripple import RippleDerivation
+    derivation = RippleDerivation()
+    if not all(all(r == 0 for r in derivation.stokes_residuals(side)) for side in (1, -1)):
+        raise ArithmeticError("ripple flow does not solve Stokes")
+    coefficient = sp.cancel(derivation.rate.subs(derivation.gamma, 0)
+                            / (derivation.kappa * derivation.q**3 / derivation.eta))
+    return Computed(coefficient, "hdot = -(kappa q^3 + gamma q) h/(4 eta) with tension; the printed u_x needs a "
+                                 "factor i (incompressibility) and p^+- the factor e^(iqx -+ qz)")
+
+
+ROWS = (Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _rate, "symgeom.stability.ripple"),)

@@ -1,0 +1,20 @@
+"""A membrane tether pulled from a vesicle (Sec. IV B 2 of the review).
+
+A long cylinder of radius R under tension gamma and bending rigidity kappa: n.f = 0 fixes
+R = sqrt(kappa/(2 gamma)) and the Guven stress gives the holding force
+(:func:`symgeom.mechanics.membrane.tether`).  The problem also owns the Helfrich force on a surface
+of revolution rho(z), the tether's chart (kernel ``membrane_axisymmetric``).
+"""
+
+from ...registry import Kernel, Problem
+from .rows import ROWS
+
+
+def _axisymmetric_spec():
+    from ...codegen.catalog import membrane_axisymmetric
+    return membrane_axisymmetric()
+
+
+PROBLEM = Problem(id="tether", title="radius and holding force of a membrane tether", order=70, reference="Sec. IV B 2",
+                  rows=ROWS, models=("tube.tether",),
+                  kernels=(Kernel("membrane_axisymmetric", _axisymmetric_spec, shipped=True),))

@@ -1,0 +1,20 @@
+"""Pearling and buckling of a tubular membrane (Sec. IV E of the review).
+
+The perturbed tube, its energy to second order and the thresholds are derived in
+:mod:`symgeom.stability.tube_linear`, the axisymmetric Stokes flow inside and outside in
+:mod:`symgeom.stability.stokes_tube`; the growth rate (eq. polygrowth) is generated into the kernel
+``tube`` whose numerically robust evaluation :mod:`symgeom.stability.tube` prepares.
+"""
+
+from ...registry import Kernel, Problem
+from .rows import ROWS
+
+
+def _tube_spec():
+    from ...codegen.catalog import tube
+    return tube()
+
+
+PROBLEM = Problem(id="tube", title="pearling and buckling instabilities of a tubular membrane",
+                  order=100, reference="Sec. IV E", rows=ROWS, models=("tube.pearling", "tube.buckling"),
+                  kernels=(Kernel("tube", _tube_spec, shipped=True),))

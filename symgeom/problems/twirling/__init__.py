@@ -1,0 +1,13 @@
+"""Twirling and whirling of an elastic filament (Sec. III F of the review).
+
+A filament spun at its base by a motor at rate omega_0 twists and, above omega_c, whirls.  The
+linear theory (eqs. reqn, LambdaEqn, twisteqn) is derived and solved in
+:mod:`symgeom.stability.twirling`; the nonlinear runs use the RFT filament solver
+(:mod:`symgeom.dynamics.filament`, kernel of :mod:`symgeom.problems.rft_filament`).
+"""
+
+from ...registry import Problem
+from .rows import ROWS
+
+PROBLEM = Problem(id="twirling", title="twirling and whirling of a motor-driven elastic filament",
+                  order=40, reference="Sec. III F", rows=ROWS, models=("filament.twirling", "filament.twirling.dynamics"))

@@ -1,0 +1,353 @@
+"""The one typed registry of physical problems, open to other packages through entry points.
+
+A physical problem (the tube's pearling and buckling, the twirling filament, a user's own Euler
+buckling ...) is a :class:`Problem`: its id, title and reference, the generated kernels it owns
+(:class:`Kernel`), its reproduce rows (:class:`Row`), its scene models, its ledger checks and its
+figures.  Problems are registered through the entry-point group ``symgeom.problems``, symgeom's
+own as well as anyone else's::
+
+    [project.entry-points."symgeom.problems"]
+    euler_buckling = "my_package.euler:PROBLEM"
+
+Engines and tools (code generation, reproduce, audit, scenes, docs) read this registry and hold
+no formula of a problem.  Loading a problem imports only its package's ``__init__``; the work
+(derivations, solves) happens when a row, kernel or model is used.  A problem that fails to load
+is never skipped silently: :func:`problems` raises :class:`RegistryError` naming it, and
+:func:`load` returns the failures next to the problems for a report.
+
+Examples
+--------
+>>> p = Problem(id="demo", title="a demonstration", reference="none",
+...             rows=(Row("demo.one", "one", 1.0, lambda ctx: Computed(1.0)),))
+>>> evaluate(p.rows[0], {})["status"]
+'agrees'
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from dataclasses import dataclass, field, replace
+from typing import Callable, Mapping
+
+from .errors import SymgeomError
+
+__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Problem", "LoadReport", "load", "problems", "get",
+           "all_rows", "all_kernels", "evaluate", "ENTRY_POINT_GROUP"]
+
+ENTRY_POINT_GROUP = "symgeom.problems"
+_ID = re.compile(r"^[a-z][a-z0-9_]*$")
+
+
+class RegistryError(SymgeomError, RuntimeError):
+    """A registered problem cannot be loaded, is not a :class:`Problem`, or clashes with another."""
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A generated NumPy module a problem owns.
+
+    Parameters
+    ----------
+    name : str
+        Module name (``symgeom.generated.<name>`` for symgeom's own, shipped kernels).
+    build : callable
+        ``build() -> symgeom.codegen.ModuleSpec``, derived from the problem's derivation.
+    shipped : bool
+        Whether the module is committed in ``generated/`` (symgeom's own) or generated into the
+        user cache on demand (a user's problem).
+    """
+
+    name: str
+    build: Callable
+    shipped: bool = False
+
+
+@dataclass(frozen=True)
+class Computed:
+    """A computed value with an optional note (why it differs, how it was obtained)."""
+
+    value: object
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Row:
+    """One reproduced result: the value as stated (in the review or a reference) and ``compute(ctx)``.
+
+    Parameters
+    ----------
+    id : str
+        Dotted id, unique over every registered problem (a new problem's rows should start with
+        its id: ``symgeom reproduce --only <problem id>`` selects the rows of a problem either way).
+    quantity : str
+        What is computed, in words.
+    review_value : float, str or None
+        The value as stated (a printed expression as a string, None when none is stated).
+    compute : callable
+        ``compute(ctx) -> Computed | value``; ``ctx`` is a dict shared by the rows of one run.
+    provider : str
+        Where the computation lives (reported with an error).
+    decimals, rtol, log_decade
+        How the comparison is made: |computed - stated| <= 0.5 10^-decimals; relative
+        difference <= rtol; or the same power of ten.
+    differs_note : str
+        Why the value differs from the stated one, when it does.
+    """
+
+    id: str
+    quantity: str
+    review_value: object
+    compute: Callable
+    provider: str = ""
+    decimals: int | None = None
+    rtol: float = 1e-9
+    log_decade: bool = False
+    differs_note: str = ""
+
+
+def _status(row: Row, value):
+    rv = row.review_value
+    if rv is None:
+        return "new", None
+    if isinstance(rv, str) or value is None:
+        return "differs", None
+    v, r = float(value), float(rv)
+    rel = abs(v - r) / abs(r) if r != 0 else abs(v - r)
+    if row.log_decade:
+        ok = v > 0 and round(math.log10(v)) == round(math.log10(r))
+    elif row.decimals is not None:
+        ok = abs(v - r) <= 0.5 * 10.0 ** (-row.decimals) * (1 + 1e-12)
+    else:
+        ok = rel <= row.rtol
+    return ("agrees" if ok else "differs"), rel
+
+
+def evaluate(row: Row, ctx: dict) -> dict:
+    """Run one row; never raises: a failure is reported as status ``error`` with the reason.
+
+    Returns
+    -------
+    dict
+        ``id, quantity, review_value, computed, rel_diff, status, seconds, note``; status is
+        ``new`` (nothing stated), ``agrees``, ``differs`` or ``error``.
+    """
+    t0 = time.perf_counter()
+    try:
+        out = row.compute(ctx)
+        if not isinstance(out, Computed):
+            out = Computed(out)
+        value = out.value
+        if value is not None and not isinstance(value, str):
+            value = float(value)
+        status, rel = _status(row, value)
+        note = out.note
+        if status == "differs" and row.differs_note:
+            note = (row.differs_note + (" " + note if note else "")).strip()
+    except Exception as e:  # noqa: BLE001 - the table must show every failure, not stop
+        value, status, rel = None, "error", None
+        note = f"{row.provider or row.id}: {type(e).__name__}: {e}"
+    return {"id": row.id, "quantity": row.quantity, "review_value": row.review_value, "computed": value,
+            "rel_diff": rel, "status": status, "seconds": time.perf_counter() - t0, "note": note}
+
+
+def _tuple_of(value, kind, what):
+    items = tuple(value() if callable(value) else value)
+    bad = [x for x in items if not isinstance(x, kind)]
+    if bad:
+        raise RegistryError(f"{what}: expected {kind.__name__} items, got {type(bad[0]).__name__}")
+    return items
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A physical problem: what it derives, generates, reproduces and runs.
+
+    Parameters
+    ----------
+    id : str
+        Lower-case identifier (``tube``).
+    title : str
+        One line.
+    reference : str
+        The review's section (``Sec. IV E``) or a literature reference.
+    kernels : tuple of Kernel, or a callable returning one
+    rows : tuple of Row, or a callable returning one
+        The reproduce rows; a callable is called once, when rows are first needed.
+    models : tuple or callable
+        Scene models the problem provides: model objects (with an ``id``) or model ids such as
+        ``"filament.relaxation"``.
+    checks : mapping or callable
+        Ledger check functions by name.
+    figures : tuple or callable
+        ``(name, callable)`` pairs drawing the problem's figures.
+    order : int
+        Position in listings and in ``symgeom reproduce`` (then by id); symgeom's own problems
+        follow the review's sections (10 ... 100), others default to 1000.
+    package : str
+        The package that defines the problem (filled in by :func:`load`).
+
+    Examples
+    --------
+    >>> Problem(id="Bad id", title="t", reference="r")
+    Traceback (most recent call last):
+    ...
+    symgeom.registry.RegistryError: problem id 'Bad id' must be lower case letters, digits and _ (starting with a letter)
+    """
+
+    id: str
+    title: str
+    reference: str
+    kernels: object = ()
+    rows: object = ()
+    models: object = ()
+    checks: object = field(default_factory=dict)
+    figures: object = ()
+    order: int = 1000
+    package: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.id, str) or not _ID.match(self.id):
+            raise RegistryError(f"problem id {self.id!r} must be lower case letters, digits and _ (starting with a "
+                                f"letter)")
+        for name in ("title", "reference"):
+            if not isinstance(getattr(self, name), str) or not getattr(self, name):
+                raise RegistryError(f"problem {self.id!r}: {name} must be a non-empty string")
+
+    def kernel_list(self) -> tuple:
+        """The kernels (a callable ``kernels`` is called)."""
+        return _tuple_of(self.kernels, Kernel, f"problem {self.id!r}: kernels")
+
+    def row_list(self) -> tuple:
+        """The reproduce rows (a callable ``rows`` is called)."""
+        return _tuple_of(self.rows, Row, f"problem {self.id!r}: rows")
+
+    def model_list(self) -> tuple:
+        """The scene models."""
+        return tuple(self.models() if callable(self.models) else self.models)
+
+    def model_ids(self) -> tuple:
+        """The ids of the scene models."""
+        return tuple(m if isinstance(m, str) else m.id for m in self.model_list())
+
+    def check_map(self) -> Mapping:
+        """Ledger checks by name."""
+        return dict(self.checks() if callable(self.checks) else self.checks)
+
+    def figure_list(self) -> tuple:
+        """``(name, draw)`` pairs."""
+        return tuple(self.figures() if callable(self.figures) else self.figures)
+
+
+@dataclass(frozen=True)
+class LoadReport:
+    """What :func:`load` found: the problems (sorted by ``order``, then id) and the failures."""
+
+    problems: tuple
+    failures: tuple
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+
+def _entry_points():
+    from importlib.metadata import entry_points
+
+    return tuple(sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: (not ep.value.startswith("symgeom."),
+                                                                                  ep.name)))
+
+
+def load(entries=None) -> LoadReport:
+    """Load every registered problem; failures are collected, never skipped.
+
+    Parameters
+    ----------
+    entries : iterable, optional
+        Entry points (objects with ``name``, ``value`` and ``load()``); default: the installed
+        ones of the group ``symgeom.problems``.
+
+    Returns
+    -------
+    LoadReport
+    """
+    eps = _entry_points() if entries is None else tuple(entries)
+    found, failures, ids = [], [], {}
+    for ep in eps:
+        try:
+            obj = ep.load()
+        except Exception as e:  # noqa: BLE001 - reported, not skipped
+            failures.append(f"{ep.name} ({ep.value}): cannot be loaded: {type(e).__name__}: {e}")
+            continue
+        if not isinstance(obj, Problem):
+            failures.append(f"{ep.name} ({ep.value}): is a {type(obj).__name__}, not a symgeom.registry.Problem")
+            continue
+        if obj.id in ids:
+            failures.append(f"{ep.name} ({ep.value}): problem id {obj.id!r} is already registered by {ids[obj.id]}")
+            continue
+        ids[obj.id] = ep.value
+        if not obj.package:
+            obj = replace(obj, package=ep.value.split(":")[0])
+        found.append(obj)
+    if entries is None and not any(p.package.startswith("symgeom.") for p in found) and not failures:
+        failures.append("symgeom's own problems are not registered (no entry points of the group "
+                        f"{ENTRY_POINT_GROUP!r}): install the package, e.g. pip install -e .")
+    return LoadReport(tuple(sorted(found, key=lambda p: (p.order, p.id))), tuple(failures))
+
+
+_CACHE: dict = {}
+
+
+def problems() -> tuple:
+    """The registered problems (loaded once per process).
+
+    Raises
+    ------
+    RegistryError
+        Naming every problem that failed to load.
+    """
+    if "report" not in _CACHE:
+        _CACHE["report"] = load()
+    rep = _CACHE["report"]
+    if rep.failures:
+        raise RegistryError("; ".join(rep.failures))
+    return rep.problems
+
+
+def get(problem_id: str) -> Problem:
+    """The registered problem ``problem_id``."""
+    for p in problems():
+        if p.id == problem_id:
+            return p
+    import difflib
+
+    ids = [p.id for p in problems()]
+    m = difflib.get_close_matches(problem_id, ids, n=1)
+    raise RegistryError(f"unknown problem {problem_id!r}; registered: {', '.join(ids)}"
+                        + (f"; did you mean {m[0]!r}?" if m else ""))
+
+
+def all_rows() -> tuple:
+    """The reproduce rows of every registered problem, in registry order; ids unique."""
+    out, seen = [], {}
+    for p in problems():
+        for r in p.row_list():
+            if r.id in seen:
+                raise RegistryError(f"duplicate reproduce row id {r.id!r} (problems {seen[r.id]} and {p.id})")
+            seen[r.id] = p.id
+            out.append(r)
+    return tuple(out)
+
+
+def all_kernels(shipped: bool | None = None) -> tuple:
+    """``(problem, kernel)`` pairs of every registered problem (``shipped`` filters)."""
+    out, seen = [], {}
+    for p in problems():
+        for k in p.kernel_list():
+            if k.name in seen:
+                raise RegistryError(f"kernel {k.name!r} is owned by two problems ({seen[k.name]} and {p.id})")
+            seen[k.name] = p.id
+            if shipped is None or k.shipped == shipped:
+                out.append((p, k))
+    return tuple(out)

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: ca7c9ab74382d6d3d280d0aeef1b0dd2631ccc4b578d06272d385f816b708c63
-# content signature: caeb15d89f57ccdedb06372bae601af6a2507a92423c2f2f93be693051bdce12
+# spec signature: 40ad0497a4e32bb066fa12906d8ed037e75d19fe74ac934774f0d3200eeabb14
+# content signature: 37b0ad720518b478c1cfd7696823bda932474ea32ab7fcdaa0dbea6cdebfe3aa
 """Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
 
 Right-hand-side pieces of the equations of motion of an inextensible, twistable Kirchhoff rod
@@ -40,70 +40,17 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy only (numba lazily, for
-the ``*_fast`` functions, if installed).
+use the principal branch of the square root.  This module imports numpy and the shared runtime
+``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
 """
-
-import functools
 
 import numpy as np
 
+from symgeom.generated import runtime as _rt
+
 __all__ = ["elastic_force", "ElasticForce", "elastic_force_fast", "velocity", "Velocity", "velocity_fast", "tension_coefficients", "TensionCoefficients", "tension_coefficients_fast", "spin_rate", "spin_rate_fast", "twist_rate", "twist_rate_fast", "rft_rhs", "RFTRightHandSide", "rft_rhs_fast", ]
 
-SIGNATURE = "ca7c9ab74382d6d3d280d0aeef1b0dd2631ccc4b578d06272d385f816b708c63"
-
-
-def _broadcast_message(func, names, arrays):
-    shapes = [a.shape for a in arrays]
-    bad = []
-    for k, (n, s) in enumerate(zip(names, shapes)):
-        for m in range(k):
-            try:
-                np.broadcast_shapes(shapes[m], s)
-            except ValueError:
-                bad.append(f"{n} {s} against {names[m]} {shapes[m]}")
-                break
-    listing = ", ".join(f"{n} {s}" for n, s in zip(names, shapes))
-    return f"{func}: arguments do not broadcast: {'; '.join(bad)} (shapes: {listing})"
-
-
-def _prepare(func, names, values, check_finite):
-    arrays = []
-    is_complex = False
-    for n, v in zip(names, values):
-        a = np.asarray(v)
-        if a.dtype.kind not in "iufc":
-            raise TypeError(f"{func}: argument {n!r} must be a real or complex number or array, "
-                            f"got dtype {a.dtype}")
-        is_complex = is_complex or a.dtype.kind == "c"
-        arrays.append(a)
-    dtype = np.dtype(np.complex128 if is_complex else np.float64)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        raise ValueError(_broadcast_message(func, names, arrays)) from None
-    arrays = [a.astype(dtype, copy=False) for a in arrays]
-    if check_finite:
-        bad = [n for n, a in zip(names, arrays) if not np.all(np.isfinite(a))]
-        if bad:
-            raise ValueError(f"{func}: non-finite values (nan or inf) in argument(s) {', '.join(bad)}")
-    return arrays, shape, dtype
-
-
-def _finish(value, shape, dtype, copy):
-    v = np.array(value, dtype=dtype, copy=True) if copy else np.asarray(value, dtype=dtype)
-    if v.shape != shape:
-        v = np.array(np.broadcast_to(v, shape))
-    return v
-
-
-@functools.lru_cache(maxsize=None)
-def _jit(name):
-    try:
-        import numba
-    except ImportError:
-        return None
-    return numba.njit(globals()[name], error_model="numpy", nogil=True)
+SIGNATURE = "40ad0497a4e32bb066fa12906d8ed037e75d19fe74ac934774f0d3200eeabb14"
 
 # ---------------------------------------------------------------------------------------------
 # elastic_force: rhs, eq. F; signature 3b1e1e6ff9af58ffdb2310c14db2443896a349e287ee93ae75f869680a5af58b
@@ -215,7 +162,7 @@ def elastic_force(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_
     ...     Omega3=0.3, Omega3_s=-0.4, Lambda=0.5, Lambda_s=-0.1, A=2.0, C=2.5).f_x), 10)
     0.8775
     """
-    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, ), _shape, _dtype = _prepare(
+    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, ), _shape, _dtype = _rt.prepare(
         "elastic_force", _ARGS_elastic_force, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, ), check_finite)
     _c0 = C*y_s
     _c1 = Omega3*z_sss
@@ -224,7 +171,7 @@ def elastic_force(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_
     _c4 = Omega3*_c3
     _c5 = Omega3_s*_c3
     _c6 = C*x_s
-    return ElasticForce(_finish(-A*x_ssss + Lambda*x_ss + Lambda_s*x_s + _c0*_c1 + _c0*_c2 - _c4*y_sss - _c5*y_ss, _shape, _dtype, False), _finish(-A*y_ssss + Lambda*y_ss + Lambda_s*y_s - _c1*_c6 - _c2*_c6 + _c4*x_sss + _c5*x_ss, _shape, _dtype, False), _finish(-A*z_ssss + Lambda*z_ss + Lambda_s*z_s - Omega3*_c0*x_sss + Omega3*_c6*y_sss - Omega3_s*_c0*x_ss + Omega3_s*_c6*y_ss, _shape, _dtype, False), )
+    return ElasticForce(_rt.finish(-A*x_ssss + Lambda*x_ss + Lambda_s*x_s + _c0*_c1 + _c0*_c2 - _c4*y_sss - _c5*y_ss, _shape, _dtype, False), _rt.finish(-A*y_ssss + Lambda*y_ss + Lambda_s*y_s - _c1*_c6 - _c2*_c6 + _c4*x_sss + _c5*x_ss, _shape, _dtype, False), _rt.finish(-A*z_ssss + Lambda*z_ss + Lambda_s*z_s - Omega3*_c0*x_sss + Omega3*_c6*y_sss - Omega3_s*_c0*x_ss + Omega3_s*_c6*y_ss, _shape, _dtype, False), )
 
 
 def _elastic_force_loop(_n, _a_x_s, _a_x_ss, _a_x_sss, _a_x_ssss, _a_y_s, _a_y_ss, _a_y_sss, _a_y_ssss, _a_z_s, _a_z_ss, _a_z_sss, _a_z_ssss, _a_Omega3, _a_Omega3_s, _a_Lambda, _a_Lambda_s, _a_A, _a_C, _o_f_x, _o_f_y, _o_f_z):
@@ -298,23 +245,8 @@ def elastic_force_fast(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`elastic_force`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_elastic_force_loop")
-    if _kernel is None:
-        return elastic_force(x_s=x_s, x_ss=x_ss, x_sss=x_sss, x_ssss=x_ssss, y_s=y_s, y_ss=y_ss, y_sss=y_sss, y_ssss=y_ssss, z_s=z_s, z_ss=z_ss, z_sss=z_sss, z_ssss=z_ssss, Omega3=Omega3, Omega3_s=Omega3_s, Lambda=Lambda, Lambda_s=Lambda_s, A=A, C=C, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "elastic_force_fast", _ARGS_elastic_force, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(3)]
-    if all(_arrays[_j].size == 1 for _j in (16, 17, )):
-        _kernel = _jit("_elastic_force_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (16, 17, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return ElasticForce(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("elastic_force_fast", _ARGS_elastic_force, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, ), check_finite,
+                           elastic_force, _elastic_force_loop, _elastic_force_loop_p, (16, 17, ), ElasticForce)
 
 # ---------------------------------------------------------------------------------------------
 # velocity: rhs, eq. reqn; signature 53f1c0660d090c019553b8bfafc00423ae4a77e0e7584247c7325f96252516c1
@@ -431,7 +363,7 @@ def velocity(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z
     ...     zeta_par=2.0).v_x), 10)
     0.5996666667
     """
-    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, ), _shape, _dtype = _prepare(
+    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, ), _shape, _dtype = _rt.prepare(
         "velocity", _ARGS_velocity, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, ), check_finite)
     _c0 = 1/zeta_perp
     _c1 = Lambda*_c0
@@ -461,7 +393,7 @@ def velocity(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z
     _c25 = _c7*x_s
     _c26 = _c11*z_s
     _c27 = _c13*z_s
-    return Velocity(_finish(_c1*x_ss + _c10*_c12 - _c10*_c14 + _c11*_c16 + _c12*_c17 - _c13*_c16 - _c14*_c17 - _c18*y_sss - _c19*y_ss + _c3*x_s - _c4*x_ssss + _c5*_c7 + _c9*y_s, _shape, _dtype, False), _finish(_c1*y_ss + _c11*_c21 + _c11*_c23 + _c11*_c24 - _c13*_c21 - _c13*_c23 - _c13*_c24 + _c18*x_sss + _c19*x_ss - _c25*z_sss + _c3*y_s - _c4*y_ssss - _c9*x_s, _shape, _dtype, False), _finish(_c1*z_ss + _c10*_c26 - _c10*_c27 + _c15*_c8 + _c17*_c26 - _c17*_c27 - _c20*_c7 + _c22*_c26 - _c22*_c27 + _c25*y_sss + _c3*z_s - _c4*z_ssss - _c8*x_ss*y_s, _shape, _dtype, False), )
+    return Velocity(_rt.finish(_c1*x_ss + _c10*_c12 - _c10*_c14 + _c11*_c16 + _c12*_c17 - _c13*_c16 - _c14*_c17 - _c18*y_sss - _c19*y_ss + _c3*x_s - _c4*x_ssss + _c5*_c7 + _c9*y_s, _shape, _dtype, False), _rt.finish(_c1*y_ss + _c11*_c21 + _c11*_c23 + _c11*_c24 - _c13*_c21 - _c13*_c23 - _c13*_c24 + _c18*x_sss + _c19*x_ss - _c25*z_sss + _c3*y_s - _c4*y_ssss - _c9*x_s, _shape, _dtype, False), _rt.finish(_c1*z_ss + _c10*_c26 - _c10*_c27 + _c15*_c8 + _c17*_c26 - _c17*_c27 - _c20*_c7 + _c22*_c26 - _c22*_c27 + _c25*y_sss + _c3*z_s - _c4*z_ssss - _c8*x_ss*y_s, _shape, _dtype, False), )
 
 
 def _velocity_loop(_n, _a_x_s, _a_x_ss, _a_x_sss, _a_x_ssss, _a_y_s, _a_y_ss, _a_y_sss, _a_y_ssss, _a_z_s, _a_z_ss, _a_z_sss, _a_z_ssss, _a_Omega3, _a_Omega3_s, _a_Lambda, _a_Lambda_s, _a_A, _a_C, _a_zeta_perp, _a_zeta_par, _o_v_x, _o_v_y, _o_v_z):
@@ -581,23 +513,8 @@ def velocity_fast(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`velocity`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_velocity_loop")
-    if _kernel is None:
-        return velocity(x_s=x_s, x_ss=x_ss, x_sss=x_sss, x_ssss=x_ssss, y_s=y_s, y_ss=y_ss, y_sss=y_sss, y_ssss=y_ssss, z_s=z_s, z_ss=z_ss, z_sss=z_sss, z_ssss=z_ssss, Omega3=Omega3, Omega3_s=Omega3_s, Lambda=Lambda, Lambda_s=Lambda_s, A=A, C=C, zeta_perp=zeta_perp, zeta_par=zeta_par, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "velocity_fast", _ARGS_velocity, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(3)]
-    if all(_arrays[_j].size == 1 for _j in (16, 17, 18, 19, )):
-        _kernel = _jit("_velocity_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (16, 17, 18, 19, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return Velocity(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("velocity_fast", _ARGS_velocity, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, Omega3_s, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, ), check_finite,
+                           velocity, _velocity_loop, _velocity_loop_p, (16, 17, 18, 19, ), Velocity)
 
 # ---------------------------------------------------------------------------------------------
 # tension_coefficients: linear_operator, eq. LambdaEqn; signature 8f875738126e1ab40f6798b460f87bffeb92f26ae86e9954fbf176078b9b0e5e
@@ -713,7 +630,7 @@ def tension_coefficients(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, 
     ...     Omega3=0.3, A=2.0, C=2.5, zeta_perp=1.5, zeta_par=2.0).a2), 10)
     1.0
     """
-    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, A, C, zeta_perp, zeta_par, ), _shape, _dtype = _prepare(
+    (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, A, C, zeta_perp, zeta_par, ), _shape, _dtype = _rt.prepare(
         "tension_coefficients", _ARGS_tension_coefficients, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, A, C, zeta_perp, zeta_par, ), check_finite)
     _c0 = 1/zeta_perp
     _c1 = _c0*zeta_par
@@ -723,7 +640,7 @@ def tension_coefficients(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, 
     _c5 = z_ss*z_ssss
     _c6 = A*_c1
     _c7 = C*Omega3*_c1
-    return TensionCoefficients(_finish(1, _shape, _dtype, True), _finish(0, _shape, _dtype, True), _finish(-_c1*(x_ss*x_ss + y_ss*y_ss + z_ss*z_ss), _shape, _dtype, False), _finish(C*Omega3*_c0*x_s*y_sss*z_ss*zeta_par + C*Omega3*_c0*x_ss*y_s*z_sss*zeta_par + C*Omega3*_c0*x_sss*y_ss*z_s*zeta_par - _c2*_c3 - _c2*_c4 - _c2*_c5 - _c2*x_sss*x_sss - _c2*y_sss*y_sss - _c2*z_sss*z_sss - _c3*_c6 - _c4*_c6 - _c5*_c6 - _c7*x_s*y_ss*z_sss - _c7*x_ss*y_sss*z_s - _c7*x_sss*y_s*z_ss, _shape, _dtype, False), )
+    return TensionCoefficients(_rt.finish(1, _shape, _dtype, True), _rt.finish(0, _shape, _dtype, True), _rt.finish(-_c1*(x_ss*x_ss + y_ss*y_ss + z_ss*z_ss), _shape, _dtype, False), _rt.finish(C*Omega3*_c0*x_s*y_sss*z_ss*zeta_par + C*Omega3*_c0*x_ss*y_s*z_sss*zeta_par + C*Omega3*_c0*x_sss*y_ss*z_s*zeta_par - _c2*_c3 - _c2*_c4 - _c2*_c5 - _c2*x_sss*x_sss - _c2*y_sss*y_sss - _c2*z_sss*z_sss - _c3*_c6 - _c4*_c6 - _c5*_c6 - _c7*x_s*y_ss*z_sss - _c7*x_ss*y_sss*z_s - _c7*x_sss*y_s*z_ss, _shape, _dtype, False), )
 
 
 def _tension_coefficients_loop(_n, _a_x_s, _a_x_ss, _a_x_sss, _a_x_ssss, _a_y_s, _a_y_ss, _a_y_sss, _a_y_ssss, _a_z_s, _a_z_ss, _a_z_sss, _a_z_ssss, _a_Omega3, _a_A, _a_C, _a_zeta_perp, _a_zeta_par, _o_a2, _o_a1, _o_a0, _o_rhs):
@@ -799,23 +716,8 @@ def tension_coefficients_fast(*, x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_s
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`tension_coefficients`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_tension_coefficients_loop")
-    if _kernel is None:
-        return tension_coefficients(x_s=x_s, x_ss=x_ss, x_sss=x_sss, x_ssss=x_ssss, y_s=y_s, y_ss=y_ss, y_sss=y_sss, y_ssss=y_ssss, z_s=z_s, z_ss=z_ss, z_sss=z_sss, z_ssss=z_ssss, Omega3=Omega3, A=A, C=C, zeta_perp=zeta_perp, zeta_par=zeta_par, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "tension_coefficients_fast", _ARGS_tension_coefficients, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, A, C, zeta_perp, zeta_par, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(4)]
-    if all(_arrays[_j].size == 1 for _j in (13, 14, 15, 16, )):
-        _kernel = _jit("_tension_coefficients_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (13, 14, 15, 16, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return TensionCoefficients(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("tension_coefficients_fast", _ARGS_tension_coefficients, (x_s, x_ss, x_sss, x_ssss, y_s, y_ss, y_sss, y_ssss, z_s, z_ss, z_sss, z_ssss, Omega3, A, C, zeta_perp, zeta_par, ), check_finite,
+                           tension_coefficients, _tension_coefficients_loop, _tension_coefficients_loop_p, (13, 14, 15, 16, ), TensionCoefficients)
 
 # ---------------------------------------------------------------------------------------------
 # spin_rate: rhs, eq. tanmbal; signature 9ccd0647bf3eec3c159da65e16f73368ef8e214a6561240ace05020d11ae5a06
@@ -863,9 +765,9 @@ def spin_rate(*, Omega3_s, C, zeta_r, check_finite=False):
     >>> round(float(spin_rate(Omega3_s=0.1, C=2.0, zeta_r=2.5)), 10)
     0.08
     """
-    (Omega3_s, C, zeta_r, ), _shape, _dtype = _prepare(
+    (Omega3_s, C, zeta_r, ), _shape, _dtype = _rt.prepare(
         "spin_rate", _ARGS_spin_rate, (Omega3_s, C, zeta_r, ), check_finite)
-    return _finish(C*Omega3_s/zeta_r, _shape, _dtype, False)
+    return _rt.finish(C*Omega3_s/zeta_r, _shape, _dtype, False)
 
 
 def _spin_rate_loop(_n, _a_Omega3_s, _a_C, _a_zeta_r, _o_omega3):
@@ -891,23 +793,8 @@ def spin_rate_fast(*, Omega3_s, C, zeta_r, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`spin_rate`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_spin_rate_loop")
-    if _kernel is None:
-        return spin_rate(Omega3_s=Omega3_s, C=C, zeta_r=zeta_r, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "spin_rate_fast", _ARGS_spin_rate, (Omega3_s, C, zeta_r, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (1, 2, )):
-        _kernel = _jit("_spin_rate_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (1, 2, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("spin_rate_fast", _ARGS_spin_rate, (Omega3_s, C, zeta_r, ), check_finite,
+                           spin_rate, _spin_rate_loop, _spin_rate_loop_p, (1, 2, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # twist_rate: rhs, eq. twisteqn; signature 476d0ba9812721dd6ec55a4ffd8f0e797e6df532693af3f0af4f6051eff5fd9f
@@ -998,7 +885,7 @@ def twist_rate(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y
     ...     Lambda=0.4, A=2.0, C=2.5, zeta_perp=1.5, zeta_r=2.0)), 10)
     -0.5974
     """
-    (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, A, C, zeta_perp, zeta_r, ), _shape, _dtype = _prepare(
+    (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, A, C, zeta_perp, zeta_r, ), _shape, _dtype = _rt.prepare(
         "twist_rate", _ARGS_twist_rate, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, A, C, zeta_perp, zeta_r, ), check_finite)
     _c0 = C*Omega3_ss
     _c1 = 1/zeta_perp
@@ -1020,7 +907,7 @@ def twist_rate(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y
     _c17 = z_ss*z_ss
     _c18 = 2*Omega3_s*_c7
     _c19 = 2*_c14*_c8
-    return _finish(_c0/zeta_r + _c10*y_ss*z_sss - _c10*y_sss*z_ss - _c11*y_s*z_sss + _c11*y_sss*z_s + _c12*_c13 - _c12*_c5 - _c13*_c6 + _c14*_c15 + _c15*_c16 + _c15*_c17 + 2*_c16*_c17*_c8 + _c16*_c19 + _c17*_c19 + _c18*x_ss*x_sss + _c18*y_ss*y_sss + _c18*z_ss*z_sss - _c3*y_ss*z_sssss + _c3*y_sssss*z_ss + _c4*y_s*z_sssss - _c4*y_sssss*z_s + _c5*_c6 + _c8*x_ss*x_ss*x_ss*x_ss + _c8*x_ss*x_ssss + _c8*y_ss*y_ss*y_ss*y_ss + _c8*y_ss*y_ssss + _c8*z_ss*z_ss*z_ss*z_ss + _c8*z_ss*z_ssss, _shape, _dtype, False)
+    return _rt.finish(_c0/zeta_r + _c10*y_ss*z_sss - _c10*y_sss*z_ss - _c11*y_s*z_sss + _c11*y_sss*z_s + _c12*_c13 - _c12*_c5 - _c13*_c6 + _c14*_c15 + _c15*_c16 + _c15*_c17 + 2*_c16*_c17*_c8 + _c16*_c19 + _c17*_c19 + _c18*x_ss*x_sss + _c18*y_ss*y_sss + _c18*z_ss*z_sss - _c3*y_ss*z_sssss + _c3*y_sssss*z_ss + _c4*y_s*z_sssss - _c4*y_sssss*z_s + _c5*_c6 + _c8*x_ss*x_ss*x_ss*x_ss + _c8*x_ss*x_ssss + _c8*y_ss*y_ss*y_ss*y_ss + _c8*y_ss*y_ssss + _c8*z_ss*z_ss*z_ss*z_ss + _c8*z_ss*z_ssss, _shape, _dtype, False)
 
 
 def _twist_rate_loop(_n, _a_x_s, _a_x_ss, _a_x_sss, _a_x_ssss, _a_x_sssss, _a_y_s, _a_y_ss, _a_y_sss, _a_y_ssss, _a_y_sssss, _a_z_s, _a_z_ss, _a_z_sss, _a_z_ssss, _a_z_sssss, _a_Omega3, _a_Omega3_s, _a_Omega3_ss, _a_Lambda, _a_A, _a_C, _a_zeta_perp, _a_zeta_r, _o_Omega3_t):
@@ -1126,23 +1013,8 @@ def twist_rate_fast(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ss
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`twist_rate`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_twist_rate_loop")
-    if _kernel is None:
-        return twist_rate(x_s=x_s, x_ss=x_ss, x_sss=x_sss, x_ssss=x_ssss, x_sssss=x_sssss, y_s=y_s, y_ss=y_ss, y_sss=y_sss, y_ssss=y_ssss, y_sssss=y_sssss, z_s=z_s, z_ss=z_ss, z_sss=z_sss, z_ssss=z_ssss, z_sssss=z_sssss, Omega3=Omega3, Omega3_s=Omega3_s, Omega3_ss=Omega3_ss, Lambda=Lambda, A=A, C=C, zeta_perp=zeta_perp, zeta_r=zeta_r, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "twist_rate_fast", _ARGS_twist_rate, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, A, C, zeta_perp, zeta_r, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (19, 20, 21, 22, )):
-        _kernel = _jit("_twist_rate_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (19, 20, 21, 22, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("twist_rate_fast", _ARGS_twist_rate, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, A, C, zeta_perp, zeta_r, ), check_finite,
+                           twist_rate, _twist_rate_loop, _twist_rate_loop_p, (19, 20, 21, 22, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # rft_rhs: rhs, eq. reqn, twisteqn, LambdaEqn; signature 8432355e0298438582b76826cd4c0296f277ff0872c9022b8984e36c55d27387
@@ -1294,7 +1166,7 @@ def rft_rhs(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_ss
     ...     Lambda=0.4, Lambda_s=-0.5, A=2.5, C=1.5, zeta_perp=2.0, zeta_par=2.5, zeta_r=1.5).v_x), 10)
     0.4535
     """
-    (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, zeta_r, ), _shape, _dtype = _prepare(
+    (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, zeta_r, ), _shape, _dtype = _rt.prepare(
         "rft_rhs", _ARGS_rft_rhs, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, zeta_r, ), check_finite)
     _c0 = 1/zeta_perp
     _c1 = Lambda*_c0
@@ -1349,7 +1221,7 @@ def rft_rhs(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_ss
     _c50 = 2*_c45*_c8
     _c51 = _c0*zeta_par
     _c52 = C*Omega3*_c51
-    return RFTRightHandSide(_finish(_c10*_c11 + _c12*_c14*x_s - 3*_c12*_c15 + _c14*_c17 - _c17*_c18 + _c19*_c20 + _c2 - _c21*_c22 - _c23*y_sss - _c24*y_ss + _c4*x_s - _c6 + _c9*y_s, _shape, _dtype, False), _finish(_c11*_c14*z_sss + _c14*_c28 + _c14*_c30 - _c18*_c28 - _c18*_c30 - _c22*_c31 + _c23*x_sss + _c24*x_ss + _c25 - _c26 - _c32*z_ss + _c4*y_s - _c9*x_s, _shape, _dtype, False), _finish(-_c10*_c40 + _c14*_c35*x_ss + _c14*_c38*y_ss + _c16*_c8 + _c20*z_s*z_sss - _c22*_c36*z_ss - _c27*_c8 + _c32*y_ss + _c33 - _c34 - 3*_c37*x_sss - 3*_c39*y_sss + _c4*z_s, _shape, _dtype, False), _finish(_c12*_c49 - _c15*y_ss*z_sssss - _c16*_c33 + _c19*_c25 + _c2*_c38 - _c2*y_s*z_sss + _c21*y_sssss - _c25*_c35 + _c27*_c33 + _c29*_c49 - _c31*x_sssss - _c37*y_sssss + _c39*x_sssss + _c40*_c5*z_sssss + _c41/zeta_r + _c42*_c8 + _c43*_c8 + _c44*_c8 + _c45*_c46 + _c46*_c47 + _c46*_c48 + 2*_c47*_c48*_c8 + _c47*_c50 + _c48*_c50 + _c49*z_ss*z_sss + _c8*x_ss*x_ss*x_ss*x_ss + _c8*y_ss*y_ss*y_ss*y_ss + _c8*z_ss*z_ss*z_ss*z_ss, _shape, _dtype, False), _finish(0, _shape, _dtype, True), _finish(-_c51*(_c45 + _c47 + _c48), _shape, _dtype, False), _finish(C*Omega3*_c0*x_s*y_sss*z_ss*zeta_par + C*Omega3*_c0*x_ss*y_s*z_sss*zeta_par + C*Omega3*_c0*x_sss*y_ss*z_s*zeta_par - _c11*_c52*x_sss - _c13*_c42 - _c13*_c43 - _c13*_c44 - _c13*x_sss*x_sss - _c13*y_sss*y_sss - _c13*z_sss*z_sss - _c19*_c52*y_ss - _c26*y_ss*zeta_par - _c34*z_ss*zeta_par - _c38*_c52*x_ss - _c6*x_ss*zeta_par, _shape, _dtype, False), )
+    return RFTRightHandSide(_rt.finish(_c10*_c11 + _c12*_c14*x_s - 3*_c12*_c15 + _c14*_c17 - _c17*_c18 + _c19*_c20 + _c2 - _c21*_c22 - _c23*y_sss - _c24*y_ss + _c4*x_s - _c6 + _c9*y_s, _shape, _dtype, False), _rt.finish(_c11*_c14*z_sss + _c14*_c28 + _c14*_c30 - _c18*_c28 - _c18*_c30 - _c22*_c31 + _c23*x_sss + _c24*x_ss + _c25 - _c26 - _c32*z_ss + _c4*y_s - _c9*x_s, _shape, _dtype, False), _rt.finish(-_c10*_c40 + _c14*_c35*x_ss + _c14*_c38*y_ss + _c16*_c8 + _c20*z_s*z_sss - _c22*_c36*z_ss - _c27*_c8 + _c32*y_ss + _c33 - _c34 - 3*_c37*x_sss - 3*_c39*y_sss + _c4*z_s, _shape, _dtype, False), _rt.finish(_c12*_c49 - _c15*y_ss*z_sssss - _c16*_c33 + _c19*_c25 + _c2*_c38 - _c2*y_s*z_sss + _c21*y_sssss - _c25*_c35 + _c27*_c33 + _c29*_c49 - _c31*x_sssss - _c37*y_sssss + _c39*x_sssss + _c40*_c5*z_sssss + _c41/zeta_r + _c42*_c8 + _c43*_c8 + _c44*_c8 + _c45*_c46 + _c46*_c47 + _c46*_c48 + 2*_c47*_c48*_c8 + _c47*_c50 + _c48*_c50 + _c49*z_ss*z_sss + _c8*x_ss*x_ss*x_ss*x_ss + _c8*y_ss*y_ss*y_ss*y_ss + _c8*z_ss*z_ss*z_ss*z_ss, _shape, _dtype, False), _rt.finish(0, _shape, _dtype, True), _rt.finish(-_c51*(_c45 + _c47 + _c48), _shape, _dtype, False), _rt.finish(C*Omega3*_c0*x_s*y_sss*z_ss*zeta_par + C*Omega3*_c0*x_ss*y_s*z_sss*zeta_par + C*Omega3*_c0*x_sss*y_ss*z_s*zeta_par - _c11*_c52*x_sss - _c13*_c42 - _c13*_c43 - _c13*_c44 - _c13*x_sss*x_sss - _c13*y_sss*y_sss - _c13*z_sss*z_sss - _c19*_c52*y_ss - _c26*y_ss*zeta_par - _c34*z_ss*zeta_par - _c38*_c52*x_ss - _c6*x_ss*zeta_par, _shape, _dtype, False), )
 
 
 def _rft_rhs_loop(_n, _a_x_s, _a_x_ss, _a_x_sss, _a_x_ssss, _a_x_sssss, _a_y_s, _a_y_ss, _a_y_sss, _a_y_ssss, _a_y_sssss, _a_z_s, _a_z_ss, _a_z_sss, _a_z_ssss, _a_z_sssss, _a_Omega3, _a_Omega3_s, _a_Omega3_ss, _a_Lambda, _a_Lambda_s, _a_A, _a_C, _a_zeta_perp, _a_zeta_par, _a_zeta_r, _o_v_x, _o_v_y, _o_v_z, _o_Omega3_t, _o_a1, _o_a0, _o_rhs):
@@ -1537,20 +1409,5 @@ def rft_rhs_fast(*, x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss,
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`rft_rhs`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_rft_rhs_loop")
-    if _kernel is None:
-        return rft_rhs(x_s=x_s, x_ss=x_ss, x_sss=x_sss, x_ssss=x_ssss, x_sssss=x_sssss, y_s=y_s, y_ss=y_ss, y_sss=y_sss, y_ssss=y_ssss, y_sssss=y_sssss, z_s=z_s, z_ss=z_ss, z_sss=z_sss, z_ssss=z_ssss, z_sssss=z_sssss, Omega3=Omega3, Omega3_s=Omega3_s, Omega3_ss=Omega3_ss, Lambda=Lambda, Lambda_s=Lambda_s, A=A, C=C, zeta_perp=zeta_perp, zeta_par=zeta_par, zeta_r=zeta_r, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "rft_rhs_fast", _ARGS_rft_rhs, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, zeta_r, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(7)]
-    if all(_arrays[_j].size == 1 for _j in (20, 21, 22, 23, 24, )):
-        _kernel = _jit("_rft_rhs_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (20, 21, 22, 23, 24, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return RFTRightHandSide(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("rft_rhs_fast", _ARGS_rft_rhs, (x_s, x_ss, x_sss, x_ssss, x_sssss, y_s, y_ss, y_sss, y_ssss, y_sssss, z_s, z_ss, z_sss, z_ssss, z_sssss, Omega3, Omega3_s, Omega3_ss, Lambda, Lambda_s, A, C, zeta_perp, zeta_par, zeta_r, ), check_finite,
+                           rft_rhs, _rft_rhs_loop, _rft_rhs_loop_p, (20, 21, 22, 23, 24, ), RFTRightHandSide)

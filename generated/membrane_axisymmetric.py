@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 4c5b1fa929e7df99ed8949f1c3eb50a24fa47599000e6b80b6045198de307a70
-# content signature: 9c6c10bb0de966714dc423805b29e47b06290d27f19ef83321b991cdff3d25d3
+# spec signature: 0c6877bf8d647f0dd743c841dafd4af0ac301a18a93ef15b73b52c22b7bf849f
+# content signature: 39e987701ad9b22166fd5366f2cf6b80ae2e64d63209263cef377d9d65b7a4c6
 """Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z),
@@ -44,70 +44,17 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy only (numba lazily, for
-the ``*_fast`` functions, if installed).
+use the principal branch of the square root.  This module imports numpy and the shared runtime
+``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
 """
-
-import functools
 
 import numpy as np
 
+from symgeom.generated import runtime as _rt
+
 __all__ = ["bending_force_normal", "bending_force_normal_fast", "tension_force_normal", "tension_force_normal_fast", "mean_curvature", "mean_curvature_fast", "gaussian_curvature", "gaussian_curvature_fast", "sqrt_g", "sqrt_g_fast", "membrane_forces", "MembraneForces", "membrane_forces_fast", ]
 
-SIGNATURE = "4c5b1fa929e7df99ed8949f1c3eb50a24fa47599000e6b80b6045198de307a70"
-
-
-def _broadcast_message(func, names, arrays):
-    shapes = [a.shape for a in arrays]
-    bad = []
-    for k, (n, s) in enumerate(zip(names, shapes)):
-        for m in range(k):
-            try:
-                np.broadcast_shapes(shapes[m], s)
-            except ValueError:
-                bad.append(f"{n} {s} against {names[m]} {shapes[m]}")
-                break
-    listing = ", ".join(f"{n} {s}" for n, s in zip(names, shapes))
-    return f"{func}: arguments do not broadcast: {'; '.join(bad)} (shapes: {listing})"
-
-
-def _prepare(func, names, values, check_finite):
-    arrays = []
-    is_complex = False
-    for n, v in zip(names, values):
-        a = np.asarray(v)
-        if a.dtype.kind not in "iufc":
-            raise TypeError(f"{func}: argument {n!r} must be a real or complex number or array, "
-                            f"got dtype {a.dtype}")
-        is_complex = is_complex or a.dtype.kind == "c"
-        arrays.append(a)
-    dtype = np.dtype(np.complex128 if is_complex else np.float64)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        raise ValueError(_broadcast_message(func, names, arrays)) from None
-    arrays = [a.astype(dtype, copy=False) for a in arrays]
-    if check_finite:
-        bad = [n for n, a in zip(names, arrays) if not np.all(np.isfinite(a))]
-        if bad:
-            raise ValueError(f"{func}: non-finite values (nan or inf) in argument(s) {', '.join(bad)}")
-    return arrays, shape, dtype
-
-
-def _finish(value, shape, dtype, copy):
-    v = np.array(value, dtype=dtype, copy=True) if copy else np.asarray(value, dtype=dtype)
-    if v.shape != shape:
-        v = np.array(np.broadcast_to(v, shape))
-    return v
-
-
-@functools.lru_cache(maxsize=None)
-def _jit(name):
-    try:
-        import numba
-    except ImportError:
-        return None
-    return numba.njit(globals()[name], error_model="numpy", nogil=True)
+SIGNATURE = "0c6877bf8d647f0dd743c841dafd4af0ac301a18a93ef15b73b52c22b7bf849f"
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d63fd599f6176331d93798f51625a6c743d2f5e61fe936540a4d62eb09766d45
@@ -163,7 +110,7 @@ def bending_force_normal(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, check_
     ...     rho_zzzz=0.5, kappa=2.5)), 10)
     -0.3592243655
     """
-    (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, ), _shape, _dtype = _prepare(
+    (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, ), _shape, _dtype = _rt.prepare(
         "bending_force_normal", _ARGS_bending_force_normal, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
@@ -200,7 +147,7 @@ def bending_force_normal(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, check_
     _c30 = -_c13*_c4*rho_z + _c28 + _c29
     _c31 = 6*rho_z
     _c32 = 12*rho_z
-    return _finish(-2*ginv*ginv*ginv*ginv*kappa*rho*rho*rho*rho*rho*sqrtg*(0.5*_c0*g*rho_zzzz - _c1*_c16*(-8*_c12*_c2 - 4*_c14*(_c1 + _c22 + 1) + _c19 + _c2*_c20 + 9*_c2 + _c21 + 3) + _c10*_c6*_c9*rho_z*(_c1*_c31 + _c12*_c26*_c32 - 3*_c15 - _c20*_c27 - 2*_c25 + _c30) + _c15*_c17*(-_c13 + 3*_c14 + _c8 + 2) - _c17*_c8*(_c13*_c27 - 2*_c15 + _c23*rho_z - _c25 + _c27*_c8 + _c30) + _c17*(-_c1*_c32 + 4*_c10*_c24*_c9*ginv*rho_z + 12*_c10*_c4*_c9*ginv*rho_z + 4*_c10*_c4*ginv*rho_z*(_c18 + _c3) + 7*_c10*rho_zzz - _c28*_c8 - 3*_c28 - 3*_c29 - _c31*(_c19 + _c3)) - 0.25*_c4*_c7*(_c4*_c4*_c6*rho + 4*g*rho_zz)), _shape, _dtype, False)
+    return _rt.finish(-2*ginv*ginv*ginv*ginv*kappa*rho*rho*rho*rho*rho*sqrtg*(0.5*_c0*g*rho_zzzz - _c1*_c16*(-8*_c12*_c2 - 4*_c14*(_c1 + _c22 + 1) + _c19 + _c2*_c20 + 9*_c2 + _c21 + 3) + _c10*_c6*_c9*rho_z*(_c1*_c31 + _c12*_c26*_c32 - 3*_c15 - _c20*_c27 - 2*_c25 + _c30) + _c15*_c17*(-_c13 + 3*_c14 + _c8 + 2) - _c17*_c8*(_c13*_c27 - 2*_c15 + _c23*rho_z - _c25 + _c27*_c8 + _c30) + _c17*(-_c1*_c32 + 4*_c10*_c24*_c9*ginv*rho_z + 12*_c10*_c4*_c9*ginv*rho_z + 4*_c10*_c4*ginv*rho_z*(_c18 + _c3) + 7*_c10*rho_zzz - _c28*_c8 - 3*_c28 - 3*_c29 - _c31*(_c19 + _c3)) - 0.25*_c4*_c7*(_c4*_c4*_c6*rho + 4*g*rho_zz)), _shape, _dtype, False)
 
 
 def _bending_force_normal_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_zzzz, _a_kappa, _o_bending_force_normal):
@@ -302,23 +249,8 @@ def bending_force_normal_fast(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, c
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`bending_force_normal`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_bending_force_normal_loop")
-    if _kernel is None:
-        return bending_force_normal(rho=rho, rho_z=rho_z, rho_zz=rho_zz, rho_zzz=rho_zzz, rho_zzzz=rho_zzzz, kappa=kappa, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "bending_force_normal_fast", _ARGS_bending_force_normal, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (5, )):
-        _kernel = _jit("_bending_force_normal_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (5, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("bending_force_normal_fast", _ARGS_bending_force_normal, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, ), check_finite,
+                           bending_force_normal, _bending_force_normal_loop, _bending_force_normal_loop_p, (5, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # tension_force_normal: pointwise, eq. fsoap; signature 7c3003e01b1f0d122533f0582e5ae122715cafb20dfdebce6de7972b90d40440
@@ -366,12 +298,12 @@ def tension_force_normal(*, rho, rho_z, rho_zz, gamma, check_finite=False):
     >>> round(float(tension_force_normal(rho=1.1, rho_z=-0.2, rho_zz=0.3, gamma=1.5)), 10)
     -0.9128657514
     """
-    (rho, rho_z, rho_zz, gamma, ), _shape, _dtype = _prepare(
+    (rho, rho_z, rho_zz, gamma, ), _shape, _dtype = _rt.prepare(
         "tension_force_normal", _ARGS_tension_force_normal, (rho, rho_z, rho_zz, gamma, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
     ginv = 1/(g*rho*rho)
-    return _finish(-gamma*ginv*ginv*rho*rho*rho*sqrtg*(-rho*rho_zz + rho_z*rho_z + 1), _shape, _dtype, False)
+    return _rt.finish(-gamma*ginv*ginv*rho*rho*rho*sqrtg*(-rho*rho_zz + rho_z*rho_z + 1), _shape, _dtype, False)
 
 
 def _tension_force_normal_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_gamma, _o_tension_force_normal):
@@ -405,23 +337,8 @@ def tension_force_normal_fast(*, rho, rho_z, rho_zz, gamma, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`tension_force_normal`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_tension_force_normal_loop")
-    if _kernel is None:
-        return tension_force_normal(rho=rho, rho_z=rho_z, rho_zz=rho_zz, gamma=gamma, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "tension_force_normal_fast", _ARGS_tension_force_normal, (rho, rho_z, rho_zz, gamma, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (3, )):
-        _kernel = _jit("_tension_force_normal_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (3, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("tension_force_normal_fast", _ARGS_tension_force_normal, (rho, rho_z, rho_zz, gamma, ), check_finite,
+                           tension_force_normal, _tension_force_normal_loop, _tension_force_normal_loop_p, (3, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # mean_curvature: pointwise, eq. Kab; signature 329561f9ab1f379baf4db3d7371220cadaa937b93f172551d963afa019d79d6a
@@ -468,12 +385,12 @@ def mean_curvature(*, rho, rho_z, rho_zz, check_finite=False):
     >>> round(float(mean_curvature(rho=1.1, rho_z=-0.2, rho_zz=0.3)), 10)
     -0.3042885838
     """
-    (rho, rho_z, rho_zz, ), _shape, _dtype = _prepare(
+    (rho, rho_z, rho_zz, ), _shape, _dtype = _rt.prepare(
         "mean_curvature", _ARGS_mean_curvature, (rho, rho_z, rho_zz, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
     ginv = 1/(g*rho*rho)
-    return _finish(0.5*ginv*ginv*rho*rho*rho*sqrtg*(rho*rho_zz - rho_z*rho_z - 1), _shape, _dtype, False)
+    return _rt.finish(0.5*ginv*ginv*rho*rho*rho*sqrtg*(rho*rho_zz - rho_z*rho_z - 1), _shape, _dtype, False)
 
 
 def _mean_curvature_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _o_mean_curvature):
@@ -493,18 +410,8 @@ def mean_curvature_fast(*, rho, rho_z, rho_zz, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`mean_curvature`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_mean_curvature_loop")
-    if _kernel is None:
-        return mean_curvature(rho=rho, rho_z=rho_z, rho_zz=rho_zz, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "mean_curvature_fast", _ARGS_mean_curvature, (rho, rho_z, rho_zz, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("mean_curvature_fast", _ARGS_mean_curvature, (rho, rho_z, rho_zz, ), check_finite,
+                           mean_curvature, _mean_curvature_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # gaussian_curvature: pointwise, eq. Kab; signature d285821d81e45dd9589888311e2719f24e5dc4a7952cdf3d0d826f8f86ba4c2e
@@ -550,12 +457,12 @@ def gaussian_curvature(*, rho, rho_z, rho_zz, check_finite=False):
     >>> round(float(gaussian_curvature(rho=1.1, rho_z=-0.2, rho_zz=0.3)), 10)
     -0.2521516945
     """
-    (rho, rho_z, rho_zz, ), _shape, _dtype = _prepare(
+    (rho, rho_z, rho_zz, ), _shape, _dtype = _rt.prepare(
         "gaussian_curvature", _ARGS_gaussian_curvature, (rho, rho_z, rho_zz, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
     ginv = 1/(g*rho*rho)
-    return _finish(-g*ginv*ginv*ginv*rho*rho*rho*rho*rho*rho_zz, _shape, _dtype, False)
+    return _rt.finish(-g*ginv*ginv*ginv*rho*rho*rho*rho*rho*rho_zz, _shape, _dtype, False)
 
 
 def _gaussian_curvature_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _o_gaussian_curvature):
@@ -575,18 +482,8 @@ def gaussian_curvature_fast(*, rho, rho_z, rho_zz, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`gaussian_curvature`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_gaussian_curvature_loop")
-    if _kernel is None:
-        return gaussian_curvature(rho=rho, rho_z=rho_z, rho_zz=rho_zz, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "gaussian_curvature_fast", _ARGS_gaussian_curvature, (rho, rho_z, rho_zz, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("gaussian_curvature_fast", _ARGS_gaussian_curvature, (rho, rho_z, rho_zz, ), check_finite,
+                           gaussian_curvature, _gaussian_curvature_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # sqrt_g: pointwise, eq. fff; signature b24d6361a2900bd00ab69bbe1c2ed8e7d699def472d4f4bdf7cf44a22ad94a81
@@ -630,11 +527,11 @@ def sqrt_g(*, rho, rho_z, check_finite=False):
     >>> round(float(sqrt_g(rho=1.1, rho_z=-0.2)), 10)
     1.121784293
     """
-    (rho, rho_z, ), _shape, _dtype = _prepare(
+    (rho, rho_z, ), _shape, _dtype = _rt.prepare(
         "sqrt_g", _ARGS_sqrt_g, (rho, rho_z, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
-    return _finish(rho*sqrtg, _shape, _dtype, False)
+    return _rt.finish(rho*sqrtg, _shape, _dtype, False)
 
 
 def _sqrt_g_loop(_n, _a_rho, _a_rho_z, _o_sqrt_g):
@@ -652,18 +549,8 @@ def sqrt_g_fast(*, rho, rho_z, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`sqrt_g`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_sqrt_g_loop")
-    if _kernel is None:
-        return sqrt_g(rho=rho, rho_z=rho_z, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "sqrt_g_fast", _ARGS_sqrt_g, (rho, rho_z, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("sqrt_g_fast", _ARGS_sqrt_g, (rho, rho_z, ), check_finite,
+                           sqrt_g, _sqrt_g_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # membrane_forces: pointwise, eq. fmembrane, fsoap; signature df4e52380c3ba2fc88cd402dfb3b09e23b60674855b568043f011ff09e499ea9
@@ -765,7 +652,7 @@ def membrane_forces(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, chec
     ...     rho_zzzz=0.5, kappa=2.5, gamma=1.5).bending_force_normal), 10)
     -0.3592243655
     """
-    (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, ), _shape, _dtype = _prepare(
+    (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, ), _shape, _dtype = _rt.prepare(
         "membrane_forces", _ARGS_membrane_forces, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, ), check_finite)
     g = rho_z*rho_z + 1
     sqrtg = np.sqrt(g)
@@ -806,7 +693,7 @@ def membrane_forces(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, chec
     _c34 = 6*rho_z
     _c35 = 12*rho_z
     _c36 = ginv*ginv*sqrtg
-    return MembraneForces(_finish(-2*_c0*ginv*ginv*ginv*ginv*kappa*sqrtg*(-0.25*_c10*_c6*(_c6*_c6*_c9*rho + 4*_c7) - _c11*_c20*(_c11*_c30 + _c16*_c30 - 2*_c18 + _c26*rho_z - _c28 + _c33) + _c12*_c13*_c9*rho_z*(_c15*_c29*_c35 - 3*_c18 - _c23*_c30 - 2*_c28 + _c3*_c34 + _c33) + _c18*_c20*(_c11 - _c16 + 3*_c17 + 2) - _c19*_c3*(-8*_c15*_c4 - 4*_c17*(_c25 + _c3 + 1) + _c22 + _c23*_c4 + _c24 + 9*_c4 + 3) + _c2*g*rho_zzzz + _c20*(-_c11*_c31 + 4*_c12*_c13*_c27*ginv*rho_z + 12*_c12*_c13*_c6*ginv*rho_z + 4*_c13*_c6*ginv*rho_z*(_c21 + _c5) + 7*_c13*rho_zzz - _c3*_c35 - 3*_c31 - 3*_c32 - _c34*(_c22 + _c5))), _shape, _dtype, False), _finish(-_c1*_c36*_c6*gamma, _shape, _dtype, False), _finish(_c2*_c29*_c36, _shape, _dtype, False), _finish(-_c0*_c7*ginv*ginv*ginv, _shape, _dtype, False), _finish(rho*sqrtg, _shape, _dtype, False), )
+    return MembraneForces(_rt.finish(-2*_c0*ginv*ginv*ginv*ginv*kappa*sqrtg*(-0.25*_c10*_c6*(_c6*_c6*_c9*rho + 4*_c7) - _c11*_c20*(_c11*_c30 + _c16*_c30 - 2*_c18 + _c26*rho_z - _c28 + _c33) + _c12*_c13*_c9*rho_z*(_c15*_c29*_c35 - 3*_c18 - _c23*_c30 - 2*_c28 + _c3*_c34 + _c33) + _c18*_c20*(_c11 - _c16 + 3*_c17 + 2) - _c19*_c3*(-8*_c15*_c4 - 4*_c17*(_c25 + _c3 + 1) + _c22 + _c23*_c4 + _c24 + 9*_c4 + 3) + _c2*g*rho_zzzz + _c20*(-_c11*_c31 + 4*_c12*_c13*_c27*ginv*rho_z + 12*_c12*_c13*_c6*ginv*rho_z + 4*_c13*_c6*ginv*rho_z*(_c21 + _c5) + 7*_c13*rho_zzz - _c3*_c35 - 3*_c31 - 3*_c32 - _c34*(_c22 + _c5))), _shape, _dtype, False), _rt.finish(-_c1*_c36*_c6*gamma, _shape, _dtype, False), _rt.finish(_c2*_c29*_c36, _shape, _dtype, False), _rt.finish(-_c0*_c7*ginv*ginv*ginv, _shape, _dtype, False), _rt.finish(rho*sqrtg, _shape, _dtype, False), )
 
 
 def _membrane_forces_loop(_n, _a_rho, _a_rho_z, _a_rho_zz, _a_rho_zzz, _a_rho_zzzz, _a_kappa, _a_gamma, _o_bending_force_normal, _o_tension_force_normal, _o_mean_curvature, _o_gaussian_curvature, _o_sqrt_g):
@@ -926,20 +813,5 @@ def membrane_forces_fast(*, rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma,
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`membrane_forces`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_membrane_forces_loop")
-    if _kernel is None:
-        return membrane_forces(rho=rho, rho_z=rho_z, rho_zz=rho_zz, rho_zzz=rho_zzz, rho_zzzz=rho_zzzz, kappa=kappa, gamma=gamma, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "membrane_forces_fast", _ARGS_membrane_forces, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(5)]
-    if all(_arrays[_j].size == 1 for _j in (5, 6, )):
-        _kernel = _jit("_membrane_forces_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (5, 6, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return MembraneForces(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("membrane_forces_fast", _ARGS_membrane_forces, (rho, rho_z, rho_zz, rho_zzz, rho_zzzz, kappa, gamma, ), check_finite,
+                           membrane_forces, _membrane_forces_loop, _membrane_forces_loop_p, (5, 6, ), MembraneForces)

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: e3ade13f87829c751f60ccc7504a8da176e28df352b9b10d5399a006c1aff15a
-# content signature: 99737e3bed5d8f8e3c10eca81a8d5a6b06ba94ccd2e1c8d52e1a97c5330375ae
+# spec signature: 6ed573e8cbaf17f26d91ee0c3c2325729fde5fe8c6055a4dff1bc4c92987f473
+# content signature: d7257b992c92780356b950fc4742f9f161056105ebf5f20379ef348dc0e0bca2
 """Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a Monge patch z = h(x, y), derived from symgeom.geometry
@@ -43,70 +43,17 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy only (numba lazily, for
-the ``*_fast`` functions, if installed).
+use the principal branch of the square root.  This module imports numpy and the shared runtime
+``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
 """
-
-import functools
 
 import numpy as np
 
+from symgeom.generated import runtime as _rt
+
 __all__ = ["bending_force_normal", "bending_force_normal_fast", "tension_force_normal", "tension_force_normal_fast", "mean_curvature", "mean_curvature_fast", "gaussian_curvature", "gaussian_curvature_fast", "sqrt_g", "sqrt_g_fast", "membrane_forces", "MembraneForces", "membrane_forces_fast", ]
 
-SIGNATURE = "e3ade13f87829c751f60ccc7504a8da176e28df352b9b10d5399a006c1aff15a"
-
-
-def _broadcast_message(func, names, arrays):
-    shapes = [a.shape for a in arrays]
-    bad = []
-    for k, (n, s) in enumerate(zip(names, shapes)):
-        for m in range(k):
-            try:
-                np.broadcast_shapes(shapes[m], s)
-            except ValueError:
-                bad.append(f"{n} {s} against {names[m]} {shapes[m]}")
-                break
-    listing = ", ".join(f"{n} {s}" for n, s in zip(names, shapes))
-    return f"{func}: arguments do not broadcast: {'; '.join(bad)} (shapes: {listing})"
-
-
-def _prepare(func, names, values, check_finite):
-    arrays = []
-    is_complex = False
-    for n, v in zip(names, values):
-        a = np.asarray(v)
-        if a.dtype.kind not in "iufc":
-            raise TypeError(f"{func}: argument {n!r} must be a real or complex number or array, "
-                            f"got dtype {a.dtype}")
-        is_complex = is_complex or a.dtype.kind == "c"
-        arrays.append(a)
-    dtype = np.dtype(np.complex128 if is_complex else np.float64)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        raise ValueError(_broadcast_message(func, names, arrays)) from None
-    arrays = [a.astype(dtype, copy=False) for a in arrays]
-    if check_finite:
-        bad = [n for n, a in zip(names, arrays) if not np.all(np.isfinite(a))]
-        if bad:
-            raise ValueError(f"{func}: non-finite values (nan or inf) in argument(s) {', '.join(bad)}")
-    return arrays, shape, dtype
-
-
-def _finish(value, shape, dtype, copy):
-    v = np.array(value, dtype=dtype, copy=True) if copy else np.asarray(value, dtype=dtype)
-    if v.shape != shape:
-        v = np.array(np.broadcast_to(v, shape))
-    return v
-
-
-@functools.lru_cache(maxsize=None)
-def _jit(name):
-    try:
-        import numba
-    except ImportError:
-        return None
-    return numba.njit(globals()[name], error_model="numpy", nogil=True)
+SIGNATURE = "6ed573e8cbaf17f26d91ee0c3c2325729fde5fe8c6055a4dff1bc4c92987f473"
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d40cec9e70a2999bcce6127515c7cec57a3948882bf5efa89019860a14ab7cb0
@@ -181,7 +128,7 @@ def bending_force_normal(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_y
     ...     h_xxyy=-0.2, h_xyyy=0.3, h_yyyy=-0.4, kappa=2.5)), 10)
     2.1127332441
     """
-    (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, ), _shape, _dtype = _prepare(
+    (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, ), _shape, _dtype = _rt.prepare(
         "bending_force_normal", _ARGS_bending_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
@@ -248,7 +195,7 @@ def bending_force_normal(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_y
     _c60 = -_c17*_c56 + _c52
     _c61 = 2*_c30*h_xx - _c50 - _c51 - _c58*h_xy + _c7*h_xxx + _c8*h_xyy
     _c62 = _c28*h_x
-    return _finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*g*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8))), _shape, _dtype, False)
+    return _rt.finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c4*(_c4*_c4*ginv + 4*_c5 - 4*h_xx*h_yy) - 2*g*(_c10*_c7*h_xxxy + _c10*_c8*h_xyyy - 2*_c13*(-_c45*_c8 + _c54*h_x - 2*_c57*_c8 + _c60*_c62) - _c13*(_c57*_c8 + _c59*_c8 - _c60*_c9 - _c61*_c9) - 2*_c17*(_c46*h_x - _c53*_c7 + _c57*_c62 - 2*_c60*_c7) - _c17*(-_c57*_c9 - _c59*_c9 + _c60*_c7 + _c61*_c7) - _c7*_c7*h_xxxx - _c8*_c8*h_yyyy + h_xx*(_c33*_c9 - _c37*_c7 + _c46) + h_xxx*(_c15*_c9 - _c21*_c7) + h_xxy*(-_c15*_c8 + _c21*_c9) + h_xxy*(_c26*_c9 - _c27*_c7) - 2*h_xxyy*(2*_c0*_c1 + _c7*_c8) + h_xy*(-_c33*_c8 + _c37*_c9 + _c54 - 2*_c55) + h_xy*(-_c48*_c7 + _c49*_c9 - 2*_c54 + _c55) + h_xyy*(-_c23*_c7 + _c25*_c9) + h_xyy*(-_c26*_c8 + _c27*_c9) + h_yy*(_c48*_c9 - _c49*_c8 + _c53*h_x) + h_yyy*(_c23*_c9 - _c25*_c8))), _shape, _dtype, False)
 
 
 def _bending_force_normal_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xxx, _a_h_xxy, _a_h_xyy, _a_h_yyy, _a_h_xxxx, _a_h_xxxy, _a_h_xxyy, _a_h_xyyy, _a_h_yyyy, _a_kappa, _o_bending_force_normal):
@@ -428,23 +375,8 @@ def bending_force_normal_fast(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`bending_force_normal`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_bending_force_normal_loop")
-    if _kernel is None:
-        return bending_force_normal(h_x=h_x, h_y=h_y, h_xx=h_xx, h_xy=h_xy, h_yy=h_yy, h_xxx=h_xxx, h_xxy=h_xxy, h_xyy=h_xyy, h_yyy=h_yyy, h_xxxx=h_xxxx, h_xxxy=h_xxxy, h_xxyy=h_xxyy, h_xyyy=h_xyyy, h_yyyy=h_yyyy, kappa=kappa, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "bending_force_normal_fast", _ARGS_bending_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (14, )):
-        _kernel = _jit("_bending_force_normal_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (14, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("bending_force_normal_fast", _ARGS_bending_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, ), check_finite,
+                           bending_force_normal, _bending_force_normal_loop, _bending_force_normal_loop_p, (14, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # tension_force_normal: pointwise, eq. fsoap; signature 4093269cbb99d8f58a1ae4838e12d15678765cedc31fbf6dda9eedf11a5efffd
@@ -497,14 +429,14 @@ def tension_force_normal(*, h_x, h_y, h_xx, h_xy, h_yy, gamma, check_finite=Fals
     ...     gamma=2.5)), 10)
     1.8611808534
     """
-    (h_x, h_y, h_xx, h_xy, h_yy, gamma, ), _shape, _dtype = _prepare(
+    (h_x, h_y, h_xx, h_xy, h_yy, gamma, ), _shape, _dtype = _rt.prepare(
         "tension_force_normal", _ARGS_tension_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, gamma, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
     ginv = 1/g
     _c0 = 0.5*h_xx
     _c1 = 0.5*h_yy
-    return _finish(2*gamma*ginv*ginv*sqrtg*(_c0*h_y*h_y + _c0 + _c1*h_x*h_x + _c1 - h_x*h_xy*h_y), _shape, _dtype, False)
+    return _rt.finish(2*gamma*ginv*ginv*sqrtg*(_c0*h_y*h_y + _c0 + _c1*h_x*h_x + _c1 - h_x*h_xy*h_y), _shape, _dtype, False)
 
 
 def _tension_force_normal_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_gamma, _o_tension_force_normal):
@@ -546,23 +478,8 @@ def tension_force_normal_fast(*, h_x, h_y, h_xx, h_xy, h_yy, gamma, check_finite
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`tension_force_normal`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_tension_force_normal_loop")
-    if _kernel is None:
-        return tension_force_normal(h_x=h_x, h_y=h_y, h_xx=h_xx, h_xy=h_xy, h_yy=h_yy, gamma=gamma, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "tension_force_normal_fast", _ARGS_tension_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, gamma, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    if all(_arrays[_j].size == 1 for _j in (5, )):
-        _kernel = _jit("_tension_force_normal_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (5, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("tension_force_normal_fast", _ARGS_tension_force_normal, (h_x, h_y, h_xx, h_xy, h_yy, gamma, ), check_finite,
+                           tension_force_normal, _tension_force_normal_loop, _tension_force_normal_loop_p, (5, ), None)
 
 # ---------------------------------------------------------------------------------------------
 # mean_curvature: pointwise, eq. Kab; signature 480da9f616d3259d9e3a601afedd066d68c9d6f758d0618e1d97c40275ca07eb
@@ -612,14 +529,14 @@ def mean_curvature(*, h_x, h_y, h_xx, h_xy, h_yy, check_finite=False):
     >>> round(float(mean_curvature(h_x=0.1, h_y=-0.2, h_xx=0.3, h_xy=-0.4, h_yy=0.5)), 10)
     0.3722361707
     """
-    (h_x, h_y, h_xx, h_xy, h_yy, ), _shape, _dtype = _prepare(
+    (h_x, h_y, h_xx, h_xy, h_yy, ), _shape, _dtype = _rt.prepare(
         "mean_curvature", _ARGS_mean_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
     ginv = 1/g
     _c0 = 0.5*h_xx
     _c1 = 0.5*h_yy
-    return _finish(ginv*ginv*sqrtg*(_c0*h_y*h_y + _c0 + _c1*h_x*h_x + _c1 - h_x*h_xy*h_y), _shape, _dtype, False)
+    return _rt.finish(ginv*ginv*sqrtg*(_c0*h_y*h_y + _c0 + _c1*h_x*h_x + _c1 - h_x*h_xy*h_y), _shape, _dtype, False)
 
 
 def _mean_curvature_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _o_mean_curvature):
@@ -643,18 +560,8 @@ def mean_curvature_fast(*, h_x, h_y, h_xx, h_xy, h_yy, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`mean_curvature`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_mean_curvature_loop")
-    if _kernel is None:
-        return mean_curvature(h_x=h_x, h_y=h_y, h_xx=h_xx, h_xy=h_xy, h_yy=h_yy, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "mean_curvature_fast", _ARGS_mean_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("mean_curvature_fast", _ARGS_mean_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite,
+                           mean_curvature, _mean_curvature_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # gaussian_curvature: pointwise, eq. Kab; signature 601336897c762efa4ac10989361e6b848828934e16fd9088fcad9b9d8770318e
@@ -703,12 +610,12 @@ def gaussian_curvature(*, h_x, h_y, h_xx, h_xy, h_yy, check_finite=False):
     >>> round(float(gaussian_curvature(h_x=0.1, h_y=-0.2, h_xx=0.3, h_xy=-0.4, h_yy=0.5)), 10)
     -0.0090702948
     """
-    (h_x, h_y, h_xx, h_xy, h_yy, ), _shape, _dtype = _prepare(
+    (h_x, h_y, h_xx, h_xy, h_yy, ), _shape, _dtype = _rt.prepare(
         "gaussian_curvature", _ARGS_gaussian_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
     ginv = 1/g
-    return _finish(ginv*ginv*(h_xx*h_yy - h_xy*h_xy), _shape, _dtype, False)
+    return _rt.finish(ginv*ginv*(h_xx*h_yy - h_xy*h_xy), _shape, _dtype, False)
 
 
 def _gaussian_curvature_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _o_gaussian_curvature):
@@ -730,18 +637,8 @@ def gaussian_curvature_fast(*, h_x, h_y, h_xx, h_xy, h_yy, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`gaussian_curvature`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_gaussian_curvature_loop")
-    if _kernel is None:
-        return gaussian_curvature(h_x=h_x, h_y=h_y, h_xx=h_xx, h_xy=h_xy, h_yy=h_yy, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "gaussian_curvature_fast", _ARGS_gaussian_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("gaussian_curvature_fast", _ARGS_gaussian_curvature, (h_x, h_y, h_xx, h_xy, h_yy, ), check_finite,
+                           gaussian_curvature, _gaussian_curvature_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # sqrt_g: pointwise, eq. fff; signature 70800e99904e945633da1fd28aafd2b9950bf6d4c62740be00bf68b11e9cc3eb
@@ -784,11 +681,11 @@ def sqrt_g(*, h_x, h_y, check_finite=False):
     >>> round(float(sqrt_g(h_x=0.1, h_y=-0.2)), 10)
     1.0246950766
     """
-    (h_x, h_y, ), _shape, _dtype = _prepare(
+    (h_x, h_y, ), _shape, _dtype = _rt.prepare(
         "sqrt_g", _ARGS_sqrt_g, (h_x, h_y, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
-    return _finish(sqrtg, _shape, _dtype, False)
+    return _rt.finish(sqrtg, _shape, _dtype, False)
 
 
 def _sqrt_g_loop(_n, _a_h_x, _a_h_y, _o_sqrt_g):
@@ -806,18 +703,8 @@ def sqrt_g_fast(*, h_x, h_y, check_finite=False):
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`sqrt_g`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_sqrt_g_loop")
-    if _kernel is None:
-        return sqrt_g(h_x=h_x, h_y=h_y, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "sqrt_g_fast", _ARGS_sqrt_g, (h_x, h_y, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(1)]
-    _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return _outs[0].reshape(_shape)
+    return _rt.elementwise("sqrt_g_fast", _ARGS_sqrt_g, (h_x, h_y, ), check_finite,
+                           sqrt_g, _sqrt_g_loop, None, (), None)
 
 # ---------------------------------------------------------------------------------------------
 # membrane_forces: pointwise, eq. fmembrane, fsoap; signature 22ede53574f3b6004590f0bf80e5c6eda3bc5273077c6b1292ca85ffe051f8e3
@@ -938,7 +825,7 @@ def membrane_forces(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h
     ...     h_xxyy=-0.2, h_xyyy=0.3, h_yyyy=-0.4, kappa=2.5, gamma=1.5).bending_force_normal), 10)
     2.1127332441
     """
-    (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, gamma, ), _shape, _dtype = _prepare(
+    (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, gamma, ), _shape, _dtype = _rt.prepare(
         "membrane_forces", _ARGS_membrane_forces, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, gamma, ), check_finite)
     g = h_x*h_x + h_y*h_y + 1
     sqrtg = np.sqrt(g)
@@ -1010,7 +897,7 @@ def membrane_forces(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h
     _c65 = _c11*h_xxx + _c12*h_xyy + 2*_c34*h_xx - _c54 - _c55 - _c62*h_xy
     _c66 = _c32*h_x
     _c67 = _c9*sqrtg*(0.5*_c1 + 0.5*_c3 - _c4*h_x + 0.5*h_xx + 0.5*h_yy)
-    return MembraneForces(_finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c6*(_c6*_c6*_c9*g - 4*_c7 + 4*_c8) - 2*g*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27))), _shape, _dtype, False), _finish(2*_c67*gamma, _shape, _dtype, False), _finish(_c67, _shape, _dtype, False), _finish(_c9*(_c7 - _c8), _shape, _dtype, False), _finish(sqrtg, _shape, _dtype, False), )
+    return MembraneForces(_rt.finish(-0.5*ginv*ginv*ginv*ginv*kappa*sqrtg*(_c6*(_c6*_c6*_c9*g - 4*_c7 + 4*_c8) - 2*g*(-_c11*_c11*h_xxxx + _c11*_c14*h_xxxy - _c12*_c12*h_yyyy + _c12*_c14*h_xyyy - 2*_c17*(-_c12*_c49 - 2*_c12*_c61 + _c58*h_x + _c64*_c66) - _c17*(_c12*_c61 + _c12*_c63 - _c13*_c64 - _c13*_c65) - 2*_c21*(-_c11*_c57 - 2*_c11*_c64 + _c50*h_x + _c61*_c66) - _c21*(_c11*_c64 + _c11*_c65 - _c13*_c61 - _c13*_c63) + h_xx*(-_c11*_c41 + _c13*_c37 + _c50) + h_xxx*(-_c11*_c25 + _c13*_c19) + h_xxy*(-_c11*_c31 + _c13*_c30) + h_xxy*(-_c12*_c19 + _c13*_c25) - 2*h_xxyy*(2*_c0*_c2 + _c11*_c12) + h_xy*(-_c11*_c52 + _c13*_c53 - 2*_c58 + _c59) + h_xy*(-_c12*_c37 + _c13*_c41 + _c58 - 2*_c59) + h_xyy*(-_c11*_c27 + _c13*_c29) + h_xyy*(-_c12*_c30 + _c13*_c31) + h_yy*(-_c12*_c53 + _c13*_c52 + _c57*h_x) + h_yyy*(-_c12*_c29 + _c13*_c27))), _shape, _dtype, False), _rt.finish(2*_c67*gamma, _shape, _dtype, False), _rt.finish(_c67, _shape, _dtype, False), _rt.finish(_c9*(_c7 - _c8), _shape, _dtype, False), _rt.finish(sqrtg, _shape, _dtype, False), )
 
 
 def _membrane_forces_loop(_n, _a_h_x, _a_h_y, _a_h_xx, _a_h_xy, _a_h_yy, _a_h_xxx, _a_h_xxy, _a_h_xyy, _a_h_yyy, _a_h_xxxx, _a_h_xxxy, _a_h_xxyy, _a_h_xyyy, _a_h_yyyy, _a_kappa, _a_gamma, _o_bending_force_normal, _o_tension_force_normal, _o_mean_curvature, _o_gaussian_curvature, _o_sqrt_g):
@@ -1210,20 +1097,5 @@ def membrane_forces_fast(*, h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_y
     Compiled on first call (per input dtype and memory layout); without numba installed this
     calls :func:`membrane_forces`.  Same arguments, broadcasting, errors and results.
     """
-    _kernel = _jit("_membrane_forces_loop")
-    if _kernel is None:
-        return membrane_forces(h_x=h_x, h_y=h_y, h_xx=h_xx, h_xy=h_xy, h_yy=h_yy, h_xxx=h_xxx, h_xxy=h_xxy, h_xyy=h_xyy, h_yyy=h_yyy, h_xxxx=h_xxxx, h_xxxy=h_xxxy, h_xxyy=h_xxyy, h_xyyy=h_xyyy, h_yyyy=h_yyyy, kappa=kappa, gamma=gamma, check_finite=check_finite)
-    _arrays, _shape, _dtype = _prepare(
-        "membrane_forces_fast", _ARGS_membrane_forces, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, gamma, ), check_finite)
-    _n = 1
-    for _k in _shape:
-        _n *= _k
-    _outs = [np.empty(_n, dtype=_dtype) for _ in range(5)]
-    if all(_arrays[_j].size == 1 for _j in (14, 15, )):
-        _kernel = _jit("_membrane_forces_loop_p")
-        _flat = [_a.reshape(-1)[0] if _j in (14, 15, )
-                 else np.broadcast_to(_a, _shape).reshape(-1) for _j, _a in enumerate(_arrays)]
-    else:
-        _flat = [np.broadcast_to(_a, _shape).reshape(-1) for _a in _arrays]
-    _kernel(_n, *_flat, *_outs)
-    return MembraneForces(*(_o.reshape(_shape) for _o in _outs))
+    return _rt.elementwise("membrane_forces_fast", _ARGS_membrane_forces, (h_x, h_y, h_xx, h_xy, h_yy, h_xxx, h_xxy, h_xyy, h_yyy, h_xxxx, h_xxxy, h_xxyy, h_xyyy, h_yyyy, kappa, gamma, ), check_finite,
+                           membrane_forces, _membrane_forces_loop, _membrane_forces_loop_p, (14, 15, ), MembraneForces)

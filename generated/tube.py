@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template tube_module.j2
-# spec signature: 39a4afd3ea4fa67cdd1dbcf436ce6ce5a5aed5836c540fbc8c9bd53e6b7bb78e
-# content signature: 41e02a3a87a34d9cc4bed6c0df7106af5504f0cb6299490f5e77c6f7be2bc0e9
+# spec signature: 14a45d1fd002a008a5c1936cf6d445806aa72f644afee10e8379eb8aee6715bd
+# content signature: 2d688ad7928ba4d8d70551bbf28935b215330019e6ccc1c25ff4ff8d9707d1b7
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -27,71 +27,18 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy and scipy.special only (numba lazily, for
-the ``*_fast`` functions, if installed).
+use the principal branch of the square root.  This module imports numpy, scipy.special and the shared runtime
+``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
 """
-
-import functools
 
 import numpy as np
 from scipy import special
 
+from symgeom.generated import runtime as _rt
+
 __all__ = ["dynamical_factor", "growth_rate", "dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", ]
 
-SIGNATURE = "39a4afd3ea4fa67cdd1dbcf436ce6ce5a5aed5836c540fbc8c9bd53e6b7bb78e"
-
-
-def _broadcast_message(func, names, arrays):
-    shapes = [a.shape for a in arrays]
-    bad = []
-    for k, (n, s) in enumerate(zip(names, shapes)):
-        for m in range(k):
-            try:
-                np.broadcast_shapes(shapes[m], s)
-            except ValueError:
-                bad.append(f"{n} {s} against {names[m]} {shapes[m]}")
-                break
-    listing = ", ".join(f"{n} {s}" for n, s in zip(names, shapes))
-    return f"{func}: arguments do not broadcast: {'; '.join(bad)} (shapes: {listing})"
-
-
-def _prepare(func, names, values, check_finite):
-    arrays = []
-    is_complex = False
-    for n, v in zip(names, values):
-        a = np.asarray(v)
-        if a.dtype.kind not in "iufc":
-            raise TypeError(f"{func}: argument {n!r} must be a real or complex number or array, "
-                            f"got dtype {a.dtype}")
-        is_complex = is_complex or a.dtype.kind == "c"
-        arrays.append(a)
-    dtype = np.dtype(np.complex128 if is_complex else np.float64)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        raise ValueError(_broadcast_message(func, names, arrays)) from None
-    arrays = [a.astype(dtype, copy=False) for a in arrays]
-    if check_finite:
-        bad = [n for n, a in zip(names, arrays) if not np.all(np.isfinite(a))]
-        if bad:
-            raise ValueError(f"{func}: non-finite values (nan or inf) in argument(s) {', '.join(bad)}")
-    return arrays, shape, dtype
-
-
-def _finish(value, shape, dtype, copy):
-    v = np.array(value, dtype=dtype, copy=True) if copy else np.asarray(value, dtype=dtype)
-    if v.shape != shape:
-        v = np.array(np.broadcast_to(v, shape))
-    return v
-
-
-@functools.lru_cache(maxsize=None)
-def _jit(name):
-    try:
-        import numba
-    except ImportError:
-        return None
-    return numba.njit(globals()[name], error_model="numpy", nogil=True)
+SIGNATURE = "14a45d1fd002a008a5c1936cf6d445806aa72f644afee10e8379eb8aee6715bd"
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 62a7ec4b8bdd8c006a94819b66f753bda8a9b8d62950c81341f6b21af7f764e2
@@ -173,7 +120,7 @@ def dynamical_factor_parts(*, x, i0, i1, k0, k1, check_finite=False):
     >>> round(float(dynamical_factor_parts(x=0.1, i0=-0.2, i1=0.3, k0=-0.4, k1=0.5).N_I), 10)
     0.115
     """
-    (x, i0, i1, k0, k1, ), _shape, _dtype = _prepare(
+    (x, i0, i1, k0, k1, ), _shape, _dtype = _rt.prepare(
         "dynamical_factor_parts", _ARGS_dynamical_factor_parts, (x, i0, i1, k0, k1, ), check_finite)
     _c0 = i0*i1
     _c1 = i1*i1
@@ -182,7 +129,7 @@ def dynamical_factor_parts(*, x, i0, i1, k0, k1, check_finite=False):
     _c4 = k0*k1
     _c5 = k0*k0
     _c6 = k1*k1
-    return DynamicalFactorParts(_finish(-2*_c0 - _c2 + _c3*x, _shape, _dtype, False), _finish(2*_c4 + _c5*x - _c6*x, _shape, _dtype, False), _finish(2*x*(-_c0*_c5 - _c0*_c6 - _c1*_c4 - _c2*_c5 - _c3*_c4 + _c3*_c6*x), _shape, _dtype, False), )
+    return DynamicalFactorParts(_rt.finish(-2*_c0 - _c2 + _c3*x, _shape, _dtype, False), _rt.finish(2*_c4 + _c5*x - _c6*x, _shape, _dtype, False), _rt.finish(2*x*(-_c0*_c5 - _c0*_c6 - _c1*_c4 - _c2*_c5 - _c3*_c4 + _c3*_c6*x), _shape, _dtype, False), )
 
 # ---------------------------------------------------------------------------------------------
 # growth_rate_kernel: pointwise, eq. polygrowth; signature 63a8eb09d2f716be481ea567d856f0e167885d6e1065570b0d98ef334fa8539e
@@ -230,9 +177,9 @@ def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
     >>> round(float(growth_rate_kernel(x=0.1, pbar=2.0, Lambda_a=0.3, inv_l=1.5)), 10)
     0.1399857143
     """
-    (x, pbar, Lambda_a, inv_l, ), _shape, _dtype = _prepare(
+    (x, pbar, Lambda_a, inv_l, ), _shape, _dtype = _rt.prepare(
         "growth_rate_kernel", _ARGS_growth_rate_kernel, (x, pbar, Lambda_a, inv_l, ), check_finite)
-    return _finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
+    return _rt.finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
 
 
 # ------------------------------------------------------------------------------------------------

@@ -268,7 +268,7 @@ def test_generate_and_check_cli(tmp_path, capsys):
     out = tmp_path / "gen"
     assert main(["generate", "--out", str(out)]) == 0
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted([f"{e.name}.py" for e in entries()] + ["__init__.py"])
+    assert names == sorted([f"{e.name}.py" for e in entries()] + ["__init__.py", "runtime.py"])
     assert main(["generate", "--out", str(out), "--check"]) == 0
     p = out / "membrane_monge.py"
     p.write_text(p.read_text() + "# edited\n")

@@ -13,6 +13,7 @@ from symgeom.codegen import generated_dir
 from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
 
 MODULES = ("filament_rft.py", "membrane_axisymmetric.py", "membrane_monge.py", "tube.py")
+PACKAGE_FILES = ("__init__.py", "runtime.py")     # no SymPy output in them
 
 
 @pytest.fixture
@@ -49,7 +50,7 @@ def test_shipped_modules_record_both_signatures():
 
 def test_same_sympy_compares_full_text(copy, capsys):
     res = R.generate(copy, check=True)
-    assert res.stale == () and res.by_signature == () and len(res.unchanged) == 5
+    assert res.stale == () and res.by_signature == () and sorted(res.unchanged) == sorted(MODULES + PACKAGE_FILES)
     _edit_code(copy / "membrane_monge.py")
     res = R.generate(copy, check=True)
     assert res.stale == ("membrane_monge.py",) and res.by_signature == ()
@@ -63,7 +64,7 @@ def test_other_sympy_compares_content_signature(copy, capsys):
     _edit_code(copy / "tube.py")                     # code text differs, content does not
     res = R.generate(copy, check=True)
     assert res.stale == () and sorted(res.by_signature) == sorted(MODULES)
-    assert res.recorded_sympy == ("0.0.1",) and "__init__.py" in res.unchanged
+    assert res.recorded_sympy == ("0.0.1",) and set(PACKAGE_FILES) <= set(res.unchanged)
     capsys.readouterr()
     assert main(["generate", "--out", str(copy), "--check"]) == 0
     out = capsys.readouterr().out
@@ -91,6 +92,11 @@ def test_other_sympy_compares_content_signature(copy, capsys):
     init = copy / "__init__.py"
     init.write_text(init.read_text(encoding="utf-8").replace("membrane_monge\n", "membrane_mange\n", 1), encoding="utf-8")
     assert "__init__.py" in R.generate(copy, check=True).stale
+
+    # and so is runtime.py: an edited runtime is stale under any SymPy
+    rt = copy / "runtime.py"
+    rt.write_text(rt.read_text(encoding="utf-8").replace("def horner(", "def horner_(", 1), encoding="utf-8")
+    assert "runtime.py" in R.generate(copy, check=True).stale
 
 
 def test_other_sympy_detects_a_changed_spec(copy, monkeypatch):

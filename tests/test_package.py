@@ -99,16 +99,19 @@ def test_load_refuses_bad_and_unknown_names(tmp_path):
 
 @pytest.mark.parametrize("path", sorted(p.name for p in (ROOT / "generated").glob("*.py")))
 def test_generated_files_import_numpy_and_scipy_only(path):
-    """Module-level imports of every generated file: numpy, scipy and the standard library
-    (numba only lazily, inside the fast path)."""
+    """Module-level imports of every generated file: numpy, scipy, the standard library and, of
+    symgeom, only the shared runtime symgeom.generated.runtime (numba only lazily, inside the fast path)."""
     tree = ast.parse((ROOT / "generated" / path).read_text(encoding="utf-8"))
     top = set()
     for node in tree.body:
         if isinstance(node, ast.Import):
             top |= {a.name.split(".")[0] for a in node.names}
+            assert not any(a.name.startswith("symgeom") for a in node.names)
         elif isinstance(node, ast.ImportFrom):
             top.add((node.module or "").split(".")[0])
-    assert top <= {"functools", "numpy", "scipy"}, top
+            if (node.module or "").startswith("symgeom"):
+                assert node.module == "symgeom.generated" and [a.name for a in node.names] == ["runtime"]
+    assert top <= {"functools", "math", "numpy", "scipy", "symgeom"}, top
     lazy = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names} - top
     assert lazy <= {"numba"}, lazy
 
@@ -121,7 +124,8 @@ def test_importing_a_generated_module_loads_no_sympy(name):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     heavy, ours = json.loads(out.stdout)
     assert heavy == []
-    assert ours == sorted(["symgeom", "symgeom._version", "symgeom.generated", f"symgeom.generated.{name}"])
+    assert ours == sorted({"symgeom", "symgeom._version", "symgeom.generated", "symgeom.generated.runtime",
+                           f"symgeom.generated.{name}"})
 
 
 def test_source_tree_without_install_still_imports_symgeom_generated():

@@ -177,7 +177,9 @@ def load(name: str, directory=None):
     Without ``directory`` this is ``import symgeom.generated.<name>`` (the shipped module, one
     module object per process).  With ``directory`` the file ``<directory>/<name>.py`` is loaded by
     path as a fresh module each call (e.g. a module written to a temporary directory or the user
-    cache by ``symgeom generate --out DIR``).
+    cache by ``symgeom generate --out DIR``).  Either way the module imports the shared runtime
+    ``symgeom.generated.runtime`` of this symgeom, which ``load`` makes importable first (also
+    when symgeom runs from a source tree that is not installed).
 
     Raises
     ------
@@ -201,6 +203,7 @@ def load(name: str, directory=None):
     path = d / f"{name}.py"
     if not path.is_file():
         raise SymgeomError(f"no generated module {name!r} in {d} (run `symgeom generate --out {d}`)")
+    _generated_package()        # the module imports symgeom.generated.runtime (also from a bare checkout)
     spec = importlib.util.spec_from_file_location(f"_generated_tmp.{name}", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)

@@ -49,10 +49,11 @@ from .._version import __version__
 from ..errors import SymgeomError
 from .fast import loop_names
 from .printer import NumPyCodePrinter, count_flops, cse, drop_aliases
-from .spec import FunctionSpec, ModuleSpec
+from .spec import RUNTIME, FunctionSpec, ModuleSpec, runtime_digest, runtime_source
 
-__all__ = ["WriteError", "render_module", "render_package_init", "write_atomic", "function_context",
-           "flops_of", "Outcome", "generate", "default_out_dir", "content_signature", "provenance"]
+__all__ = ["WriteError", "render_module", "render_runtime", "render_package_init", "write_atomic",
+           "function_context", "flops_of", "Outcome", "generate", "default_out_dir", "content_signature",
+           "provenance"]
 
 
 class WriteError(SymgeomError, OSError):
@@ -203,11 +204,27 @@ def _render(m: ModuleSpec) -> str:
     )
 
 
+def render_runtime() -> str:
+    """``generated/runtime.py``: the shared runtime ``symgeom.generated.runtime``, the text of
+    ``symgeom/codegen/runtime.py`` below the provenance header."""
+    src = runtime_source()
+    return _environment().get_template("runtime.j2").render(
+        symgeom_version=__version__, sympy_version=sp.__version__, template="runtime.j2",
+        source=src.rstrip("\n"), source_digest=runtime_digest())
+
+
+def _runtime_summary() -> str:
+    src = runtime_source()
+    return src.split('"""', 2)[1].strip().splitlines()[0]
+
+
 def render_package_init(modules) -> str:
-    """``generated/__init__.py``: the package ``symgeom.generated`` (its docstring lists ``modules``)."""
+    """``generated/__init__.py``: the package ``symgeom.generated`` (its docstring lists the
+    runtime and ``modules``)."""
     env = _environment()
     return env.get_template("package_init.j2").render(
         symgeom_version=__version__, sympy_version=sp.__version__, template="package_init.j2",
+        runtime={"name": RUNTIME, "summary": _runtime_summary()},
         modules=[{"name": m.name, "summary": m.summary} for m in modules])
 
 
@@ -258,7 +275,8 @@ class Outcome:
     ``by_signature`` lists the modules whose code text was not compared (``check``: they were
     generated with another SymPy version, ``recorded_sympy``, and were compared by content
     signature, :func:`content_signature`); they are also in ``unchanged`` or ``stale``.  An
-    ``__init__.py`` from another SymPy version is compared by its text without the provenance line.
+    ``__init__.py`` or ``runtime.py`` from another SymPy version is compared by its text without
+    the provenance line (SymPy prints nothing in them).
     """
 
     out_dir: str
@@ -374,7 +392,8 @@ def content_signature(m: ModuleSpec) -> str:
             h.update(b" " + _digest(e, memo).hex().encode())
         h.update(b"\n")
 
-    put(f"content signature 1; symgeom {__version__}; templates {_templates_digest(m.template)}")
+    put(f"content signature 1; symgeom {__version__}; templates {_templates_digest(m.template)}; "
+        f"runtime {runtime_digest()}")
     put(f"module {m.name!r} {m.template!r} {m.fast} {m.summary!r} {m.section!r} {m.description!r}")
     for k, v in m.data:
         put(f"data {k!r} {[repr(x) for x in v]}")
@@ -454,7 +473,8 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
         SymPy version by its content signature (:func:`content_signature`; listed in
         ``by_signature``), since SymPy may print the same expressions differently.
     only : iterable of str, optional
-        Catalogue module names (no ``__init__.py`` then).
+        Catalogue module names (no ``__init__.py`` then; ``runtime.py``, which every module
+        imports, is always rendered).
     package_init : bool
         Also render ``__init__.py`` (the package ``symgeom.generated``).
 
@@ -488,25 +508,27 @@ def generate(out_dir=None, *, check: bool = False, only=None, package_init: bool
     if not check:
         _refuse_installed(out)
     specs = [e.build() for e in chosen]
-    files = [(f"{m.name}.py", m) for m in specs]
+    # (file, spec or None, text): the runtime and __init__.py hold no expressions (None)
+    files = [(f"{RUNTIME}.py", None, render_runtime)] + [(f"{m.name}.py", m, lambda m=m: render_module(m))
+                                                          for m in specs]
     if package_init and only is None:
-        files.append(("__init__.py", None))
+        files.append(("__init__.py", None, lambda: render_package_init(specs)))
     written, unchanged, stale, by_sig, recorded = [], [], [], [], set()
-    for rel, m in files:
+    for rel, m, render in files:
         _resolve_target(out, rel)
         path = out / rel
         old = path.read_text(encoding="utf-8") if path.is_file() else None
         head = provenance(old) if old is not None else {}
         if check and old is not None and head.get("sympy", sp.__version__) != sp.__version__:
-            if m is None:   # module names and summaries only: the text minus the provenance line
-                same = _without_provenance(old) == _without_provenance(render_package_init(specs))
+            if m is None:   # no SymPy output in it: the text minus the provenance line
+                same = _without_provenance(old) == _without_provenance(render())
             else:
                 by_sig.append(rel)
                 recorded.add(head["sympy"])
                 same = head.get("content signature") == content_signature(m)
             (unchanged if same else stale).append(rel)
             continue
-        text = render_package_init(specs) if m is None else render_module(m)
+        text = render()
         if old == text:
             unchanged.append(rel)
             continue

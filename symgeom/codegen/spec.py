@@ -33,7 +33,8 @@ from __future__ import annotations
 import hashlib
 import keyword
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
+from pathlib import Path
 
 import sympy as sp
 
@@ -43,13 +44,26 @@ from ..jets import InverseSymbol, JetSymbol, RootSymbol
 from ..parsing import to_sympy
 
 __all__ = ["Input", "Output", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES", "DEFAULT_TEMPLATE",
-           "jet_symbols", "jet_units", "jet_inputs"]
+           "RUNTIME", "runtime_source", "runtime_digest", "jet_symbols", "jet_units", "jet_inputs"]
 
 KINDS = ("pointwise", "rhs", "linear_operator")
 ROLES = ("jet", "field", "parameter")
 DEFAULT_TEMPLATE = "numpy_module.j2"
 #: names the generated code uses itself
-RESERVED = frozenset({"np", "functools", "check_finite", "SIGNATURE"})
+RESERVED = frozenset({"np", "special", "check_finite", "SIGNATURE"})
+#: the module of symgeom.generated that every generated module imports (its source: runtime.py here)
+RUNTIME = "runtime"
+
+
+@lru_cache(maxsize=1)
+def runtime_source() -> str:
+    """The text of ``symgeom/codegen/runtime.py``, written as ``symgeom.generated.runtime``."""
+    return Path(__file__).with_name("runtime.py").read_text(encoding="utf-8")
+
+
+def runtime_digest() -> str:
+    """Hex SHA-256 of :func:`runtime_source` (part of every module's signature)."""
+    return hashlib.sha256(runtime_source().encode()).hexdigest()
 
 
 def _check_name(what: str, name: str) -> None:
@@ -458,6 +472,8 @@ class ModuleSpec:
 
     def __post_init__(self):
         _check_name("module", self.name)
+        if self.name == RUNTIME:
+            raise SpecError(f"module {self.name!r}: the name of the shared runtime module is reserved")
         object.__setattr__(self, "data", tuple((str(k), tuple(float(x) for x in v)) for k, v in self.data))
         object.__setattr__(self, "functions", tuple(self.functions))
         if not self.functions:
@@ -480,10 +496,11 @@ class ModuleSpec:
                                 "a function of the module")
 
     def signature(self) -> str:
-        """Hex SHA-256 over the function signatures, the module metadata and the template name."""
+        """Hex SHA-256 over the function signatures, the module metadata, the template name and
+        the digest of the shared runtime the module calls (:func:`runtime_digest`)."""
         h = hashlib.sha256()
         h.update(f"module {self.name} {self.template} {self.fast} {self.summary!r} {self.section!r} "
-                 f"{self.description!r}\n".encode())
+                 f"{self.description!r}\nruntime {runtime_digest()}\n".encode())
         for k, v in self.data:
             h.update(f"data {k} {[repr(x) for x in v]}\n".encode())
         for f in self.functions:

@@ -1,6 +1,7 @@
 """Verification of the generated membrane modules (generated/membrane_*.py) against the symbolic
 expressions evaluated with mpmath, closed forms, the small-amplitude limit and bad input."""
 
+import json
 import subprocess
 import sys
 from functools import lru_cache
@@ -13,6 +14,7 @@ import sympy as sp
 from symgeom.algebra import clear_inverses
 from symgeom.codegen import generated_dir, load
 from symgeom.codegen.fast import numba_available
+from symgeom.generated import runtime
 from symgeom.geometry import charts
 from symgeom.jets import RootSymbol
 
@@ -220,12 +222,17 @@ def test_docstring_examples(module):
 
 @pytest.mark.parametrize("module", MODULES)
 def test_import_without_sympy(module):
-    code = ("import importlib.util, sys; s = importlib.util.spec_from_file_location('m', sys.argv[1]); "
+    """Loaded by file path (as the scene cache does) a module imports numpy and the shared runtime
+    symgeom.generated.runtime, nothing else of symgeom and no sympy, numba or scipy."""
+    code = ("import importlib.util, json, sys; s = importlib.util.spec_from_file_location('m', sys.argv[1]); "
             "m = importlib.util.module_from_spec(s); s.loader.exec_module(m); "
-            "print(sorted(k for k in ('sympy', 'symgeom', 'numba', 'scipy') if k in sys.modules))")
+            "print(json.dumps([sorted(k for k in ('sympy', 'numba', 'scipy', 'jinja2') if k in sys.modules), "
+            "sorted(k for k in sys.modules if k.startswith('symgeom')), m._rt.__name__]))")
     out = subprocess.run([sys.executable, "-c", code, str(generated_dir() / f"{module}.py")],
                          capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    heavy, ours, rt = json.loads(out.stdout)
+    assert heavy == [] and rt == "symgeom.generated.runtime"
+    assert ours == ["symgeom", "symgeom._version", "symgeom.generated", "symgeom.generated.runtime"]
 
 
 def test_generated_tree_is_fresh():
@@ -316,15 +323,15 @@ def test_numba_fast_path(module):
         kw.update({k: 1.25 for k in ("kappa", "gamma") if k in kw})
         for x, y in zip(_as_list(f(**kw)), _as_list(ff(**kw))):
             np.testing.assert_allclose(y, x, rtol=1e-13, atol=1e-13 * np.max(np.abs(x)))
-    assert m._jit("_bending_force_normal_loop") is not None
-    assert m._jit("_bending_force_normal_loop_p").signatures  # compiled by the scalar-parameter call
+    assert runtime.jit(m._bending_force_normal_loop) is not None
+    assert runtime.jit(m._bending_force_normal_loop_p).signatures  # compiled by the scalar-parameter call
 
 
 def test_fast_path_falls_back_without_numba(monkeypatch):
     """With numba not importable, *_fast calls the NumPy function (same result, no error)."""
     monkeypatch.setitem(sys.modules, "numba", None)  # makes `import numba` raise ImportError
-    m = load("membrane_monge", generated_dir())  # a fresh module object, empty _jit cache
-    assert m._jit("_bending_force_normal_loop") is None
+    m = load("membrane_monge", generated_dir())  # fresh loop objects: not in the runtime's jit cache
+    assert runtime.jit(m._bending_force_normal_loop) is None
     rng = np.random.default_rng(8)
     kw = _random_inputs(m.bending_force_normal, rng, 20)
     np.testing.assert_array_equal(m.bending_force_normal_fast(**kw), m.bending_force_normal(**kw))

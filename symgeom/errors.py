@@ -52,3 +52,7 @@ class ParseError(SymgeomError, ValueError):
     """A string given as an expression is not in symgeom's restricted expression language
     (:mod:`symgeom.parsing`): the message names the offending construct.  Strings are data, never
     code: nothing in them is executed."""
+
+
+class SceneError(SymgeomError, ValueError):
+    """A scene file or scene value is invalid, or a model cannot run it; the message names the key and the reason."""

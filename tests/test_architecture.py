@@ -51,23 +51,9 @@ def _private_imports(path: Path):
     return out
 
 
-# Private names still imported across modules, by file and name (line numbers left out). They go as
-# the scene runners move into their problem packages and the rod grid's helpers become public; the
-# test fails on any new one and on any listed one that is gone (then shorten the list).
-KNOWN_PRIVATE_IMPORTS = {
-    ("symgeom/dynamics/filament.py", "_cheb"), ("symgeom/dynamics/filament.py", "_fact"),
-    ("symgeom/dynamics/filament.py", "_integration"),
-    ("symgeom/scenes/models.py", "_cheb"),
-    *(("symgeom/scenes/flow.py", name) for name in ("_amplitude_figure", "_filament", "_grid_points", "_kv", "_opt",
-                                                      "_par", "_solve", "_times", "_twist_kept", "_units")),
-}
-
-
 def test_no_private_name_is_imported_across_modules():
-    found = {tuple(hit.split(": ")[0].rsplit(":", 1)[:1]) + (hit.split(": ")[1],)
-             for f in sorted(PACKAGE.rglob("*.py")) for hit in _private_imports(f)}
-    assert found - KNOWN_PRIVATE_IMPORTS == set(), "new private imports across modules"
-    assert KNOWN_PRIVATE_IMPORTS - found == set(), "fixed: remove them from KNOWN_PRIVATE_IMPORTS"
+    found = [hit for f in sorted(PACKAGE.rglob("*.py")) for hit in _private_imports(f)]
+    assert found == []
 
 
 def test_the_private_import_scan_finds_one(tmp_path):

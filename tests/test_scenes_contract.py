@@ -268,9 +268,10 @@ def test_values_used_through_expressions_are_used():
 
 def test_a_runner_reading_an_undeclared_value_is_a_bug(cache_dir, monkeypatch):
     import symgeom.scenes.models as M
+    from symgeom.scenemodel import option
 
     def sneaky(plan_, ctx):
-        return M.ModelOutput({"x": M._opt(plan_, "steps", 3)})
+        return M.ModelOutput({"x": option(plan_, "steps", 3)})
     m = M.MODELS["tube.tether"]
     monkeypatch.setattr(M, "MODELS", {**M.MODELS, "tube.tether": M.Model(m.id, m.required, m.optional, sneaky,
                                                                              boundaries=m.boundaries)})

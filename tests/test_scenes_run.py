@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from symgeom.errors import DynamicsError
-from symgeom.scenes import cache as C
+from symgeom.codegen import cache as C
+from symgeom.problems.rft_filament.kernels import filament_recipe
+from symgeom.problems.tube.kernels import tube_recipe
 from symgeom.scenes.plan import Plan, Term, plan
 from symgeom.scenes.run import run_scene
 from symgeom.scenes.scene import Scene, SceneError, load
@@ -54,7 +56,7 @@ def test_cache_second_run_is_a_hit_without_rendering_or_deriving(tmp_path, monke
     monkeypatch.setattr(C.Recipe, "build", builds)
     render = _Spy(R.render_module)
     monkeypatch.setattr(R, "render_module", render)
-    rec = C.tube_recipe()
+    rec = tube_recipe()
     k1 = C.KernelCache(tmp_path).get(rec)
     assert (k1.status, k1.derived, render.calls, builds.calls) == ("miss", True, 1, 1)
     assert float(k1.module.sq(a=3.0)) == 9.0
@@ -74,29 +76,34 @@ def test_cache_second_run_is_a_hit_without_rendering_or_deriving(tmp_path, monke
 
 def test_cache_rerenders_a_corrupt_file(tmp_path, monkeypatch):
     monkeypatch.setattr(C.Recipe, "build", lambda self: _demo_spec())
-    k1 = C.KernelCache(tmp_path).get(C.tube_recipe())
+    k1 = C.KernelCache(tmp_path).get(tube_recipe())
     with open(k1.path, "w") as fh:
         fh.write("# truncated\n")
-    k2 = C.KernelCache(tmp_path).get(C.tube_recipe())
+    k2 = C.KernelCache(tmp_path).get(tube_recipe())
     assert k2.status == "miss" and float(k2.module.sq(a=2.0)) == 4.0
 
 
 def test_cache_refuses_the_repository_generated_dir():
     from symgeom.codegen import generated_dir
-    with pytest.raises(SceneError, match="generated"):
+    with pytest.raises(C.KernelCacheError, match="generated"):
         C.KernelCache(generated_dir())
 
 
-def test_recipe_rejects_unknown_module_and_option():
-    with pytest.raises(SceneError, match="unknown module"):
+def test_recipe_needs_an_identifier_and_a_builder_returning_a_spec(tmp_path):
+    with pytest.raises(C.KernelCacheError, match="build function"):
         C.Recipe("nope")
-    with pytest.raises(SceneError, match="no option"):
-        C.Recipe("tube", (("twist", True),))
+    with pytest.raises(C.KernelCacheError, match="identifier"):
+        C.Recipe("not a name", (), _demo_spec)
+    bad = C.Recipe("demo_kernel", (), lambda: "not a spec")
+    with pytest.raises(C.KernelCacheError, match="not a ModuleSpec"):
+        C.KernelCache(tmp_path).get(bad)
+    # options are part of the key, and are passed to the builder
+    assert C.Recipe("demo_kernel", {"b": 1, "a": 2}, _demo_spec).key == "demo_kernel[a=2,b=1]"
 
 
 def test_bend_only_kernel_drops_twist_and_agrees_without_twist(cache_dir):
     cache = C.KernelCache(cache_dir)
-    full, bend = cache.get(C.filament_recipe(True)), cache.get(C.filament_recipe(False))
+    full, bend = cache.get(filament_recipe(True)), cache.get(filament_recipe(False))
     assert full.name == "filament_rft" and bend.name == "filament_rft_bend" and full.path != bend.path
     assert "C" in full.inputs("velocity") and "Omega3" in full.inputs("velocity")
     assert "C" not in bend.inputs("velocity") and "Omega3" not in bend.inputs("velocity")
@@ -331,18 +338,18 @@ def test_default_cache_falls_back_when_it_cannot_be_created(tmp_path, monkeypatc
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
     monkeypatch.setattr(C.Recipe, "build", lambda self: _demo_spec())
     cache = C.KernelCache()
-    k = cache.get(C.tube_recipe())
+    k = cache.get(tube_recipe())
     assert k.status == "miss" and float(k.module.sq(a=2.0)) == 4.0
     assert cache.directory == (tmp_path / "tmp").resolve() / f"symgeom-{os.getuid()}" / "generated"
     # an explicit directory is never replaced: the error names it
     monkeypatch.setenv("SYMGEOM_CACHE", str(home / "sub"))
-    with pytest.raises(SceneError, match="cannot write the generated-module cache"):
-        C.KernelCache().get(C.tube_recipe())
+    with pytest.raises(C.KernelCacheError, match="cannot write the generated-module cache"):
+        C.KernelCache().get(tube_recipe())
 
 
 def test_cache_in_a_nested_new_directory(tmp_path, monkeypatch):
     monkeypatch.setattr(C.Recipe, "build", lambda self: _demo_spec())
-    k = C.KernelCache(tmp_path / "a" / "b" / "c").get(C.tube_recipe())
+    k = C.KernelCache(tmp_path / "a" / "b" / "c").get(tube_recipe())
     assert k.status == "miss" and (tmp_path / "a" / "b" / "c" / "recipes").is_dir()
 
 

@@ -106,7 +106,7 @@ def user_generated_dir() -> Path:
     """Where ``symgeom generate`` writes when symgeom is not a writable source checkout.
 
     ``$SYMGEOM_CACHE`` if set (the convention of the scene kernel cache,
-    :func:`symgeom.scenes.cache.default_cache_dir`), else
+    :func:`symgeom.codegen.cache.default_cache_dir`), else
     ``platformdirs.user_cache_dir("symgeom")/generated`` (``~/.cache/symgeom/generated`` on Linux,
     honouring ``$XDG_CACHE_HOME``).
     """

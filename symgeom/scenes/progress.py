@@ -21,6 +21,8 @@ from __future__ import annotations
 import sys
 import time
 
+from ..scenemodel import NullProgress
+
 __all__ = ["Progress", "NullProgress", "progress_factory", "progress_enabled"]
 
 
@@ -32,26 +34,6 @@ def progress_enabled(enabled: bool | None = None, stream=None) -> bool:
     try:
         return bool(s.isatty())
     except (AttributeError, ValueError):
-        return False
-
-
-class NullProgress:
-    """A progress bar that draws nothing (same interface as :class:`Progress`)."""
-
-    def __init__(self, total: int = 0, label: str = "", **_):
-        self.total, self.label, self.done = int(total), label, 0
-
-    def advance(self, k: int = 1, note: str = "") -> None:
-        self.done += k
-
-    def close(self) -> None:
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
         return False
 
 

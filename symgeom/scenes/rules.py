@@ -219,7 +219,8 @@ def _filament(c: _Ctx):
                "constraint (Sec. II B)", None, False)
 
     # twist
-    from .models import get_model, tip_slides
+    from ..problems.rft_filament.scene import tip_slides
+    from .models import get_model
     amp = p.get("amplitude") if "amplitude" in get_model(model).consumes else None   # the model's deflection
     forced = c.o.get("twist")                                                       # question.twist
     if model.startswith("filament.twirling"):

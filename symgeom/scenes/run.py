@@ -2,7 +2,7 @@
 
 :func:`run_scene` takes a :class:`~symgeom.scenes.scene.Scene` (planned here), a
 :class:`~symgeom.scenes.plan.Plan`, or a file/built-in name, runs the plan's model
-(:mod:`symgeom.scenes.models`) with the generated-module cache (:mod:`symgeom.scenes.cache`) and, with
+(:mod:`symgeom.scenes.models`) with the generated-module cache (:mod:`symgeom.codegen.cache`) and, with
 ``out_dir``, writes
 
 * ``result.json``: the summary, ``scene.to_dict()``, ``plan.to_dict()``, the versions of symgeom,
@@ -117,7 +117,7 @@ def resolve_plan(scene_or_plan, keep_all: bool = False):
 
 def execute(plan, *, cache_dir=None, progress: bool | None = False):
     """Run ``plan``'s model; returns (ModelOutput, cache records, wall seconds)."""
-    from .cache import KernelCache
+    from ..codegen.cache import KernelCache
     from .models import RunContext, check_parameters
     from .progress import progress_enabled, progress_factory
     model = check_parameters(plan)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
 
-from ..errors import SymgeomError
+from ..errors import SceneError
 
 __all__ = ["SceneError", "Scene", "Sweep", "load", "builtin_names", "builtin_path", "OBJECTS", "QUESTIONS",
            "ENERGY_TERMS"]
@@ -34,10 +34,6 @@ __all__ = ["SceneError", "Scene", "Sweep", "load", "builtin_names", "builtin_pat
 OBJECTS = ("filament", "tube", "flat-membrane")
 QUESTIONS = ("equilibrium", "stability", "dynamics")
 ENERGY_TERMS = ("bend", "twist", "tension", "pressure", "stretching", "spontaneous")
-
-
-class SceneError(SymgeomError, ValueError):
-    """A scene file or scene value is invalid; the message names the key and the reason."""
 
 
 def _frozen(m) -> Mapping:

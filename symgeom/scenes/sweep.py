@@ -422,7 +422,7 @@ def _check_workers(client) -> None:
 
 def _warm(scene, todo, keep_all, cache_dir, plan_function):
     """Derive and render the modules the first pending point needs, here, once."""
-    from .cache import KernelCache
+    from ..codegen.cache import KernelCache
     from .models import get_model
     try:
         first = scene.with_parameters(**todo[0])
@@ -505,7 +505,7 @@ def run_sweep(scene, *, out_dir, scheduler=None, processes: int | None = None, p
     keep_all : bool
         Plan every point with every term kept.
     cache_dir : path, optional
-        The generated-module cache (see :mod:`symgeom.scenes.cache`).
+        The generated-module cache (see :mod:`symgeom.codegen.cache`).
     max_points : int, optional
         Compute at most this many new points, then stop (the rest is left for a rerun).
     plan_function : callable, optional

@@ -8,6 +8,12 @@ against the nonlinear RFT solver.
 
 from ...registry import Problem
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="driven_filament", title="propulsive force of a filament with an oscillated base",
                   order=50, reference="Wiggins & Goldstein, PRL 80, 3879 (1998); RFT of Sec. III D",
-                  models=("filament.driven",))
+                  models=_scene_models)

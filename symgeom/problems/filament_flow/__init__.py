@@ -7,5 +7,11 @@ zeta_par eps_dot (L^2/4 - (s - L/2)^2)/2.
 
 from ...registry import Problem
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="filament_flow", title="a free filament in shear or extensional flow",
-                  order=60, reference="Sec. III D (RFT); Jeffery, Proc. R. Soc. A 102, 161 (1922)", models=("filament.flow",))
+                  order=60, reference="Sec. III D (RFT); Jeffery, Proc. R. Soc. A 102, 161 (1922)", models=_scene_models)

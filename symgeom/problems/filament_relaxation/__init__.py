@@ -8,5 +8,11 @@ from the characteristic equation of its end pair; the nonlinear RFT solver
 from ...registry import Problem
 from .rows import ROWS
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="filament_relaxation", title="relaxation of a bent elastic filament (linear beam modes)",
-                  order=30, reference="Sec. III E", rows=ROWS, models=("filament.relaxation",))
+                  order=30, reference="Sec. III E", rows=ROWS, models=_scene_models)

@@ -6,14 +6,16 @@ membrane with the Oseen mobility 1/(4 eta q) per Fourier mode.
 """
 
 from ...registry import Kernel, Problem
+from .kernels import monge_spec
 from .rows import ROWS
 
 
-def _monge_spec():
-    from ...codegen.catalog import membrane_monge
-    return membrane_monge()
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
 
 
 PROBLEM = Problem(id="flat_membrane", title="nonlinear relaxation of a periodic, nearly flat membrane",
-                  order=90, reference="Sec. IV D", rows=ROWS, models=("membrane.flat.dynamics",),
-                  kernels=(Kernel("membrane_monge", _monge_spec, shipped=True),))
+                  order=90, reference="Sec. IV D", rows=ROWS, models=_scene_models,
+                  kernels=(Kernel("membrane_monge", monge_spec, shipped=True),))

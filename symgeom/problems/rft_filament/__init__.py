@@ -8,12 +8,8 @@ filament problem (twirling, relaxation, driven, in a flow) run on.
 """
 
 from ...registry import Kernel, Problem
-
-
-def _filament_spec():
-    from ...codegen.catalog import filament_rft
-    return filament_rft()
+from .kernels import filament_spec
 
 
 PROBLEM = Problem(id="rft_filament", title="equations of motion of an inextensible Kirchhoff rod in RFT",
-                  order=20, reference="Sec. III A-E", kernels=(Kernel("filament_rft", _filament_spec, shipped=True),))
+                  order=20, reference="Sec. III A-E", kernels=(Kernel("filament_rft", filament_spec, shipped=True),))

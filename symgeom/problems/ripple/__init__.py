@@ -7,5 +7,11 @@ The Stokes flow above and below a membrane h = h_q e^{iqx} is derived in
 from ...registry import Problem
 from .rows import ROWS
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="ripple", title="relaxation rate of a ripple on a flat membrane", order=80, reference="Sec. IV D",
-                  rows=ROWS, models=("membrane.ripple",))
+                  rows=ROWS, models=_scene_models)

@@ -15,6 +15,12 @@ def _axisymmetric_spec():
     return membrane_axisymmetric()
 
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="tether", title="radius and holding force of a membrane tether", order=70, reference="Sec. IV B 2",
-                  rows=ROWS, models=("tube.tether",),
+                  rows=ROWS, models=_scene_models,
                   kernels=(Kernel("membrane_axisymmetric", _axisymmetric_spec, shipped=True),))

@@ -7,14 +7,16 @@ The perturbed tube, its energy to second order and the thresholds are derived in
 """
 
 from ...registry import Kernel, Problem
+from .kernels import tube_spec
 from .rows import ROWS
 
 
-def _tube_spec():
-    from ...codegen.catalog import tube
-    return tube()
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
 
 
 PROBLEM = Problem(id="tube", title="pearling and buckling instabilities of a tubular membrane",
-                  order=100, reference="Sec. IV E", rows=ROWS, models=("tube.pearling", "tube.buckling"),
-                  kernels=(Kernel("tube", _tube_spec, shipped=True),))
+                  order=100, reference="Sec. IV E", rows=ROWS, models=_scene_models,
+                  kernels=(Kernel("tube", tube_spec, shipped=True),))

@@ -9,5 +9,11 @@ linear theory (eqs. reqn, LambdaEqn, twisteqn) is derived and solved in
 from ...registry import Problem
 from .rows import ROWS
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
 PROBLEM = Problem(id="twirling", title="twirling and whirling of a motor-driven elastic filament",
-                  order=40, reference="Sec. III F", rows=ROWS, models=("filament.twirling", "filament.twirling.dynamics"))
+                  order=40, reference="Sec. III F", rows=ROWS, models=_scene_models)

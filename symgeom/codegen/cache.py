@@ -1,42 +1,38 @@
-"""The generated-module cache of scene runs: derive only what the plan keeps, render once.
+"""The one cache of generated modules a user's run needs: derive only what is asked for, render once.
 
-A scene run needs a few generated NumPy kernels (the filament RFT right-hand sides, the Monge
-membrane forces, the tube's dynamical factor).  A :class:`Recipe` names the module and the physics
-the plan keeps (e.g. ``filament_rft`` with or without twist); :meth:`Recipe.build` derives its
-:class:`~symgeom.codegen.spec.ModuleSpec`:
+A run (a scene, a user's own problem) needs generated NumPy kernels that are not shipped in
+``symgeom.generated`` -- e.g. the RFT filament without twist, the Monge membrane without film
+tension, a user's own problem's kernel.  A :class:`Recipe` names the module, the options it was
+asked with (e.g. ``twist=False``) and the ``build(**options) -> ModuleSpec`` function of the
+problem that owns it (:mod:`symgeom.registry`); nothing here knows any physics.
 
-* ``filament_rft(twist=True)``: the catalogue's spec (:func:`symgeom.codegen.catalog.filament_rft`,
-  the Kirchhoff energy A/2 (Omega_1^2 + Omega_2^2) + C/2 Omega_3^2, eq. st_rodE);
-* ``filament_rft(twist=False)``: the same derivation
-  (:func:`symgeom.mechanics.rod_motion.rft_equations`) for the bend-only energy
-  A/2 (Omega_1^2 + Omega_2^2): no C Omega_3 r' x r'' term in the force (eq. F), so the kernel has
-  neither the twist modulus nor Omega_3 among its inputs;
-* ``membrane_monge(tension=True)``: the catalogue's Monge spec (eqs. fmembrane, fsoap);
-  ``tension=False``: one function ``membrane_forces`` without the film force 2 gamma H;
-* ``tube``: the catalogue's tube spec (eq. polygrowth).
-
-:class:`KernelCache` renders a spec into the cache directory (default ``$SYMGEOM_CACHE`` or
-``~/.cache/symgeom/generated``; never the repository's ``generated/``) under the file name
-``<module>_<signature>.py`` (the spec signature, :meth:`ModuleSpec.signature`), written atomically,
-(if the default is not writable, ``<tmp>/symgeom-<uid>/generated``),
-and imports it by path.  A second request for the same spec renders nothing (status ``hit``).  To
-avoid even the derivation, each recipe records the signature it produced in
-``recipes/<fingerprint>.json``, the fingerprint hashing the recipe, the symgeom and SymPy versions
-and the source of the derivation and code-generation layers; a changed derivation changes the
-fingerprint (derived again) and, if the spec changed, the signature (a new file).
+:class:`KernelCache` renders a spec into the cache directory (default ``$SYMGEOM_CACHE`` or the
+user cache :func:`symgeom.codegen.user_generated_dir`; never the repository's ``generated/`` and
+never site-packages) under the file name ``<module>_<signature>.py`` (the spec signature,
+:meth:`ModuleSpec.signature`), written atomically (if the default is not writable,
+``<tmp>/symgeom-<uid>/generated``), and imports it by path.  A second request for the same spec
+renders nothing (status ``hit``).  To avoid even the derivation, each recipe records the signature
+it produced in ``recipes/<fingerprint>.json``, the fingerprint hashing the recipe, the symgeom and
+SymPy versions and the source of the derivation and code-generation layers and of the recipe's
+build function; a changed derivation changes the fingerprint (derived again) and, if the spec
+changed, the signature (a new file).
 
 Examples
 --------
->>> import tempfile
+>>> import sympy as sp, tempfile
+>>> from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
+>>> x = sp.Symbol("x")
+>>> def powers(power=2):
+...     f = FunctionSpec("power", (Input("x", x, "field", "1", "x"),), (Output("y", x**power, "1", "x^p"),),
+...                      summary="x to a power")
+...     return ModuleSpec("demo_power", "x to a power", (f,))
 >>> tmp = tempfile.TemporaryDirectory()
 >>> cache = KernelCache(tmp.name)
->>> k = cache.get(filament_recipe(twist=False))
->>> k.status, k.derived, 'C' in k.inputs('velocity')
-('miss', True, False)
->>> cache2 = KernelCache(cache.directory)
->>> k2 = cache2.get(filament_recipe(twist=False))
->>> k2.status, k2.derived, k2.signature == k.signature
-('hit', False, True)
+>>> k = cache.get(Recipe("demo_power", (("power", 3),), powers))
+>>> k.status, k.derived, float(k.module.power(x=2.0))
+('miss', True, 8.0)
+>>> KernelCache(cache.directory).get(Recipe("demo_power", (("power", 3),), powers)).status
+'hit'
 >>> tmp.cleanup()
 """
 
@@ -50,21 +46,23 @@ import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import Callable
 
 from .._version import __version__
-from .scene import SceneError
+from ..errors import SymgeomError
 
-__all__ = ["Recipe", "filament_recipe", "monge_recipe", "tube_recipe", "CachedModule", "KernelCache",
-           "KernelAdapter", "default_cache_dir", "RECIPE_MODULES"]
+__all__ = ["Recipe", "CachedModule", "KernelCache", "KernelAdapter", "KernelCacheError", "default_cache_dir"]
 
-#: the modules a recipe can build, with the options each takes
-RECIPE_MODULES = {"filament_rft": ("twist",), "membrane_monge": ("tension",), "tube": ()}
+
+class KernelCacheError(SymgeomError, ValueError):
+    """The cache cannot be used: a bad recipe, a directory that must not or cannot be written, a
+    corrupt cached module (the message names the file)."""
 
 
 def default_cache_dir() -> Path:
-    """``$SYMGEOM_CACHE`` if set, else ``~/.cache/symgeom/generated``."""
-    env = os.environ.get("SYMGEOM_CACHE")
-    return Path(env).expanduser() if env else Path.home() / ".cache" / "symgeom" / "generated"
+    """``$SYMGEOM_CACHE`` if set, else the user cache (:func:`symgeom.codegen.user_generated_dir`)."""
+    from . import user_generated_dir
+    return user_generated_dir()
 
 
 def _writable(d: Path) -> bool:
@@ -90,58 +88,32 @@ def _fallback_dir() -> Path:
     return Path(tempfile.gettempdir()) / f"symgeom-{uid}" / "generated"
 
 
-# ------------------------------------------------------------------------------ spec builders
-@lru_cache(maxsize=None)
-def _bend_only_filament_spec():
-    """ModuleSpec ``filament_rft_bend``: the RFT equations of the bend-only rod (no twist)."""
-    import sympy as sp
-
-    from ..codegen.catalog import filament_rft
-    from ..mechanics.rod import OMEGA, RodEnergy
-
-    A = sp.Symbol("A", positive=True)
-    energy = RodEnergy(A / 2 * (OMEGA[0] ** 2 + OMEGA[1] ** 2), (A,), "bend-only")
-    return filament_rft(energy, "filament_rft_bend", "Resistive-force-theory equations of a bend-only filament "
-                        "(twist dropped by the scene plan).")
-
-
-@lru_cache(maxsize=None)
-def _monge_no_tension_spec():
-    """ModuleSpec ``membrane_monge_bend``: n . f_bend, H, K, sqrt(g) on the Monge patch (no film tension)."""
-    from ..codegen.catalog import MEMBRANE_SIGN_NOTE, membrane_expressions
-    from ..codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
-    from ..geometry import charts
-
-    ex = membrane_expressions(charts.monge())
-    outs = (Output("bending_force_normal", ex["bending"], "energy/length^3", "n . f_bend"),
-            Output("mean_curvature", ex["H"], "length^-1", "H = K^a_a/2"),
-            Output("gaussian_curvature", ex["K"], "length^-2", "K = det K^a_b"),
-            Output("sqrt_g", ex["sqrt_g"], "1", "sqrt(g)"))
-    ins = list(jet_inputs([o.expr for o in outs], units=None, description="{name}"))
-    ins.append(Input("kappa", ex["kappa"], "parameter", "energy", "bending rigidity kappa"))
-    f = FunctionSpec("membrane_forces", tuple(ins), outs, summary="n . f_bend, H, K and sqrt(g) on a Monge patch "
-                     "z = h(x, y) (no film tension), exact and nonlinear.", equation="fmembrane",
-                     notes=MEMBRANE_SIGN_NOTE, tuple_name="MembraneForces")
-    return ModuleSpec("membrane_monge_bend", "Membrane bending force and curvatures on a Monge patch (tension "
-                      "dropped by the scene plan).", (f,), section="Sec. IV A-B, eq. (fmembrane)",
-                      description="Exact nonlinear expressions derived from symgeom.geometry. " + MEMBRANE_SIGN_NOTE)
-
-
 @dataclass(frozen=True)
 class Recipe:
-    """A generated module a plan needs: ``module`` (a key of :data:`RECIPE_MODULES`) and the physics
-    ``options`` kept (sorted ``(name, value)`` pairs)."""
+    """A generated module a run needs.
+
+    Parameters
+    ----------
+    module : str
+        The module's name (its spec's name may add a variant suffix, e.g. ``filament_rft_bend``).
+    options : tuple of (str, value) pairs, or a mapping
+        The options the module is built with (sorted; part of the cache key).
+    build : callable
+        ``build(**options) -> ModuleSpec``: the owning problem's builder (not compared: the key
+        and the builder's source, in the fingerprint, identify the recipe).
+    """
 
     module: str
     options: tuple = ()
+    build_spec: Callable = field(default=None, compare=False, repr=False)
 
     def __post_init__(self):
-        if self.module not in RECIPE_MODULES:
-            raise SceneError(f"cache: unknown module recipe {self.module!r}; known: {', '.join(RECIPE_MODULES)}")
+        if not isinstance(self.module, str) or not self.module.isidentifier():
+            raise KernelCacheError(f"cache: recipe module {self.module!r} must be an identifier")
+        if not callable(self.build_spec):
+            raise KernelCacheError(f"cache: recipe {self.module!r} needs a build function (build(**options) -> "
+                                   "ModuleSpec)")
         opts = tuple(sorted((str(k), v) for k, v in dict(self.options).items()))
-        bad = [k for k, _ in opts if k not in RECIPE_MODULES[self.module]]
-        if bad:
-            raise SceneError(f"cache: recipe {self.module!r} has no option(s) {bad}")
         object.__setattr__(self, "options", opts)
 
     @property
@@ -150,40 +122,26 @@ class Recipe:
         return self.module + ("[" + ",".join(f"{k}={v}" for k, v in self.options) + "]" if self.options else "")
 
     def option(self, name, default=None):
+        """The value of one option (``default`` when not given)."""
         return dict(self.options).get(name, default)
 
     def build(self):
         """Derive the ModuleSpec (the expensive symbolic step)."""
-        from ..codegen import catalog
-        if self.module == "filament_rft":
-            return catalog.filament_rft() if self.option("twist", True) else _bend_only_filament_spec()
-        if self.module == "membrane_monge":
-            return catalog.membrane_monge() if self.option("tension", True) else _monge_no_tension_spec()
-        return catalog.tube()
+        from .spec import ModuleSpec
+        spec = self.build_spec(**dict(self.options))
+        if not isinstance(spec, ModuleSpec):
+            raise KernelCacheError(f"cache: the build function of recipe {self.key} returned a "
+                                   f"{type(spec).__name__}, not a ModuleSpec")
+        return spec
 
 
-def filament_recipe(twist: bool = True) -> Recipe:
-    """The RFT filament kernel, with (Kirchhoff) or without the twist terms."""
-    return Recipe("filament_rft", (("twist", bool(twist)),))
-
-
-def monge_recipe(tension: bool = True) -> Recipe:
-    """The Monge membrane kernel, with or without the film tension force."""
-    return Recipe("membrane_monge", (("tension", bool(tension)),))
-
-
-def tube_recipe() -> Recipe:
-    """The tube's dynamical factor and growth rate."""
-    return Recipe("tube")
-
-
-_SOURCE_PARTS = ("codegen", "mechanics", "geometry", "stability", "linearize", "solvers",
-                 "jets.py", "algebra.py", "tensor.py", "_version.py", "errors.py", "scenes/cache.py")
+_SOURCE_PARTS = ("codegen", "mechanics", "geometry", "stability", "linearize", "numerics", "problems",
+                 "jets.py", "algebra.py", "tensor.py", "parsing.py", "_version.py", "errors.py")
 
 
 @lru_cache(maxsize=1)
 def source_digest() -> str:
-    """SHA-256 over the source of the derivation and code-generation layers (and this module)."""
+    """SHA-256 over the source of symgeom's derivation, code-generation and problem layers."""
     root = Path(__file__).resolve().parent.parent
     h = hashlib.sha256()
     for part in _SOURCE_PARTS:
@@ -195,9 +153,19 @@ def source_digest() -> str:
     return h.hexdigest()
 
 
+def _builder_source(recipe: Recipe) -> str:
+    """The source of the recipe's build function (a user's problem lives outside symgeom's tree)."""
+    try:
+        return inspect.getsource(recipe.build_spec)
+    except (OSError, TypeError):
+        return getattr(recipe.build_spec, "__qualname__", repr(recipe.build_spec))
+
+
 def _fingerprint(recipe: Recipe) -> str:
     import sympy
-    text = f"{recipe.key}\nsymgeom {__version__}\nsympy {sympy.__version__}\nsource {source_digest()}"
+    builder = hashlib.sha256(_builder_source(recipe).encode()).hexdigest()
+    text = (f"{recipe.key}\nsymgeom {__version__}\nsympy {sympy.__version__}\nsource {source_digest()}\n"
+            f"builder {builder}")
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -285,9 +253,9 @@ class KernelCache:
 
     def __init__(self, directory=None):
         d = Path(directory).expanduser() if directory is not None else _usable_default()
-        from ..codegen import generated_dir
+        from . import generated_dir
         if d.resolve() == generated_dir().resolve():
-            raise SceneError(f"cache directory {d} is the repository's generated/ directory; choose another "
+            raise KernelCacheError(f"cache directory {d} is the repository's generated/ directory; choose another "
                              "(--cache-dir or $SYMGEOM_CACHE)")
         self.directory = d.resolve()
         # an explicit choice (argument or $SYMGEOM_CACHE) is never replaced; the default falls back
@@ -318,7 +286,7 @@ class KernelCache:
         derivation, no rendering), else derive the spec and render it if its file is missing."""
         if recipe in self._loaded:
             return self._loaded[recipe]
-        from ..codegen.render import WriteError, render_module, write_atomic
+        from .render import WriteError, render_module, write_atomic
         found = self._lookup(recipe)
         derived = found is None
         if found is None:
@@ -347,7 +315,7 @@ class KernelCache:
             if self._may_fall_back and self.directory != fb:
                 self.directory = fb
                 return self.get(recipe)
-            raise SceneError(f"cannot write the generated-module cache: {e}") from e
+            raise KernelCacheError(f"cannot write the generated-module cache: {e}") from e
         module = self._import(path, name, sig)
         out = CachedModule(recipe, name, sig, str(path), status, derived, module)
         self._loaded[recipe] = out
@@ -356,17 +324,17 @@ class KernelCache:
 
     @staticmethod
     def _import(path: Path, name: str, sig: str):
-        modname = f"_symgeom_scene_cache.{name}_{sig[:16]}"
+        modname = f"_symgeom_kernel_cache.{name}_{sig[:16]}"
         spec = importlib.util.spec_from_file_location(modname, path)
         if spec is None or spec.loader is None:
-            raise SceneError(f"cannot import the cached module {path}")
+            raise KernelCacheError(f"cannot import the cached module {path}")
         mod = importlib.util.module_from_spec(spec)
         try:
             spec.loader.exec_module(mod)
         except Exception as e:       # a corrupt cache file: say which, so the user can delete it
-            raise SceneError(f"cached module {path} does not import ({type(e).__name__}: {e}); delete it") from e
+            raise KernelCacheError(f"cached module {path} does not import ({type(e).__name__}: {e}); delete it") from e
         if getattr(mod, "SIGNATURE", sig) != sig:
-            raise SceneError(f"cached module {path} has signature {mod.SIGNATURE}, expected {sig}")
+            raise KernelCacheError(f"cached module {path} has signature {mod.SIGNATURE}, expected {sig}")
         return mod
 
     def info(self) -> list:

@@ -10,7 +10,7 @@ relative to the fluid.  Two flows are offered to scenes, each with its closed fo
   RFT tension Lambda(s) = zeta_par strain_rate (L^2/4 - (s - L/2)^2)/2.
 
 The plan (:mod:`symgeom.scenes.rules`) reports the elasto-viscous number mu_bar = zeta_perp rate
-L^4/A.  The runner shares the filament helpers of :mod:`symgeom.scenes.models`.
+L^4/A.  The runner shares the filament helpers of :mod:`symgeom.problems.rft_filament.scene`.
 
 Examples
 --------
@@ -40,11 +40,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .models import (ModelOutput, _amplitude_figure, _filament, _grid_points, _kv, _opt, _par, _solve, _times,
-                     _twist_kept, _units)
-from .scene import SceneError
+from ...errors import SceneError
+from ...scenemodel import TIME_OPTIONS, Model, ModelOutput, json_values, option, parameter, twist_kept
+from ..rft_filament.scene import (FILAMENT_PARAMETERS, amplitude_figure, build_filament, filament_modules, filament_units,
+                                  grid_points, solve_filament, solve_times)
 
-__all__ = ["run_flow"]
+__all__ = ["run_flow", "MODELS"]
 
 
 def run_flow(plan, ctx) -> ModelOutput:
@@ -60,12 +61,12 @@ def run_flow(plan, ctx) -> ModelOutput:
       Lambda(s) = zeta_par strain_rate (L^2/4 - (s - L/2)^2)/2, maximal zeta_par strain_rate L^2/8 at the
       centre; returns the solved tension profile vs this, and the drift of a run.
     """
-    from ..dynamics.filament import End, straight_state
-    from ..dynamics.flows import LinearFlow
-    u = _units(plan)
-    kind = str(_opt(plan, "flow", "shear"))
+    from ...dynamics.filament import End, straight_state
+    from ...dynamics.flows import LinearFlow
+    u = filament_units(plan)
+    kind = str(option(plan, "flow", "shear"))
     key = "shear_rate" if kind == "shear" else "strain_rate"
-    rate = _par(plan, key)
+    rate = parameter(plan, key)
     mu = rate * u.tau                               # the elasto-viscous number zeta_perp rate L^4/A
     if kind == "shear":
         G = np.array([[0.0, 0.0, mu], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
@@ -75,13 +76,13 @@ def run_flow(plan, ctx) -> ModelOutput:
         raise SceneError(f"model {plan.model}: unknown flow {kind!r} (shear or extension)")
     U = -G @ np.array([0.0, 0.0, 0.5])              # centre of the rod (z = L/2) at the stagnation point
     flow = LinearFlow(G=tuple(map(tuple, G)), U=tuple(U))
-    twist = _twist_kept(plan)
-    n = _grid_points(plan, 20)
-    rod, p, kern = _filament(plan, ctx, twist=twist, base=End("free"), tip=End("free"), n=n, flow=flow)
-    T, dt = _times(plan, u, 5.0 / rate, 200)
+    twist = twist_kept(plan)
+    n = grid_points(plan, 20)
+    rod, p, kern = build_filament(plan, ctx, twist=twist, base=End("free"), tip=End("free"), n=n, flow=flow)
+    T, dt = solve_times(plan, u, 5.0 / rate, 200)
     r0 = straight_state(p)
     Om0 = np.zeros(n) if twist else None
-    res = _solve(rod, r0, Om0, T, dt, ctx, save_every=max(1, int(round(T / dt / 50))))
+    res = solve_filament(rod, r0, Om0, T, dt, ctx, save_every=max(1, int(round(T / dt / 50))))
     d = res.r[:, :, -1] - res.r[:, :, 0]
     theta = np.arctan2(d[:, 0], d[:, 2])
     common = dict(flow=kind, rate=rate, elasto_viscous_number=mu, twist=twist, n=n, steps=res.nsteps,
@@ -90,7 +91,7 @@ def run_flow(plan, ctx) -> ModelOutput:
     arrays = {"t": res.t * u.tau, "angle": theta, "r": res.r * u.L, "s": rod.s * u.L}
     if kind == "shear":
         jeffery = np.arctan(mu * res.t)
-        summary = _kv(final_angle=float(theta[-1]), jeffery_final_angle=float(jeffery[-1]),
+        summary = json_values(final_angle=float(theta[-1]), jeffery_final_angle=float(jeffery[-1]),
                       max_angle_error=float(np.max(np.abs(theta - jeffery))), **common,
                       note="angle of the end-to-end vector from z (rad) vs arctan(shear_rate t)")
         arrays["jeffery_angle"] = jeffery
@@ -110,8 +111,20 @@ def run_flow(plan, ctx) -> ModelOutput:
     ref = zpar * mu * (0.25 - (rod.s - 0.5) ** 2) / 2
     scale = u.A / u.L**2                            # tension unit (N)
     drift = float(np.max(np.abs(res.r[-1] - r0)))
-    summary = _kv(max_tension=float(zpar * mu / 8 * scale), max_tension_grid=float(lam.max() * scale),
+    summary = json_values(max_tension=float(zpar * mu / 8 * scale), max_tension_grid=float(lam.max() * scale),
                   tension_rel_error=float(np.max(np.abs(lam - ref)) / (zpar * mu / 8)), max_drift=drift * u.L,
                   **common, note="Lambda(s) = zeta_par strain_rate (L^2/4 - (s - L/2)^2)/2 (N); max at s = L/2")
     arrays.update(tension=lam * scale, linear_tension=ref * scale)
-    return ModelOutput(summary, arrays, (_amplitude_figure(arrays, "tension (N)", "tension", log=False),))
+    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "tension (N)", "tension", log=False),))
+
+
+MODELS = (
+    Model("filament.flow", FILAMENT_PARAMETERS, ("zeta_par", "C", "zeta_r", "shear_rate", "strain_rate"), run_flow,
+          "a free filament in a linear flow: rotation in shear vs arctan(rate t), tension in extension",
+          filament_modules, options=("n",) + TIME_OPTIONS, boundaries=(("free", "free"),),
+          notes=(("amplitude", "the rod starts straight along z: Jeffery's orbit and the extensional tension are "
+                               "the straight rod's; bending would need a perturbed shape this model does not set"),
+                 ("mode", "the rod starts straight")),
+          boundary_note="a filament in a background flow is free at both ends (boundary.base = \"free\", "
+                        "tip = \"free\")"),
+)

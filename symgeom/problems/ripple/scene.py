@@ -1,0 +1,77 @@
+"""Scene model ``membrane.ripple``: the relaxation rate of a ripple on a flat membrane.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...errors import SceneError
+from ...scenemodel import Model, ModelOutput, json_values, number_option, option, parameter
+from ..flat_membrane.scene import membrane_box, tension_kept
+
+__all__ = ["MODELS", "run_ripple"]
+
+
+def _q_values(plan):
+    """The ripple's wavenumbers (1/m): question.q, else the first question.modes box modes 2 pi k/L."""
+    q = option(plan, "q")
+    if q is not None:
+        q = np.atleast_1d(np.asarray(q, dtype=float))
+    else:
+        Lb = membrane_box(plan)
+        modes = number_option(plan, "modes", 8, int)
+        q = 2 * np.pi * np.arange(1, modes + 1) / Lb
+    if q.size == 0 or np.any(~(q > 0)) or not np.all(np.isfinite(q)):
+        raise SceneError(f"question.q: wavenumbers must be positive and finite, got {q}")
+    return q
+
+
+def _check_ripple(plan):
+    _q_values(plan)
+    if "q" in plan.scene.options and "modes" in plan.scene.options:
+        return ("question.modes: not used -- question.q lists the wavenumbers (modes counts box modes "
+                "2 pi k/L only when q is not given)",)
+    return ()
+
+
+def run_ripple(plan, ctx) -> ModelOutput:
+    """Relaxation rate of a ripple h ~ e^{iqx} on a flat membrane (Sec. IV D, eq. ftot).
+
+    The rate -(kappa q^3 + gamma q)/(4 eta) is the one derived by
+    :class:`symgeom.stability.ripple.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
+    drops the tension).  Returns rates and relaxation times per q, and the crossover q_c = sqrt(gamma/kappa).
+    """
+    import sympy as sp
+
+    from ...stability.ripple import RippleDerivation
+    R = RippleDerivation()
+    tension = tension_kept(plan)
+    kappa, eta = parameter(plan, "kappa"), parameter(plan, "eta")
+    gamma = parameter(plan, "gamma", 0.0) if tension else 0.0
+    f = sp.lambdify((R.q, R.kappa, R.gamma, R.eta), R.rate, "numpy")
+    q = _q_values(plan)
+    rate = np.asarray(f(q, kappa, gamma, eta), dtype=float) * np.ones_like(q)
+    summary = json_values(rate_formula=str(R.rate), q=[float(x) for x in q], rates=[float(x) for x in rate],
+                  relaxation_times=[float(-1 / x) for x in rate], slowest_rate=float(rate.max()),
+                  tension=tension, gamma=gamma,
+                  q_crossover=math.sqrt(gamma / kappa) if gamma > 0 else "inf",
+                  note="hdot/h = -(kappa q^3 + gamma q)/(4 eta) (Sec. IV D); relaxation time -1/rate")
+    arrays = {"q": q, "rate": rate}
+
+    def fig(plt):
+        fg, ax = plt.subplots(figsize=(5, 3.5))
+        ax.loglog(q, -rate, "-o", ms=3)
+        ax.set_xlabel("q (1/m)")
+        ax.set_ylabel("relaxation rate (1/s)")
+        fg.tight_layout()
+        return "rate", fg
+    return ModelOutput(summary, arrays, (fig,))
+
+
+MODELS = (
+    Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L"), run_ripple,
+          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), boundaries=(("periodic",),),
+          check=_check_ripple),
+)

@@ -1,0 +1,130 @@
+"""Scene models ``tube.pearling`` and ``tube.buckling``: growth-rate curves of a membrane tube.
+
+Scaling: q a, pbar = p a^3/kappa, l_SD/a = eta_s/(eta a); rates in kappa/(mu a^2) are converted with
+lambda = -kappa E/(2 mu a^2 + eta a^3/(Lambda/a)) (eq. polygrowth multiplied out, so that either
+viscosity may be dropped by the plan).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...errors import SceneError
+from ...scenemodel import Model, ModelOutput, json_values, number_option, option, parameter
+
+__all__ = ["MODELS", "run_tube", "tube_modules"]
+
+
+def _pbar(plan):
+    p = plan.scene.parameters
+    kappa, a = parameter(plan, "kappa"), parameter(plan, "a")
+    if "pbar" in plan.options:
+        return float(plan.options["pbar"])
+    if "pbar" in p:
+        return float(p["pbar"])
+    if "p" in p:
+        return float(p["p"]) * a**3 / kappa
+    if "gamma" in p:
+        # Laplace balance of the cylinder p a = gamma - kappa/(2 a^2) (eq. gispk, dimensions restored)
+        return float(p["gamma"]) * a**2 / kappa - 0.5
+    raise SceneError(f"model {plan.model}: one of the parameters pbar, p or gamma is needed")
+
+
+def _tube_qa(plan):
+    """The q a values of the growth-rate curve: question.q_range (or the plan's), question.points."""
+    qr = option(plan, "q_range", [1e-3, 3.0])
+    npts = number_option(plan, "points", 400, int)
+    try:
+        lo, hi = (float(v) for v in qr)
+    except (TypeError, ValueError):
+        raise SceneError(f"question.q_range: [min, max] of q a expected, got {qr!r}") from None
+    if not (0 < lo < hi):
+        raise SceneError(f"question.q_range: need 0 < min < max, got {qr!r}")
+    return np.linspace(lo, hi, npts)
+
+
+def _check_tube(plan):
+    _tube_qa(plan)
+    _pbar(plan)
+    return ()
+
+
+def run_tube(plan, ctx) -> ModelOutput:
+    """Pearling (pbar > 0) or buckling (pbar < 0) of a membrane tube (Sec. IV E, eq. polygrowth).
+
+    Uses the cached generated tube module (dynamical factor Lambda/a and E(q) a^4/kappa).  In SI,
+    lambda = -kappa E~/(2 mu a^2 + eta a^3/(Lambda/a)) with E~ = x^4 + pbar (x^2 - 1) + 1, x = q a, mu = eta_s
+    (dropped terms enter as 0).  Returns the curve, the fastest mode q* a and its rate, the unstable band.
+    """
+    from .kernels import tube_recipe
+    kappa, a = parameter(plan, "kappa"), parameter(plan, "a")
+    kept = set(plan.kept())
+    names = {t.name for t in plan.terms}
+    eta = parameter(plan, "eta", 0.0)
+    mu = parameter(plan, "eta_s", 0.0)
+    if plan.options.get("solvent_viscosity") is False or ("solvent-viscosity" in names and "solvent-viscosity" not in kept):
+        eta = 0.0
+    if plan.options.get("membrane_viscosity") is False or ("membrane-viscosity" in names and "membrane-viscosity" not in kept):
+        mu = 0.0
+    if eta == 0 and mu == 0:
+        raise SceneError(f"model {plan.model}: no dissipation left (eta and eta_s both zero or dropped)")
+    pbar = _pbar(plan)
+    x = _tube_qa(plan)
+    E = x**4 + pbar * (x - 1) * (x + 1) + 1
+    if eta > 0:                   # the solvent's dynamical factor: the generated tube module
+        kern = ctx.cache.get(tube_recipe()).module
+        La = np.asarray(kern.dynamical_factor(x))
+        lam = -kappa * E / (2 * mu * a**2 + eta * a**3 / La)
+    else:                         # solvent dropped: no module needed
+        La = np.full_like(x, np.inf)
+        lam = -kappa * E / (2 * mu * a**2)
+    k = int(np.argmax(lam))
+    unstable = x[lam > 0]
+    lsd = mu / eta if eta > 0 else float("inf")
+    p_all = plan.scene.parameters
+    lsd_scene = (p_all["eta_s"] / p_all["eta"]) if ("eta_s" in p_all and p_all.get("eta", 0) > 0) else lsd
+    check = None
+    if eta > 0 and mu > 0:        # cross-check against the generated growth_rate (units kappa/(mu a^2))
+        ref = np.asarray(kern.growth_rate(x, pbar, lsd / a)) * kappa / (mu * a**2)
+        check = float(np.max(np.abs(ref - lam)) / max(np.max(np.abs(ref)), 1e-300))
+    summary = json_values(pbar=pbar, lsd_over_a=lsd_scene / a, membrane_viscosity=bool(mu > 0), solvent_viscosity=bool(eta > 0),
+                  fastest_qa=float(x[k]), fastest_rate=float(lam[k]),
+                  unstable=bool(lam[k] > 0), unstable_band=[float(unstable.min()), float(unstable.max())]
+                  if unstable.size else [], eta=eta, eta_s=mu, generated_rel_check=check,
+                  note="eta, eta_s: the viscosities the rate uses (0 when the plan drops them); lsd_over_a: the scene's",
+                  instability="pearling" if pbar > 0 else "buckling",
+                  pearling_threshold="pbar > 1", buckling_threshold="pbar < -2(1 + sqrt 2) = -4.828",
+                  rate_unit=kappa / (mu * a**2) if mu > 0 else kappa / (eta * a**3))
+    arrays = {"qa": x, "rate": lam, "Lambda_over_a": La}
+
+    def fig(plt):
+        fg, ax = plt.subplots(figsize=(5, 3.5))
+        ax.plot(x, lam)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xlabel("q a")
+        ax.set_ylabel("growth rate (1/s)")
+        fg.tight_layout()
+        return "growth_rate", fg
+    return ModelOutput(summary, arrays, (fig,))
+
+
+def tube_modules(plan):
+    from .kernels import tube_recipe
+    names = {t.name for t in plan.terms}
+    dropped = plan.options.get("solvent_viscosity") is False or (
+        "solvent-viscosity" in names and "solvent-viscosity" not in plan.kept())
+    return () if dropped else (tube_recipe(),)
+
+
+MODELS = (
+    Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
+          "growth-rate curve of the pearling instability of a membrane tube", tube_modules,
+          options=("q_range", "points"), boundaries=(("infinite",),), check=_check_tube,
+          boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
+                        "periodic tube's discrete wavenumbers are not modelled"),
+    Model("tube.buckling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
+          "growth-rate curve of the buckling instability of a membrane tube", tube_modules,
+          options=("q_range", "points"), boundaries=(("infinite",),), check=_check_tube,
+          boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
+                        "periodic tube's discrete wavenumbers are not modelled"),
+)

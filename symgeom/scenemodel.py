@@ -1,0 +1,245 @@
+"""What a scene model declares and the accessors its runner reads the plan with.
+
+A physical problem (:mod:`symgeom.registry`) provides scene models: each is a :class:`Model` --
+the SI parameters and ``[question]`` options it reads, the boundary conditions it runs, its
+plan-time check, the generated kernels it needs and its ``run(plan, ctx) -> ModelOutput``.  The
+scene planner and runner (:mod:`symgeom.scenes`) find them through :func:`model_table`; the
+runner reads the plan only through :func:`parameter`, :func:`option` and :func:`number_option`,
+which refuse a name the model does not declare (so the declaration is what the runner uses).
+
+Nothing here knows a physical problem: the models themselves live in ``symgeom/problems/<id>/scene.py``
+and in any installed problem package.
+
+Examples
+--------
+>>> model_table()["tube.tether"].required
+('kappa', 'gamma')
+>>> json_values(rate=float("inf"), n=np.int64(3))
+{'rate': 'inf', 'n': 3}
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Callable, Mapping
+
+import numpy as np
+
+from .errors import SceneError, SymgeomError
+
+__all__ = ["Model", "ModelOutput", "RunContext", "NullProgress", "model_table", "check_declared", "parameter",
+           "option", "number_option", "twist_kept", "json_values", "relative_difference", "boundary_value",
+           "TIME_OPTIONS"]
+
+#: the time options of a dynamics model: duration, step or number of steps
+TIME_OPTIONS = ("t_end", "dt", "steps")
+
+
+class NullProgress:
+    """A progress bar that draws nothing (the interface of :class:`symgeom.scenes.progress.Progress`)."""
+
+    def __init__(self, total: int = 0, label: str = "", **_):
+        self.total, self.label, self.done = int(total), label, 0
+
+    def advance(self, k: int = 1, note: str = "") -> None:
+        """Count ``k`` steps done."""
+        self.done += k
+
+    def close(self) -> None:
+        """Nothing to close."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+@dataclass(frozen=True)
+class ModelOutput:
+    """What a runner returns: ``summary`` (JSON scalars/lists), ``arrays`` (name -> ndarray) and
+    ``figures`` (callables ``f(plt) -> (stem, matplotlib Figure)``)."""
+
+    summary: Mapping
+    arrays: Mapping = field(default_factory=dict)
+    figures: tuple = ()
+
+
+@dataclass(frozen=True)
+class RunContext:
+    """Services a runner may use: the kernel ``cache`` (:class:`~symgeom.codegen.cache.KernelCache`)
+    and ``progress`` (a factory ``(total, label) -> bar``); ``show_progress`` is passed on to the
+    solvers that draw their own bar."""
+
+    cache: object
+    progress: Callable = None
+    show_progress: bool = False
+
+    def bar(self, total: int, label: str):
+        return (self.progress or NullProgress)(total, label)
+
+
+@dataclass(frozen=True)
+class Model:
+    """A model: what it reads, which scenes it can run, and its ``run(plan, ctx)``.
+
+    Parameters
+    ----------
+    id : str
+        The model id a plan names (``filament.relaxation``, ...).
+    required, optional : tuple of str
+        SI parameters the runner reads (required ones must be present and positive).
+    run : callable
+        ``run(plan, ctx) -> ModelOutput``.
+    description : str
+    recipes : callable, optional
+        ``recipes(plan)``: the generated-module recipes it needs.
+    options : tuple of str
+        The [question] options the runner reads.  A runner reading anything it does not declare
+        (parameter or option) is a programming error (:class:`~symgeom.errors.SymgeomError`), so the
+        declaration is what the runner uses.
+    boundaries : tuple of tuple, optional
+        The boundary conditions it runs, each a tuple of the object's boundary values in the order
+        of :data:`symgeom.scenes.spec.BOUNDARY` (filament: ``(base, tip)``); None: any the format
+        accepts.
+    boundary_note : str
+        Why other boundary conditions are refused (printed with the refusal).
+    check : callable, optional
+        ``check(plan) -> tuple of warnings``: the model's own plan-time checks (it raises
+        :class:`~symgeom.scenes.scene.SceneError` for what the runner cannot do).  The runner
+        calls the same setup code, so a plan that passes runs.
+    notes : tuple of (str, str)
+        Why the model does not read a value a user might give it (added to that value's warning).
+    """
+
+    id: str
+    required: tuple
+    optional: tuple
+    run: Callable
+    description: str = ""
+    recipes: Callable = None
+    options: tuple = ()
+    boundaries: tuple | None = None
+    boundary_note: str = ""
+    check: Callable = None
+    notes: tuple = ()
+
+    def modules(self, plan) -> tuple:
+        """The generated-module recipes (:mod:`symgeom.codegen.cache`) this model needs for ``plan``."""
+        return tuple(self.recipes(plan)) if self.recipes is not None else ()
+
+    @property
+    def consumes(self) -> frozenset:
+        """Every parameter and option name the runner may read."""
+        return frozenset(self.required) | frozenset(self.optional) | frozenset(self.options)
+
+
+def check_declared(plan, name, kind):
+    """The runner reads ``name``: it must be declared by the plan's model (or resolved by the plan)."""
+    m = model_table().get(plan.model)
+    if m is None:
+        return
+    names = (m.required + m.optional) if kind == "parameter" else m.options
+    if name not in names and not (kind == "option" and name in plan.options):
+        raise SymgeomError(f"model {m.id} reads {kind} {name!r}, which it does not declare "
+                           f"({kind}s declared: {', '.join(names) or 'none'})")
+
+
+def parameter(plan, name, default=None):
+    """An SI parameter of the scene, as a float (``default`` when absent; SceneError when absent without one)."""
+    check_declared(plan, name, "parameter")
+    p = plan.scene.parameters
+    if name in p:
+        return float(p[name])
+    if default is None:
+        raise SceneError(f"model {plan.model}: parameter {name!r} is missing from scene {plan.scene.name!r}")
+    return float(default)
+
+
+def option(plan, name, default=None):
+    """A run option: the plan's options first, then the scene's [question] options."""
+    check_declared(plan, name, "option")
+    if name in plan.options:
+        return plan.options[name]
+    return plan.scene.options.get(name, default)
+
+
+def number_option(plan, name, default, kind=float, positive=True):
+    """A numeric option (:func:`option`) converted by ``kind``, positive and finite unless ``positive=False``."""
+    v = option(plan, name, default)
+    try:
+        x = kind(v)
+    except (TypeError, ValueError):
+        raise SceneError(f"question.{name}: {v!r} is not a number") from None
+    if kind is int and x != float(v):
+        raise SceneError(f"question.{name}: {v!r} is not an integer")
+    if positive and not (x > 0 and math.isfinite(x)):
+        raise SceneError(f"question.{name}: must be positive, got {v!r}")
+    return x
+
+
+def twist_kept(plan) -> bool:
+    """Whether the plan keeps the twist (an explicit ``twist`` option wins)."""
+    if "twist" in plan.options:
+        return bool(plan.options["twist"])
+    return "twist" in plan.kept()
+
+
+def json_values(**kw):
+    """JSON-able floats (nan/inf -> strings)."""
+    out = {}
+    for k, v in kw.items():
+        if isinstance(v, (float, np.floating)):
+            v = float(v)
+            out[k] = v if math.isfinite(v) else str(v)
+        elif isinstance(v, (np.integer,)):
+            out[k] = int(v)
+        else:
+            out[k] = v
+    return out
+
+
+def relative_difference(a, b):
+    """|a/b - 1| (inf when b = 0)."""
+    return abs(a / b - 1.0) if b else float("inf")
+
+
+def boundary_value(plan, name, default):
+    """An end condition: the plan's resolved option (e.g. motor -> clamped) or the scene's boundary."""
+    if name in plan.options:
+        return str(plan.options[name])
+    return str(plan.scene.boundary.get(name, default))
+
+
+_TABLE: dict = {}
+
+
+def model_table() -> Mapping:
+    """Every scene model of every registered problem, by id (built once per process).
+
+    Returns
+    -------
+    Mapping
+        model id -> :class:`Model`.
+
+    Raises
+    ------
+    symgeom.registry.RegistryError
+        A problem failed to load, provides something that is not a :class:`Model`, or two problems
+        provide the same model id.
+    """
+    if "models" not in _TABLE:
+        from .registry import RegistryError, problems
+        table, owner = {}, {}
+        for problem in problems():
+            for model in problem.model_list():
+                if not isinstance(model, Model):
+                    raise RegistryError(f"problem {problem.id!r}: scene model {model!r} is not a symgeom.scenemodel.Model")
+                if model.id in table:
+                    raise RegistryError(f"scene model {model.id!r} is provided by {owner[model.id]} and {problem.id}")
+                table[model.id], owner[model.id] = model, problem.id
+        _TABLE["models"] = MappingProxyType(table)
+    return _TABLE["models"]

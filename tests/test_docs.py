@@ -76,7 +76,8 @@ def test_figures_referenced_exist():
         assert (ROOT / "docs" / "figures" / f"{name}.png").exists(), name
 
 
-GUIDES = ("geometry.md", "membranes.md", "filaments.md", "codegen.md", "stability.md", "expressions.md")
+GUIDES = ("geometry.md", "membranes.md", "filaments.md", "codegen.md", "stability.md", "expressions.md",
+          "problems.md")
 
 
 def _guide_examples(path: Path) -> str:

@@ -176,8 +176,10 @@ class Problem:
     rows : tuple of Row, or a callable returning one
         The reproduce rows; a callable is called once, when rows are first needed.
     models : tuple or callable
-        Scene models the problem provides: model objects (with an ``id``) or model ids such as
-        ``"filament.relaxation"``.
+        Scene models the problem provides (:class:`symgeom.scenemodel.Model`).
+    scene_objects : tuple or callable
+        Scene objects the problem provides (:class:`symgeom.sceneobject.SceneObject`): what a
+        scene file's ``object`` may be, its parameters, boundary conditions, questions and analysis.
     checks : mapping or callable
         Ledger check functions by name.
     figures : tuple or callable
@@ -202,6 +204,7 @@ class Problem:
     kernels: object = ()
     rows: object = ()
     models: object = ()
+    scene_objects: object = ()
     checks: object = field(default_factory=dict)
     figures: object = ()
     order: int = 1000
@@ -226,6 +229,10 @@ class Problem:
     def model_list(self) -> tuple:
         """The scene models."""
         return tuple(self.models() if callable(self.models) else self.models)
+
+    def scene_object_list(self) -> tuple:
+        """The scene objects."""
+        return tuple(self.scene_objects() if callable(self.scene_objects) else self.scene_objects)
 
     def model_ids(self) -> tuple:
         """The ids of the scene models."""

@@ -113,6 +113,9 @@ class Model:
         calls the same setup code, so a plan that passes runs.
     notes : tuple of (str, str)
         Why the model does not read a value a user might give it (added to that value's warning).
+    plan_requires : tuple of str
+        Parameters the plan needs before it can analyse a scene for this model (given or derived,
+        e.g. ``zeta_par`` from eta; checked with the required ones).
     """
 
     id: str
@@ -126,6 +129,7 @@ class Model:
     boundary_note: str = ""
     check: Callable = None
     notes: tuple = ()
+    plan_requires: tuple = ()
 
     def modules(self, plan) -> tuple:
         """The generated-module recipes (:mod:`symgeom.codegen.cache`) this model needs for ``plan``."""

@@ -238,10 +238,10 @@ def test_stretching_constraint_property(frac):
 def test_plans_satisfy_the_runners_contract(scenes, name):
     """Every built-in plan names a registered model whose required parameters are present."""
     from symgeom.scenes.models import MODELS as RUNNERS, check_parameters
-    from symgeom.scenes.rules import REQUIRED
 
     p = plan(scenes[name])
-    assert p.model in RUNNERS and set(REQUIRED) <= set(RUNNERS)
+    assert p.model in RUNNERS
+    assert set(RUNNERS[p.model].plan_requires) <= set(p.scene.parameters)
     check_parameters(p)
 
 

@@ -4,7 +4,7 @@
 scene's parameters (each a :class:`Scale` with its formula), decides for every physical term
 whether it is kept, dropped or turned into a constraint (a :class:`Term` with the number that
 justifies it; a decision near its threshold is *flagged*), and picks the model id run by
-:mod:`symgeom.scenes.models`.  The rules and their thresholds are in :mod:`symgeom.scenes.rules`
+:mod:`symgeom.scenes.models`.  The rules are each scene object's (:mod:`symgeom.sceneobject`, :mod:`symgeom.scenes.rules`)
 and documented in docs/scenes.md.
 
 Examples
@@ -24,11 +24,10 @@ from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
 
+from ..sceneobject import STATUSES, Scale, Term
 from .scene import Scene, SceneError
 
 __all__ = ["Term", "Scale", "Plan", "plan", "STATUSES"]
-
-STATUSES = ("kept", "dropped", "constraint")
 
 
 def _fmt(x) -> str:
@@ -37,61 +36,6 @@ def _fmt(x) -> str:
     if isinstance(x, float) and (x == 0 or math.isinf(x) or math.isnan(x)):
         return str(x)
     return f"{x:.3g}"
-
-
-@dataclass(frozen=True)
-class Term:
-    """A physical term and the decision taken on it.
-
-    Parameters
-    ----------
-    name : str
-        'bend', 'twist', 'stretching', 'membrane-viscosity', 'solvent-viscosity', 'inertia', ...
-    status : str
-        'kept' | 'dropped' | 'constraint'.
-    reason : str
-        Sentence with the number, e.g. 'tau_s/tau_b = 1e-9 -> inextensible constraint'.
-    ratio : float or None
-        The number that justifies the decision.
-    flagged : bool
-        True when the ratio is near the threshold (within a factor 10): the decision is fragile.
-
-    >>> Term("inertia", "dropped", "Re = 1e-6 << 1", 1e-6, False).status
-    'dropped'
-    """
-
-    name: str
-    status: str
-    reason: str
-    ratio: float | None = None
-    flagged: bool = False
-
-    def __post_init__(self):
-        if self.status not in STATUSES:
-            raise SceneError(f"term {self.name!r}: status {self.status!r} not in {STATUSES}")
-
-    def to_dict(self) -> dict:
-        return {"name": self.name, "status": self.status, "reason": self.reason, "ratio": self.ratio,
-                "flagged": self.flagged}
-
-
-@dataclass(frozen=True)
-class Scale:
-    """A characteristic scale: name, symbol, SI value, unit and the formula it comes from.
-
-    >>> Scale("bend relaxation time", "tau_b", 1.0, "s", "zeta_perp L^4/A").symbol
-    'tau_b'
-    """
-
-    name: str
-    symbol: str
-    value: float
-    unit: str
-    formula: str
-
-    def to_dict(self) -> dict:
-        return {"name": self.name, "symbol": self.symbol, "value": self.value, "unit": self.unit,
-                "formula": self.formula}
 
 
 @dataclass(frozen=True)

@@ -24,16 +24,40 @@ import itertools
 import os
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
-from typing import Mapping
+from typing import Mapping, Sequence
 
 from ..errors import SceneError
+from ..sceneobject import QUESTIONS, object_table
 
 __all__ = ["SceneError", "Scene", "Sweep", "load", "builtin_names", "builtin_path", "OBJECTS", "QUESTIONS",
            "ENERGY_TERMS"]
 
-OBJECTS = ("filament", "tube", "flat-membrane")
-QUESTIONS = ("equilibrium", "stability", "dynamics")
-ENERGY_TERMS = ("bend", "twist", "tension", "pressure", "stretching", "spontaneous")
+class _RegisteredNames(Sequence):
+    """Names read from the registered scene objects when used (a tuple's behaviour and repr)."""
+
+    def __init__(self, collect):
+        self._collect = collect
+
+    def _names(self) -> tuple:
+        return tuple(self._collect(object_table()))
+
+    def __getitem__(self, i):
+        return self._names()[i]
+
+    def __len__(self):
+        return len(self._names())
+
+    def __contains__(self, item):
+        return item in self._names()
+
+    def __repr__(self):
+        return repr(self._names())
+
+
+OBJECTS = _RegisteredNames(lambda table: table)
+"""The scene objects of the registered problems (``filament``, ``tube``, ``flat-membrane``, ...)."""
+ENERGY_TERMS = _RegisteredNames(lambda table: dict.fromkeys(t for o in table.values() for t in o.energy_terms))
+"""Every energy term some registered scene object allows."""
 
 
 def _frozen(m) -> Mapping:

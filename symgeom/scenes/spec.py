@@ -42,7 +42,8 @@ import math
 from types import MappingProxyType
 from typing import Mapping
 
-from ..units import ENERGY, FORCE, ONE, PRESSURE, VISCOSITY, Dim
+from ..sceneobject import object_table
+from ..units import ONE, Dim
 from .expr import CONSTANTS, parse_value
 from .quantities import format_dim
 from .scene import ENERGY_TERMS, OBJECTS, QUESTIONS, Scene, SceneError, Sweep
@@ -50,88 +51,56 @@ from .scene import ENERGY_TERMS, OBJECTS, QUESTIONS, Scene, SceneError, Sweep
 __all__ = ["parse", "suggest", "resolve_parameters", "PARAMETERS", "DERIVED", "SECTIONS", "OPTIONS",
            "BOUNDARY", "ENERGY_ALLOWED", "DISSIPATION_KEYS", "read_toml", "set_values"]
 
-_L, _T, _M = Dim.of(length=1), Dim.of(time=1), Dim.of(mass=1)
-_TEMP = Dim.of(temperature=1)
+_L, _T = Dim.of(length=1), Dim.of(time=1)
 
-# name -> (dimension, sign rule, description); sign: '+' positive, '0+' non-negative, '' any
-_COMMON = {
-    "eta": (VISCOSITY, "+", "solvent viscosity"),
-    "rho": (_M / _L ** 3, "+", "solvent density (Reynolds number; default water 1000 kg/m^3)"),
-    "T": (_TEMP, "+", "temperature (persistence lengths; default 300 K)"),
-}
-PARAMETERS = {
-    "filament": {
-        **_COMMON,
-        "L": (_L, "+", "filament length"),
-        "a": (_L, "+", "filament radius"),
-        "A": (ENERGY * _L, "+", "bending modulus"),
-        "C": (ENERGY * _L, "+", "twist modulus"),
-        "Y": (PRESSURE, "+", "Young's modulus (stretching time)"),
-        "zeta_perp": (VISCOSITY, "+", "perpendicular RFT drag per length"),
-        "zeta_par": (VISCOSITY, "+", "parallel RFT drag per length"),
-        "zeta_r": (VISCOSITY * _L ** 2, "+", "rotational drag per length"),
-        "omega0": (_T ** -1, "0+", "motor rotation rate (twirling)"),
-        "omega": (_T ** -1, "+", "driving angular frequency (driven filament)"),
-        "amplitude": (_L, "+", "driving amplitude or initial deflection"),
-        "shear_rate": (_T ** -1, "+", "background simple shear u = shear_rate z e_x (the rod starts along z)"),
-        "strain_rate": (_T ** -1, "+", "background uniaxial extension along the rod u = strain_rate (-x/2, -y/2, z)"),
-    },
-    "tube": {
-        **_COMMON,
-        "a": (_L, "+", "tube radius"),
-        "L": (_L, "+", "tube length"),
-        "kappa": (ENERGY, "+", "bending modulus"),
-        "k": (FORCE / _L, "+", "area compression modulus"),
-        "gamma": (FORCE / _L, "", "membrane tension"),
-        "p": (PRESSURE, "", "pressure inside minus outside"),
-        "pbar": (ONE, "", "dimensionless pressure p a^3/kappa"),
-        "c0": (_L ** -1, "", "spontaneous curvature"),
-        "eta_s": (VISCOSITY * _L, "+", "membrane surface viscosity (mu of the review)"),
-        "l_SD": (_L, "+", "Saffman-Delbrueck length eta_s/eta"),
-        "amplitude": (_L, "+", "initial perturbation amplitude"),
-    },
-    "flat-membrane": {
-        **_COMMON,
-        "L": (_L, "+", "box size (longest wavelength)"),
-        "kappa": (ENERGY, "+", "bending modulus"),
-        "k": (FORCE / _L, "+", "area compression modulus"),
-        "gamma": (FORCE / _L, "0+", "membrane tension"),
-        "c0": (_L ** -1, "", "spontaneous curvature"),
-        "eta_s": (VISCOSITY * _L, "+", "membrane surface viscosity (mu of the review)"),
-        "l_SD": (_L, "+", "Saffman-Delbrueck length eta_s/eta"),
-        "amplitude": (_L, "+", "initial ripple amplitude"),
-    },
-}
-"""Parameters per object: name -> (Dim, sign rule, description)."""
+class _PerObject(Mapping):
+    """A table over the registered scene objects (:func:`symgeom.sceneobject.object_table`), read when used."""
+
+    def __init__(self, field_name: str):
+        self._field = field_name
+
+    def __getitem__(self, obj):
+        table = object_table()
+        if obj not in table:
+            raise KeyError(obj)
+        return getattr(table[obj], self._field)
+
+    def __iter__(self):
+        return iter(object_table())
+
+    def __len__(self):
+        return len(object_table())
+
+
+class _PerQuestion(Mapping):
+    """The ``[question]`` options of every (object, question) pair the registered objects answer."""
+
+    def __getitem__(self, key):
+        obj, question = key
+        table = object_table()
+        if obj not in table or question not in table[obj].options:
+            raise KeyError(key)
+        return table[obj].options[question]
+
+    def __iter__(self):
+        return iter([(name, q) for name, o in object_table().items() for q in o.options])
+
+    def __len__(self):
+        return sum(len(o.options) for o in object_table().values())
+
+
+PARAMETERS = _PerObject("parameters")
+"""Parameters per object: name -> (Dim, sign rule, description) (declared by each scene object)."""
 
 DISSIPATION_KEYS = ("eta", "eta_s", "l_SD", "zeta_perp", "zeta_par", "zeta_r")
 """Keys that are dissipation coefficients (allowed in [dissipation] or [parameters])."""
 
 GEOMETRY_KEYS = ("L", "a")
 
-# derived parameter -> (object, inputs, formula text, function); computed when not given
-DERIVED = {
-    "filament": {
-        "zeta_perp": (("eta", "L", "a"), "4*pi*eta/log(L/a)", lambda p: 4 * math.pi * p["eta"] / math.log(p["L"] / p["a"])),
-        "zeta_par": (("eta", "L", "a"), "2*pi*eta/log(L/a)", lambda p: 2 * math.pi * p["eta"] / math.log(p["L"] / p["a"])),
-        "zeta_r": (("eta", "a"), "4*pi*eta*a**2", lambda p: 4 * math.pi * p["eta"] * p["a"] ** 2),
-    },
-    "tube": {
-        "pbar": (("p", "a", "kappa"), "p*a**3/kappa", lambda p: p["p"] * p["a"] ** 3 / p["kappa"]),
-        "p": (("pbar", "a", "kappa"), "pbar*kappa/a**3", lambda p: p["pbar"] * p["kappa"] / p["a"] ** 3),
-        "gamma": (("p", "a", "kappa"), "p*a + kappa/(2*a**2)  (eq. gispk, dimensions restored)",
-                  lambda p: p["p"] * p["a"] + p["kappa"] / (2 * p["a"] ** 2)),
-        "eta_s": (("l_SD", "eta"), "l_SD*eta", lambda p: p["l_SD"] * p["eta"]),
-        "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
-    },
-    "flat-membrane": {
-        "eta_s": (("l_SD", "eta"), "l_SD*eta", lambda p: p["l_SD"] * p["eta"]),
-        "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
-    },
-}
+DERIVED = _PerObject("derived")
 """Derived parameters (computed when not given): name -> (inputs, formula, function)."""
 
-_EXCLUSIVE = {"tube": (("p", "pbar", "gamma"), ("eta_s", "l_SD")), "flat-membrane": (("eta_s", "l_SD"),)}
+_EXCLUSIVE = _PerObject("exclusive")
 
 
 def _groups(obj: str, names) -> tuple:
@@ -140,36 +109,13 @@ def _groups(obj: str, names) -> tuple:
     return tuple(g for g in _EXCLUSIVE.get(obj, ()) if "pbar" not in g or "a" in names)
 # the tube's gamma is derived from p; given gamma (tether), p = gamma - kappa/(2 a^3) is completed in _resolve
 
-ENERGY_ALLOWED = {
-    "filament": ("bend", "twist", "stretching"),
-    "tube": ("bend", "tension", "pressure", "stretching", "spontaneous"),
-    "flat-membrane": ("bend", "tension", "stretching", "spontaneous"),
-}
+ENERGY_ALLOWED = _PerObject("energy_terms")
+BOUNDARY = _PerObject("boundary")
+BOUNDARY_DEFAULTS = _PerObject("boundary_defaults")
+BASE_STATES = _PerObject("base_states")
 
-BOUNDARY = {
-    "filament": {"base": ("clamped", "free", "hinged", "motor", "driven"), "tip": ("free", "clamped", "hinged")},
-    "tube": {"ends": ("infinite", "periodic")},
-    "flat-membrane": {"edges": ("periodic",)},
-}
-BOUNDARY_DEFAULTS = {"filament": {"base": "clamped", "tip": "free"}, "tube": {"ends": "infinite"},
-                     "flat-membrane": {"edges": "periodic"}}
-
-BASE_STATES = {"filament": ("straight",), "tube": ("cylinder",), "flat-membrane": ("flat",)}
-
-# option kinds: 'time', 'int', 'bool', 'length', 'qrange' (1/length values), 'range' (dimensionless)
-OPTIONS = {
-    ("filament", "stability"): {"n": "int", "points": "int"},
-    ("filament", "dynamics"): {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
-                               "mode": "int", "twist": "bool", "periods": "int", "steps_per_period": "int"},
-    ("filament", "equilibrium"): {},
-    ("tube", "stability"): {"q_range": "range", "points": "int"},
-    ("tube", "equilibrium"): {},
-    ("tube", "dynamics"): {},
-    ("flat-membrane", "stability"): {"q": "qrange", "modes": "int"},
-    ("flat-membrane", "dynamics"): {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
-                                    "modes": "pairs"},
-    ("flat-membrane", "equilibrium"): {},
-}
+# option kinds: 'time', 'int', 'bool', 'length', 'qrange' (1/length values), 'range' (dimensionless), 'pairs'
+OPTIONS = _PerQuestion()
 """Allowed [question] options per (object, question) and their kinds."""
 
 SECTIONS = {
@@ -293,12 +239,13 @@ def _resolve(obj: str, exprs: Mapping, fixed: Mapping, where: Mapping) -> tuple:
             keys = sorted(pending)
             raise SceneError(f"{where.get(keys[0], '')}{keys[0]}: circular or unresolvable reference among "
                              f"{keys} (names used: {sorted(set().union(*(pending[k].names for k in keys)))})")
-    # the tube's gamma given without p: p = gamma/a - kappa/(2 a^3) when a is known
-    if obj == "tube" and "gamma" in env and "p" not in env and "a" in env and "kappa" in env:
-        env["p"] = (env["gamma"][0] / env["a"][0] - env["kappa"][0] / (2 * env["a"][0] ** 3), PRESSURE)
-        derived["p"] = "gamma/a - kappa/(2*a**3)  (eq. gispk, dimensions restored)"
-        env["pbar"] = (env["p"][0] * env["a"][0] ** 3 / env["kappa"][0], ONE)
-        derived["pbar"] = "p*a**3/kappa"
+    # values only a combination of others fixes (e.g. the tube's p from a given gamma): the object's rule
+    complete = object_table()[obj].complete
+    if complete is not None:
+        for name, (value, formula) in complete({k: v for k, (v, _) in env.items()}).items():
+            if name not in env:
+                env[name] = (float(value), PARAMETERS[obj][name][0])
+                derived[name] = formula
     return {k: v for k, (v, _) in env.items()}, derived
 
 

@@ -10,12 +10,16 @@ from .kernels import monge_spec
 from .rows import ROWS
 
 
-
 def _scene_models():
     from .scene import MODELS
     return MODELS
 
 
+def _scene_objects():
+    from .scene_object import FLAT_MEMBRANE
+    return (FLAT_MEMBRANE,)
+
+
 PROBLEM = Problem(id="flat_membrane", title="nonlinear relaxation of a periodic, nearly flat membrane",
-                  order=90, reference="Sec. IV D", rows=ROWS, models=_scene_models,
+                  order=90, reference="Sec. IV D", rows=ROWS, models=_scene_models, scene_objects=_scene_objects,
                   kernels=(Kernel("membrane_monge", monge_spec, shipped=True),))

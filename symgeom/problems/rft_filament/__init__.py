@@ -11,5 +11,11 @@ from ...registry import Kernel, Problem
 from .kernels import filament_spec
 
 
+def _scene_objects():
+    from .scene_object import FILAMENT
+    return (FILAMENT,)
+
+
 PROBLEM = Problem(id="rft_filament", title="equations of motion of an inextensible Kirchhoff rod in RFT",
-                  order=20, reference="Sec. III A-E", kernels=(Kernel("filament_rft", filament_spec, shipped=True),))
+                  order=20, reference="Sec. III A-E", scene_objects=_scene_objects,
+                  kernels=(Kernel("filament_rft", filament_spec, shipped=True),))

@@ -72,6 +72,6 @@ def run_ripple(plan, ctx) -> ModelOutput:
 
 MODELS = (
     Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L"), run_ripple,
-          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), boundaries=(("periodic",),),
+          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), plan_requires=("kappa", "eta"), boundaries=(("periodic",),),
           check=_check_ripple),
 )

@@ -11,12 +11,16 @@ from .kernels import tube_spec
 from .rows import ROWS
 
 
-
 def _scene_models():
     from .scene import MODELS
     return MODELS
 
 
+def _scene_objects():
+    from .scene_object import TUBE
+    return (TUBE,)
+
+
 PROBLEM = Problem(id="tube", title="pearling and buckling instabilities of a tubular membrane",
-                  order=100, reference="Sec. IV E", rows=ROWS, models=_scene_models,
+                  order=100, reference="Sec. IV E", rows=ROWS, models=_scene_models, scene_objects=_scene_objects,
                   kernels=(Kernel("tube", tube_spec, shipped=True),))

@@ -13,5 +13,11 @@ def _scene_models():
     return MODELS
 
 
+def _audit_checks():
+    from .audit import CHECKS
+    return CHECKS
+
+
 PROBLEM = Problem(id="ripple", title="relaxation rate of a ripple on a flat membrane", order=80, reference="Sec. IV D",
-                  rows=ROWS, models=_scene_models)
+                  rows=ROWS, models=_scene_models,
+                  checks=_audit_checks)

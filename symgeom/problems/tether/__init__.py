@@ -21,6 +21,12 @@ def _scene_models():
     return MODELS
 
 
+def _audit_checks():
+    from .audit import CHECKS
+    return CHECKS
+
+
 PROBLEM = Problem(id="tether", title="radius and holding force of a membrane tether", order=70, reference="Sec. IV B 2",
                   rows=ROWS, models=_scene_models,
-                  kernels=(Kernel("membrane_axisymmetric", _axisymmetric_spec, shipped=True),))
+                  kernels=(Kernel("membrane_axisymmetric", _axisymmetric_spec, shipped=True),),
+                  checks=_audit_checks)

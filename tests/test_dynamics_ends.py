@@ -201,14 +201,14 @@ def test_initial_state_off_its_end_conditions_is_moved_onto_them():
     rod = Filament(P, base=base, tip=End("free"), twist=False)
     r0 = planar_from_angle(P, lambda s: np.arctan(eps * np.real(H(s, 1))))
     r0[0] += eps
-    rod._fix_ends(r0)
+    rod.resolve_ends(r0)
     rep = rod.represent(r0)
-    assert np.max(np.abs(rod._bcM @ np.concatenate(rep, axis=1).ravel() - rod._bcb(0.0))) > 1e-3
+    assert rod.end_condition_residual(rep, 0.0) > 1e-3
     from symgeom.errors import DynamicsError
     with pytest.raises(DynamicsError, match="did not converge"):
         rod.project(rep)
     fixed, _ = rod.project(rep, t=0.0)
-    assert np.max(np.abs(rod._bcM @ np.concatenate(fixed, axis=1).ravel() - rod._bcb(0.0))) < 1e-10
+    assert rod.end_condition_residual(fixed, 0.0) < 1e-10
     period = 2 * np.pi / w
     res = rod.solve(r0, None, period, period / 50, save_every=50)
     assert res.length_drift.max() < 1e-9 and np.all(np.isfinite(res.r))

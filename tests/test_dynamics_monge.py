@@ -37,7 +37,7 @@ def test_energy_decreases_monotonically_at_large_amplitude(membrane):
 def test_mutated_mobility_is_detected(membrane):
     """The rate check is not vacuous: a wrong mobility (1/(2 eta q)) misses the linear rate."""
     m = MongeMembrane(membrane.params)
-    m._mob = m._mob * 2
+    m._mobility = m._mobility * 2
     measured, linear = m.mode_rate(1, 0, amplitude=1e-7)
     assert abs(measured / linear - 1) > 0.5
 
@@ -54,3 +54,19 @@ def test_bad_input():
     bad[0, 0] = np.nan
     with pytest.raises(DynamicsError, match="non-finite"):
         m.solve(bad, 1.0, 0.1)
+
+
+def test_blow_up_names_time_and_step_and_keeps_the_last_good_state(membrane):
+    """An anti-diffusive (sign-flipped) mobility makes the explicit remainder grow: the run stops with
+    a DynamicsError naming the Monge run, the time and the step, the last good heights in err.state."""
+    m = MongeMembrane(membrane.params)
+    m._mobility = -m._mobility
+    X, Y = np.meshgrid(m.x, m.y)
+    h0 = 1e-3 * np.cos(X)
+    reports = []
+    with pytest.raises(DynamicsError, match=r"the Monge run: blew up \(max \|h\| grew by .* > max_growth = 10\) "
+                                            r"at t = \S+ \(step \d+\); last good state") as info:
+        m.solve(h0, 50.0, 0.1, max_growth=10.0, progress=reports.append)
+    err = info.value
+    assert err.state.shape == h0.shape and np.all(np.isfinite(err.state))
+    assert 1 < np.abs(err.state).max() / 1e-3 <= 10 and err.step == len(reports) and err.t == reports[-1].t

@@ -18,8 +18,9 @@ approximation at large slope (hydrodynamic coupling to the curved shape is not r
 force f_n is per unit membrane area; with purely normal elastic forces its z-component per
 projected area is f_n n_z sqrt(g) = f_n, so the same field drives dh/dt.
 
-Time stepping: exponential time differencing (ETDRK2, Cox & Matthews 2002) with the exact linear
-rate -(kappa q^3 + gamma q)/(4 eta) integrated exactly, so the stiff bending term sets no time-step
+Time stepping: exponential time differencing (scheme ``etdrk2`` of the shared layer
+:mod:`symgeom.numerics.timestepping`, Cox & Matthews 2002) with the exact linear rate
+-(kappa q^3 + gamma q)/(4 eta) integrated exactly, so the stiff bending term sets no time-step
 limit and a small mode relaxes at exactly the linear rate.  The mean height (q = 0) is fixed.
 
 Examples
@@ -33,10 +34,13 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
 from ..errors import DynamicsError, SymgeomError
+from ..numerics.timestepping import (CheckpointOptions, StepperOptions, TextProgress, diagonal_phi_functions,
+                                     make_integrator, uniform_steps)
 
 __all__ = ["MongeParams", "MongeMembrane", "MongeResult", "DynamicsError"]
 
@@ -109,11 +113,12 @@ class MongeMembrane:
         self.x = np.arange(p.nx) * p.lx / p.nx
         self.y = np.arange(p.ny) * p.ly / p.ny
         # 2/3-rule dealiasing of the nonlinear remainder
-        self._mask = (np.abs(self.kx) < (2 / 3) * np.abs(kx).max()) & (np.abs(self.ky) < (2 / 3) * np.abs(ky).max())
-        self._mob = np.zeros_like(self.q)
+        self._dealias_mask = ((np.abs(self.kx) < (2 / 3) * np.abs(kx).max())
+                              & (np.abs(self.ky) < (2 / 3) * np.abs(ky).max()))
+        self._mobility = np.zeros_like(self.q)
         nz = self.q > 0
-        self._mob[nz] = 1.0 / (4 * p.eta * self.q[nz])
-        self._kern = _kernel() if kernel is None else kernel
+        self._mobility[nz] = 1.0 / (4 * p.eta * self.q[nz])
+        self._kernel = _kernel() if kernel is None else kernel
 
     # ------------------------------------------------------------------ physics
     def linear_rate(self, q):
@@ -140,7 +145,7 @@ class MongeMembrane:
         j = self.jets(h)
         args = {k: j[k] for k in ("h_x", "h_y", "h_xx", "h_xy", "h_yy", "h_xxx", "h_xxy", "h_xyy", "h_yyy",
                                   "h_xxxx", "h_xxxy", "h_xxyy", "h_xyyy", "h_yyyy")}
-        return self._kern.membrane_forces(**args, kappa=self.params.kappa, gamma=self.params.gamma)
+        return self._kernel.membrane_forces(**args, kappa=self.params.kappa, gamma=self.params.gamma)
 
     def normal_force(self, h: np.ndarray) -> np.ndarray:
         f = self.forces(h)
@@ -148,7 +153,7 @@ class MongeMembrane:
 
     def velocity(self, h: np.ndarray) -> np.ndarray:
         """dh/dt = F^{-1}[ f_n(q) / (4 eta |q|) ] (flat-membrane Stokes mobility)."""
-        return np.real(np.fft.ifft2(np.fft.fft2(self.normal_force(h)) * self._mob))
+        return np.real(np.fft.ifft2(np.fft.fft2(self.normal_force(h)) * self._mobility))
 
     def energy(self, h: np.ndarray) -> float:
         """E = int [ (kappa/2)(2H)^2 + gamma ] dS over the box (eqs. helf-can, soap film)."""
@@ -159,11 +164,19 @@ class MongeMembrane:
 
     # ------------------------------------------------------------------ time stepping
     def solve(self, h0: np.ndarray, t_end: float, dt: float, *, save_every: int = 1,
-              max_growth: float = 1e3) -> MongeResult:
+              max_growth: float = 1e3, progress: bool | Callable = False) -> MongeResult:
         """Integrate with ETDRK2 from h0 to t_end with step dt.
 
         Raises :class:`DynamicsError` on non-finite states or blow-up (|h| growing by more than
-        ``max_growth``), reporting the time and keeping the last good state in ``err.state``.
+        ``max_growth``), naming the time and the step and keeping the last good state in
+        ``err.state``.  ``progress``: True draws a bar on stderr, a callable receives a
+        :class:`~symgeom.numerics.timestepping.StepReport` after every step.
+
+        Examples
+        --------
+        >>> m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, nx=8, ny=8))
+        >>> m.solve(np.zeros((8, 8)), 0.5, 0.2).t.tolist()          # 3 equal steps of at most 0.2
+        [0.0, 0.16666666666666666, 0.3333333333333333, 0.5]
         """
         p = self.params
         h = np.array(h0, dtype=float)
@@ -171,43 +184,29 @@ class MongeMembrane:
             raise DynamicsError(f"h0 has shape {h.shape}, expected (ny, nx) = {(p.ny, p.nx)}")
         if not np.all(np.isfinite(h)):
             raise DynamicsError("h0 contains non-finite values")
-        if not (dt > 0 and np.isfinite(dt)) or not (t_end >= 0):
-            raise DynamicsError(f"need dt > 0 and t_end >= 0, got dt={dt!r}, t_end={t_end!r}")
-        nsteps = int(np.ceil(t_end / dt - 1e-12))
-        dt = t_end / nsteps if nsteps else dt
-        L = self.linear_rate(self.q)
-        E = np.exp(L * dt)
-        z = L * dt
-        # phi1 = (e^z - 1)/z, phi2 = (e^z - 1 - z)/z^2, with series near z = 0
-        small = np.abs(z) < 1e-4
-        zs = np.where(small, 1.0, z)
-        phi1 = np.where(small, 1 + z / 2 + z**2 / 6, np.expm1(zs) / zs)
-        phi2 = np.where(small, 0.5 + z / 6 + z**2 / 24, (np.expm1(zs) - zs) / zs**2)
-
-        def nonlinear(hhat):
-            hh = np.real(np.fft.ifft2(hhat))
-            Nh = np.fft.fft2(self.velocity(hh)) - L * hhat
-            return Nh * self._mask
-
-        hhat = np.fft.fft2(h)
+        nsteps, dt = uniform_steps(t_end, dt)
         ts, hs, es = [0.0], [h.copy()], [self.energy(h)]
         scale0 = max(np.abs(h).max(), 1e-300)
-        for n in range(1, nsteps + 1):
-            N0 = nonlinear(hhat)
-            a = E * hhat + dt * phi1 * N0
-            N1 = nonlinear(a)
-            new = a + dt * phi2 * (N1 - N0)
-            hn = np.real(np.fft.ifft2(new))
-            if not np.all(np.isfinite(hn)) or np.abs(hn).max() > max_growth * scale0:
-                err = DynamicsError(f"the Monge run blew up at t = {n * dt:.6g} (step {n}); "
-                                    f"last good state at t = {(n - 1) * dt:.6g} kept in err.state")
-                err.state = np.real(np.fft.ifft2(hhat))
-                raise err
-            hhat = new
-            if n % save_every == 0 or n == nsteps:
-                ts.append(n * dt)
-                hs.append(hn)
-                es.append(self.energy(hn))
+
+        def record(snap):
+            hn = np.real(np.fft.ifft2(snap.state))
+            ts.append(snap.t)
+            hs.append(hn)
+            es.append(self.energy(hn))
+
+        def blow_up(hhat):
+            largest = np.abs(np.real(np.fft.ifft2(hhat))).max()
+            if largest > max_growth * scale0:
+                return f"blew up (max |h| grew by {largest / scale0:.3g} > max_growth = {max_growth:g})"
+            return None
+
+        run = make_integrator(
+            "etdrk2", _FourierSplitting(self), np.fft.fft2(h), dt=dt,
+            options=StepperOptions(checkpoints=(CheckpointOptions(every=save_every, final=True, write=record),),
+                                   label="the Monge run"),
+            progress=TextProgress() if progress is True else (progress or None), check=blow_up,
+            failure_state=lambda snap: np.real(np.fft.ifft2(snap.state)))
+        run.run(nsteps)
         return MongeResult(np.array(ts), np.array(hs), np.array(es), p, nsteps)
 
     def mode_rate(self, mx: int = 1, my: int = 0, amplitude: float = 1e-6, t_end: float | None = None,
@@ -227,3 +226,21 @@ class MongeMembrane:
         c0 = np.sum(res.h[0] * h0)
         c1 = np.sum(res.h[-1] * h0)
         return float(np.log(c1 / c0) / res.t[-1]), lin
+
+
+class _FourierSplitting:
+    """The membrane as an exponential splitting of :mod:`symgeom.numerics.timestepping`: the state is
+    the Fourier transform of h, the linear part the diagonal rate -(kappa q^3 + gamma q)/(4 eta),
+    the rest (the nonlinear remainder of the generated force) dealiased by the 2/3 rule."""
+
+    def __init__(self, membrane: MongeMembrane):
+        self.membrane = membrane
+        self.rate = membrane.linear_rate(membrane.q)
+
+    def phi_functions(self, h):
+        return diagonal_phi_functions(self.rate, h)
+
+    def nonlinear(self, hhat, t):
+        m = self.membrane
+        heights = np.real(np.fft.ifft2(hhat))
+        return (np.fft.fft2(m.velocity(heights)) - self.rate * hhat) * m._dealias_mask

@@ -20,22 +20,20 @@ from ..numerics.spectral import chebyshev_differentiation, chebyshev_points
 if TYPE_CHECKING:  # pragma: no cover
     from .filament import FilamentParams
 
-__all__ = ["clenshaw_curtis", "straight_state", "beam_mode", "linear_beam_mode", "beam_eigenvalue", "graph_state",
-           "planar_from_angle", "END_KINDS"]
+__all__ = ["chebyshev_grid", "integration_matrix", "clenshaw_curtis", "straight_state", "beam_mode",
+           "linear_beam_mode", "beam_eigenvalue", "graph_state", "planar_from_angle", "END_KINDS",
+           "END_DERIVATIVE_ORDERS"]
 
 
-def _cheb(n: int, L: float):
+def chebyshev_grid(n: int, L: float):
+    """(s, D): the n Chebyshev points of [0, L] from s = 0 up, and the differentiation matrix d/ds there."""
     x = chebyshev_points(n)          # +1 .. -1
     s = (1 - x) * L / 2              # 0 .. L
     D = -(2.0 / L) * chebyshev_differentiation(n)
     return s, D
 
 
-def _fact(k):
-    return float(np.prod(np.arange(1, k + 1))) if k > 0 else 1.0
-
-
-def _integration(n: int, L: float) -> np.ndarray:
+def integration_matrix(n: int, L: float) -> np.ndarray:
     """Matrix Q with (Q f)(s_j) = int_0^{s_j} f ds on the Chebyshev points (exact for polynomials of
     degree < n; bounded norm, unlike powers of the differentiation matrix)."""
     x = chebyshev_points(n)
@@ -75,7 +73,7 @@ def clenshaw_curtis(n: int, L: float) -> np.ndarray:
 
 def straight_state(params: FilamentParams) -> np.ndarray:
     """The straight rod r = (0, 0, s) on the grid."""
-    s, _ = _cheb(params.n, params.L)
+    s, _ = chebyshev_grid(params.n, params.L)
     return np.array([np.zeros_like(s), np.zeros_like(s), s])
 
 
@@ -102,7 +100,8 @@ def beam_mode(kind: str, s: np.ndarray, L: float) -> tuple[np.ndarray, float]:
 END_KINDS = ("free", "clamped", "hinged")
 """End conditions of a linear beam: free (h'' = h''' = 0), clamped (h = h' = 0), hinged (h = h'' = 0)."""
 
-_BC_ORDERS = {"free": (2, 3), "clamped": (0, 1), "hinged": (0, 2)}
+END_DERIVATIVE_ORDERS = {"free": (2, 3), "clamped": (0, 1), "hinged": (0, 2)}
+"""The derivatives an end condition sets to zero (or prescribes), per end kind."""
 
 
 def _beam_matrix(ends, beta: float) -> np.ndarray:
@@ -114,7 +113,7 @@ def _beam_matrix(ends, beta: float) -> np.ndarray:
         return [trig[0], trig[1], (-1) ** k * np.exp(-x), np.exp(x - beta)]
     rows = []
     for kind, x in ((ends[0], 0.0), (ends[1], beta)):
-        rows += [jets(x, k) for k in _BC_ORDERS[kind]]
+        rows += [jets(x, k) for k in END_DERIVATIVE_ORDERS[kind]]
     return np.array(rows, dtype=float)
 
 
@@ -203,7 +202,7 @@ def graph_state(params: FilamentParams, x: np.ndarray, y: np.ndarray | None = No
     SymgeomError
         A slope |(x', y')| >= 1 somewhere: the shape is not a graph over the z axis.
     """
-    s, D = _cheb(params.n, params.L)
+    s, D = chebyshev_grid(params.n, params.L)
     x = np.asarray(x, dtype=float)
     y = np.zeros_like(s) if y is None else np.asarray(y, dtype=float)
     if x.shape != s.shape or y.shape != s.shape:
@@ -212,7 +211,7 @@ def graph_state(params: FilamentParams, x: np.ndarray, y: np.ndarray | None = No
     if not np.all(slope2 < 1):
         raise SymgeomError(f"graph_state: the slope reaches {np.sqrt(slope2.max()):.3g} >= 1; the shape is not a graph "
                            f"over the rod's axis (reduce the amplitude)")
-    return np.array([x, y, _integration(params.n, params.L) @ np.sqrt(1 - slope2)])
+    return np.array([x, y, integration_matrix(params.n, params.L) @ np.sqrt(1 - slope2)])
 
 
 def planar_from_angle(params: FilamentParams, theta: Callable) -> np.ndarray:
@@ -221,7 +220,7 @@ def planar_from_angle(params: FilamentParams, theta: Callable) -> np.ndarray:
     ``theta(s)`` is the tangent angle from the z axis; the integral is spectral (exact unit speed to
     rounding), which makes it the right initial state for tests of inextensibility.
     """
-    s, _ = _cheb(params.n, params.L)
-    Q = _integration(params.n, params.L)
+    s, _ = chebyshev_grid(params.n, params.L)
+    Q = integration_matrix(params.n, params.L)
     th = np.asarray(theta(s), dtype=float)
     return np.array([Q @ np.sin(th), np.zeros_like(s), Q @ np.cos(th)])

@@ -33,8 +33,8 @@ from typing import Callable, Mapping
 
 from .errors import SymgeomError
 
-__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Problem", "LoadReport", "load", "problems", "get",
-           "all_rows", "all_kernels", "evaluate", "ENTRY_POINT_GROUP"]
+__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Problem", "LoadReport", "load", "problems", "get",
+           "all_rows", "all_kernels", "all_figures", "evaluate", "ENTRY_POINT_GROUP"]
 
 ENTRY_POINT_GROUP = "symgeom.problems"
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -62,6 +62,26 @@ class Kernel:
     name: str
     build: Callable
     shipped: bool = False
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A figure a problem draws from its own results.
+
+    Parameters
+    ----------
+    name : str
+        File stem (``pearling`` -> ``pearling.png``), unique over the registered problems.
+    draw : callable
+        ``draw(figure_class) -> figure``: builds a matplotlib figure from ``figure_class``
+        (``matplotlib.figure.Figure``, never pyplot) with fixed size and content.
+    description : str
+        What it shows, with the review's figure label where there is one.
+    """
+
+    name: str
+    draw: Callable
+    description: str = ""
 
 
 @dataclass(frozen=True)
@@ -183,7 +203,7 @@ class Problem:
     checks : mapping or callable
         Ledger check functions by name.
     figures : tuple or callable
-        ``(name, callable)`` pairs drawing the problem's figures.
+        The problem's figures (:class:`Figure`).
     order : int
         Position in listings and in ``symgeom reproduce`` (then by id); symgeom's own problems
         follow the review's sections (10 ... 100), others default to 1000.
@@ -243,8 +263,8 @@ class Problem:
         return dict(self.checks() if callable(self.checks) else self.checks)
 
     def figure_list(self) -> tuple:
-        """``(name, draw)`` pairs."""
-        return tuple(self.figures() if callable(self.figures) else self.figures)
+        """The figures (:class:`Figure`; a callable ``figures`` is called)."""
+        return _tuple_of(self.figures, Figure, f"problem {self.id!r}: figures")
 
 
 @dataclass(frozen=True)
@@ -344,6 +364,18 @@ def all_rows() -> tuple:
                 raise RegistryError(f"duplicate reproduce row id {r.id!r} (problems {seen[r.id]} and {p.id})")
             seen[r.id] = p.id
             out.append(r)
+    return tuple(out)
+
+
+def all_figures() -> tuple:
+    """``(problem, figure)`` pairs of every registered problem; figure names unique."""
+    out, seen = [], {}
+    for p in problems():
+        for f in p.figure_list():
+            if f.name in seen:
+                raise RegistryError(f"figure {f.name!r} is drawn by two problems ({seen[f.name]} and {p.id})")
+            seen[f.name] = p.id
+            out.append((p, f))
     return tuple(out)
 
 

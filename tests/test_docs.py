@@ -72,7 +72,7 @@ def test_docs_check_command():
 
 
 def test_figures_referenced_exist():
-    for name in figures.FIGURES:
+    for name in figures.figure_names():
         assert (ROOT / "docs" / "figures" / f"{name}.png").exists(), name
 
 
@@ -302,7 +302,8 @@ def test_api_check_cli_exit_status(tmp_path, capsys):
 
 # --------------------------------------------------------------------------- figures: data
 def test_circlehelix_data():
-    d = figures.circlehelix_data(1.3)
+    from symgeom.problems.rft_filament.figures import circlehelix_data
+    d = circlehelix_data(1.3)
     c = d["corrected"]["r"]
     assert np.abs(c[-1] - c[0]).max() < 1e-9                               # closed
     centre = c[:-1].mean(axis=0)
@@ -314,25 +315,28 @@ def test_circlehelix_data():
 
 
 def test_twirling_data():
-    d = figures.twirling_data(n=32, points=51)
+    from symgeom.problems.twirling.figures import twirling_data
+    d = twirling_data(n=32, points=51)
     assert abs(d["onset"].omega_c - 8.8651357625) < 1e-8
     f = d["f"]
     assert abs(f[-1] - 1) < 1e-12 and abs(f[0]) < 1e-10                     # normalised; clamped base
 
 
 def test_growth_data_sign_follows_the_elastic_factor():
+    from symgeom.errors import SymgeomError
+    from symgeom.problems.tube.figures import growth_data
     from symgeom.stability.tube import elastic_factor
     for kind in ("pearling", "buckling"):
-        d = figures.growth_data(kind)
+        d = growth_data(kind)
         assert d["ylim"][1] > 0
         for c in d["curves"]:
             e = elastic_factor(c["qa"], c["pbar"])
             away = np.abs(e) > 1e-6
             assert np.all(np.sign(c["rate"][away]) == -np.sign(e[away]))
-    inf = [c for c in figures.growth_data("pearling")["curves"] if c["dashed"]][0]
+    inf = [c for c in growth_data("pearling")["curves"] if c["dashed"]][0]
     assert inf["pbar"] == 3.0 and abs(inf["rate"][0] - 1.0) < 1e-3        # -(1 - pbar)/2 at q -> 0
-    with pytest.raises(DocsError):
-        figures.growth_data("wrinkling")
+    with pytest.raises(SymgeomError, match="pearling"):
+        growth_data("wrinkling")
 
 
 # --------------------------------------------------------------------------- figures: drawing

@@ -66,7 +66,8 @@ def test_reproduce_all_rows(capsys):
 
 
 def test_figures_message_without_or_with_matplotlib(tmp_path):
-    from symgeom.reproduce.figures import curves, write_figures
+    from symgeom.problems.tube.figures import curves
+    from symgeom.reproduce.figures import write_figures
     c = curves("buckling")
     assert len(c) == 4 and all(len(x) == len(y) for _, x, y, _ in c)
     msg = write_figures(str(tmp_path))

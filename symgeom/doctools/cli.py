@@ -24,10 +24,11 @@ def add_arguments(p):
     a = sub.add_parser("api", help="write the API reference (docs/api) from the numpydoc docstrings")
     a.add_argument("--out", metavar="DIR", default="docs/api", help="target directory (default docs/api)")
     a.add_argument("--check", action="store_true", help="write nothing; exit 1 listing stale pages")
-    f = sub.add_parser("figures", help="redraw the review's figures (needs matplotlib)")
+    f = sub.add_parser("figures", help="redraw the registered problems' figures (needs matplotlib)")
     f.add_argument("--out", metavar="DIR", default="docs/figures", help="target directory (default docs/figures)")
-    from .figures import FIGURES
-    f.add_argument("--only", nargs="+", metavar="NAME", choices=FIGURES, help=f"only these ({', '.join(FIGURES)})")
+    from .figures import figure_names
+    names = figure_names()
+    f.add_argument("--only", nargs="+", metavar="NAME", choices=names, help=f"only these ({', '.join(names)})")
     c = sub.add_parser("check", help="check the links, anchors, quoted commands and paths of the docs and notebooks")
     c.add_argument("--root", metavar="DIR", default=".", help="repository root (default .)")
 

@@ -3,8 +3,8 @@ review (and of every registered problem), computed by symgeom's chain, next to t
 states.  ``--only`` takes a problem id (``symgeom problems list``) or a row-id prefix.
 
 Prints a table (id, quantity, review value, computed, rel_diff, status, seconds); ``--json``
-prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes the pearling
-and buckling growth-rate figures (needs matplotlib: the ``plot`` extra).
+prints ``{"results": [...], "total_seconds": ...}``.  ``--figures DIR`` also writes the registered
+problems' figures (the review's, e.g. pearling and buckling; needs matplotlib: the ``plot`` extra).
 
 Exit status: 0 when every row computed (``agrees``, ``differs`` or ``new``: a value that differs
 from the review's is a result); 1 when any row has status ``error`` (every row is still reported;
@@ -23,7 +23,7 @@ from .rows import evaluate, select
 
 def add_arguments(p):
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--figures", metavar="DIR", help="write the growth-rate figures into DIR (needs matplotlib)")
+    p.add_argument("--figures", metavar="DIR", help="write the registered figures into DIR (needs matplotlib)")
     p.add_argument("--only", metavar="PREFIX", help="only the rows of the problem PREFIX, or whose id starts with PREFIX")
 
 

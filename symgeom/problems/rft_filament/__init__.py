@@ -16,6 +16,11 @@ def _scene_objects():
     return (FILAMENT,)
 
 
-PROBLEM = Problem(id="rft_filament", title="equations of motion of an inextensible Kirchhoff rod in RFT",
+def _figures():
+    from .figures import FIGURES
+    return FIGURES
+
+
+PROBLEM = Problem(id="rft_filament", figures=_figures, title="equations of motion of an inextensible Kirchhoff rod in RFT",
                   order=20, reference="Sec. III A-E", scene_objects=_scene_objects,
                   kernels=(Kernel("filament_rft", filament_spec, shipped=True),))

@@ -21,6 +21,17 @@ def _scene_objects():
     return (TUBE,)
 
 
-PROBLEM = Problem(id="tube", title="pearling and buckling instabilities of a tubular membrane",
+def _figures():
+    from .figures import FIGURES
+    return FIGURES
+
+
+def _audit_checks():
+    from .audit import CHECKS
+    return CHECKS
+
+
+PROBLEM = Problem(id="tube", figures=_figures, title="pearling and buckling instabilities of a tubular membrane",
                   order=100, reference="Sec. IV E", rows=ROWS, models=_scene_models, scene_objects=_scene_objects,
-                  kernels=(Kernel("tube", tube_spec, shipped=True),))
+                  kernels=(Kernel("tube", tube_spec, shipped=True),),
+                  checks=_audit_checks)

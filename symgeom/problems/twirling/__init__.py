@@ -15,5 +15,16 @@ def _scene_models():
     return MODELS
 
 
-PROBLEM = Problem(id="twirling", title="twirling and whirling of a motor-driven elastic filament",
-                  order=40, reference="Sec. III F", rows=ROWS, models=_scene_models)
+def _figures():
+    from .figures import FIGURES
+    return FIGURES
+
+
+def _audit_checks():
+    from .audit import CHECKS
+    return CHECKS
+
+
+PROBLEM = Problem(id="twirling", figures=_figures, title="twirling and whirling of a motor-driven elastic filament",
+                  order=40, reference="Sec. III F", rows=ROWS, models=_scene_models,
+                  checks=_audit_checks)

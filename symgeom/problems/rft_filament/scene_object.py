@@ -23,10 +23,14 @@ def analyse_filament(c: PlanContext) -> str:
     base = s.boundary.get("base", "clamped")
     w0 = p.get("omega0", 0.0)
     if s.question == "stability":
-        if not w0 > 0:
-            raise SceneError("parameters.omega0: a filament stability scene is the twirling problem and needs a "
-                             "motor rate omega0 > 0 (Sec. III F)")
-        model = "filament.twirling"
+        compressed = p.get("compression", 0.0) > 0
+        if w0 > 0 and compressed:
+            raise SceneError("parameters: a filament stability scene is either twirled (omega0) or compressed "
+                             "(compression), not both: no model carries the two together")
+        if not (w0 > 0 or compressed):
+            raise SceneError("parameters: a filament stability scene needs a motor rate omega0 > 0 (twirling, Sec. "
+                             "III F) or a compressive end load compression > 0 (Euler buckling)")
+        model = "filament.twirling" if w0 > 0 else "filament.buckling"
     elif s.question == "dynamics":
         flows = [k for k in ("shear_rate", "strain_rate") if k in p]
         if w0 > 0:
@@ -125,6 +129,15 @@ def analyse_filament(c: PlanContext) -> str:
             c.term("twist", "dropped", why, coupling, bool(coupling is not None and coupling >= DROP / FLAG))
         c.options["base"] = base
         c.options["tip"] = s.boundary.get("tip", "free")
+        if model == "filament.buckling":
+            P, euler = p["compression"], math.pi**2 * A / L**2
+            c.scale("Euler load (hinged ends)", "P_E", euler, "N", "pi^2 A/L^2")
+            ratio = c.scale("load over the Euler load", "P/P_E", P / euler, "", "compression L^2/(pi^2 A)")
+            c.term("compression", "kept", f"end load P = {format_ratio(P)} N, P/P_E = {format_ratio(ratio)} (P_E = "
+                   "pi^2 A/L^2): the straight rod buckles above the critical load of its ends", ratio, False)
+            c.term("ends", "constraint", f"the load acts through the supports: base {base} and tip "
+                   f"{c.options['tip']} held, the tip sliding along the axis", None, False)
+            c.options["tip_slides"] = True
         if model == "filament.relaxation" and tip_slides(base, c.options["tip"]):
             c.term("ends", "constraint", f"base {base} and tip {c.options['tip']} both pinned: an inextensible rod held "
                    "at both ends a fixed distance apart cannot straighten (a bent shape is shorter end to end than L, "
@@ -180,6 +193,7 @@ FILAMENT = SceneObject(
         "zeta_par": (VISCOSITY, "+", "parallel RFT drag per length"),
         "zeta_r": (VISCOSITY * _L ** 2, "+", "rotational drag per length"),
         "omega0": (_T ** -1, "0+", "motor rotation rate (twirling)"),
+        "compression": (ENERGY / _L, "+", "compressive end load P applied through the supports (Euler buckling)"),
         "omega": (_T ** -1, "+", "driving angular frequency (driven filament)"),
         "amplitude": (_L, "+", "driving amplitude or initial deflection"),
         "shear_rate": (_T ** -1, "+", "background simple shear u = shear_rate z e_x (the rod starts along z)"),

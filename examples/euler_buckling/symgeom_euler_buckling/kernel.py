@@ -2,37 +2,47 @@
 
 :func:`module_spec` turns the derived determinants (:func:`~symgeom_euler_buckling.derivation.characteristic_determinant`)
 into a :class:`symgeom.codegen.ModuleSpec`, one function ``determinant_<left>_<right>(p=...)`` per end
-pair of :data:`~symgeom_euler_buckling.derivation.END_PAIRS`.  :func:`generated_kernel` renders it with
-:func:`symgeom.codegen.render_module` into the user cache (``$SYMGEOM_CACHE``, else the platform's
-user cache directory: :func:`symgeom.codegen.user_generated_dir`), never into site-packages, under
-the file name ``euler_buckling_<spec signature>.py``, and imports it with :func:`symgeom.codegen.load`.
-A second call finds the file by its signature and renders nothing.
+pair of :data:`KERNEL_PAIRS`.  The kernel is fetched through symgeom's generic kernel cache
+(:mod:`symgeom.codegen.cache`): :func:`recipe` is the :class:`~symgeom.codegen.cache.Recipe` naming the
+module and its build function, :func:`generated_kernel` asks a
+:class:`~symgeom.codegen.cache.KernelCache` for it.  The cache renders the module into its directory
+(``$SYMGEOM_CACHE``, else the platform's user cache directory) as ``euler_buckling_<spec signature>.py``
+and records which signature the recipe produced, so that a second request neither derives nor renders
+(status ``hit``, ``derived`` false).  The scene model (:mod:`symgeom_euler_buckling.scene`) gets the same
+module from the cache a scene run passes it.
 
 Examples
 --------
 >>> import tempfile
 >>> with tempfile.TemporaryDirectory() as tmp:
 ...     first, again = generated_kernel(tmp), generated_kernel(tmp)
-...     print(first.status, again.status, round(float(first.module.determinant_clamped_free(p=1.0)), 12))
-miss hit 0.540302305868
+...     print(first.status, first.derived, again.status, again.derived,
+...           round(float(again.module.determinant_clamped_free(p=1.0)), 12))
+miss True hit False 0.540302305868
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import lru_cache
+import hashlib
 from pathlib import Path
 
-from symgeom.codegen import (FunctionSpec, Input, ModuleSpec, Output, installed_location, load, render_module,
-                             user_generated_dir)
-from symgeom.codegen.render import WriteError, provenance, write_atomic
+from symgeom.codegen import FunctionSpec, Input, ModuleSpec, Output, installed_location
+from symgeom.codegen.cache import KernelCache, KernelCacheError, Recipe
 
 from .derivation import END_PAIRS, LOAD, characteristic_determinant
 
-__all__ = ["MODULE", "module_spec", "function_name", "GeneratedKernel", "generated_kernel"]
+__all__ = ["MODULE", "KERNEL_PAIRS", "module_spec", "build_spec", "derivation_digest", "recipe", "function_name",
+           "kernel_from", "generated_kernel"]
 
 #: the name of the generated module
 MODULE = "euler_buckling"
+
+#: the end pairs (end at xi = 0, end at xi = 1) the kernel carries: the rows' pairs and their mirror
+#: images, each with its own determinant (the scene's base may be the free or hinged end of a pair)
+KERNEL_PAIRS = END_PAIRS + (("free", "clamped"), ("hinged", "clamped"))
+
+# the files whose content the generated module depends on (beyond symgeom itself)
+_SOURCES = ("derivation.py", "kernel.py")
 
 
 def function_name(left: str, right: str) -> str:
@@ -40,7 +50,6 @@ def function_name(left: str, right: str) -> str:
     return f"determinant_{left}_{right}"
 
 
-@lru_cache(maxsize=1)
 def module_spec() -> ModuleSpec:
     """The ModuleSpec of the kernel: D(p) of every end pair, derived (the expensive, symbolic step).
 
@@ -57,55 +66,77 @@ def module_spec() -> ModuleSpec:
                      summary=f"Characteristic determinant of Euler buckling, {left}-{right} ends.",
                      equation="not in the review; A h'''' + P h'' = 0",
                      notes="Its lowest positive root is the critical load P_c L^2/A.")
-        for left, right in END_PAIRS)
+        for left, right in KERNEL_PAIRS)
     return ModuleSpec(MODULE, "Characteristic determinants of Euler buckling of an elastic filament.", functions,
                       section="beyond the review (problem euler_buckling of the package symgeom-euler-buckling)",
                       description="Generated from the linearized statics of an inextensible Kirchhoff rod under an "
                                   "axial end load P (symgeom_euler_buckling.derivation); p = P L^2/A.")
 
 
-@dataclass(frozen=True)
-class GeneratedKernel:
-    """A rendered and imported kernel: its file, whether it was rendered now (``miss``) or found
-    (``hit``), and the module."""
+def build_spec(derivation: str = "") -> ModuleSpec:
+    """The recipe's build function, ``build(**options) -> ModuleSpec``.
 
-    path: Path
-    signature: str
-    status: str
-    module: object = field(compare=False, repr=False)
+    ``derivation`` (:func:`derivation_digest`) is not used to build: it is in the recipe's options
+    only so that the cache's key changes when this package's derivation changes.
+    """
+    return module_spec()
 
 
-def generated_kernel(directory=None) -> GeneratedKernel:
-    """Render the kernel into ``directory`` unless it is there already, and import it.
+def derivation_digest() -> str:
+    """First 16 hex digits of the SHA-256 of the package's derivation and kernel sources.
+
+    The cache's fingerprint covers symgeom's own sources and the source of the build function, not
+    the modules the build function calls; the digest in the recipe's options stands for those.
+    """
+    h = hashlib.sha256()
+    here = Path(__file__).resolve().parent
+    for name in _SOURCES:
+        h.update(name.encode() + b"\0" + (here / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def recipe() -> Recipe:
+    """The kernel as a :class:`symgeom.codegen.cache.Recipe` (module, options, build function)."""
+    return Recipe(MODULE, (("derivation", derivation_digest()),), build_spec)
+
+
+def kernel_from(cache: KernelCache):
+    """The kernel from ``cache`` (a :class:`symgeom.codegen.cache.KernelCache`).
+
+    Returns
+    -------
+    symgeom.codegen.cache.CachedModule
+        ``module`` (the imported module), ``path``, ``status`` (``hit``/``miss``), ``derived``.
+
+    Raises
+    ------
+    symgeom.codegen.cache.KernelCacheError
+        If the cache directory is inside site-packages or the installed symgeom (the cache itself
+        refuses only the repository's ``generated/``), or cannot be written.
+    """
+    where = installed_location(cache.directory)
+    if where is not None:
+        raise KernelCacheError(f"refusing to write the {MODULE} kernel into {cache.directory}: it is inside {where}, "
+                               "an installed location; set SYMGEOM_CACHE to another directory")
+    return cache.get(recipe())
+
+
+def generated_kernel(directory=None):
+    """The kernel from a :class:`~symgeom.codegen.cache.KernelCache` on ``directory``.
 
     Parameters
     ----------
     directory : path, optional
-        Default :func:`symgeom.codegen.user_generated_dir` (``$SYMGEOM_CACHE`` or the user cache).
+        Default: the cache's default (``$SYMGEOM_CACHE`` or the user cache directory).
 
     Returns
     -------
-    GeneratedKernel
+    symgeom.codegen.cache.CachedModule
 
     Raises
     ------
-    symgeom.codegen.render.WriteError
-        If ``directory`` is inside site-packages or the installed symgeom, or cannot be written.
+    symgeom.codegen.cache.KernelCacheError
+        If ``directory`` is inside site-packages or the installed symgeom, is the repository's
+        ``generated/``, or cannot be written.
     """
-    out = Path(directory).expanduser() if directory is not None else user_generated_dir()
-    where = installed_location(out)
-    if where is not None:
-        raise WriteError(f"refusing to write the {MODULE} kernel into {out.resolve()}: it is inside {where}, an "
-                         "installed location; set SYMGEOM_CACHE to another directory")
-    spec = module_spec()
-    signature = spec.signature()
-    stem = f"{MODULE}_{signature}"
-    path = out / f"{stem}.py"
-    status = "hit"
-    if not (path.is_file() and provenance(path.read_text(encoding="utf-8")).get("spec signature") == signature):
-        write_atomic(out, path.name, render_module(spec))
-        status = "miss"
-    module = load(stem, out)
-    if module.SIGNATURE != signature:
-        raise WriteError(f"{path} has the signature {module.SIGNATURE}, expected {signature}; delete it")
-    return GeneratedKernel(path.resolve(), signature, status, module)
+    return kernel_from(KernelCache(directory))

@@ -1,7 +1,8 @@
 """The reproduce rows: critical loads found as roots of the generated determinants, against closed forms.
 
-Each row evaluates the generated kernel (:func:`~symgeom_euler_buckling.kernel.generated_kernel`,
-rendered into the user cache on first use and shared by the rows of one run through ``ctx``),
+Each row evaluates the generated kernel (:func:`~symgeom_euler_buckling.kernel.generated_kernel`, from
+symgeom's kernel cache: derived and rendered on first use, found by its recipe later; shared by the
+rows of one run through ``ctx``),
 scans D(p) for its first sign change above p = 0 and refines it with Brent's method.  The values
 it is compared with are the classical ones (Euler 1744; Timoshenko & Gere, *Theory of Elastic
 Stability*, 2nd ed. 1961, ch. 2), written down here, not computed by symgeom: P_c L^2/A = pi^2
@@ -22,6 +23,7 @@ True
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -83,7 +85,7 @@ def _compute(left: str, right: str):
             kernel = ctx["euler_buckling.kernel"] = generated_kernel()
         name = function_name(left, right)
         value = critical_load(getattr(kernel.module, name))
-        return Computed(value, f"lowest root of the generated {name}(p) ({kernel.path.name}, {kernel.status})")
+        return Computed(value, f"lowest root of the generated {name}(p) ({Path(kernel.path).name}, {kernel.status})")
     return compute
 
 

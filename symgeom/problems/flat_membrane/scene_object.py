@@ -35,16 +35,23 @@ def stretching_constraint(c: PlanContext, L, what):
     c.term("stretching", "constraint", reason, r, r >= DROP / FLAG)
 
 
-def spontaneous_curvature_term(c: PlanContext, length, what):
-    """Spontaneous curvature: no scene model carries it; dropped when c0 * length < DROP."""
+def spontaneous_curvature_term(c: PlanContext, length, what, carried_by=None, effect=""):
+    """Spontaneous curvature: dropped when |c0| length < DROP; else kept when the model ``carried_by``
+    carries it (option ``spontaneous``), an error otherwise (no model would honour it)."""
     if "spontaneous" not in c.scene.energy:
         return
     c0 = abs(c.p.get("c0", 0.0))
     r = c.scale("spontaneous curvature ratio", f"c0 {what}", c0 * length, "", f"|c0| {what}")
-    if r >= DROP:
+    if r < DROP and not (c.keep_all and carried_by):
+        c.terms.append(dropped_term("spontaneous", r, f"|c0| {what}"))
+        c.options["spontaneous"] = False
+        return
+    if not carried_by:
         raise SceneError(f"parameters.c0: |c0| {what} = {format_ratio(r)} >= {DROP:g}: spontaneous curvature matters and no "
-                         f"scene model carries it")
-    c.terms.append(dropped_term("spontaneous", r, f"|c0| {what}"))
+                         f"model of this scene carries it")
+    c.term("spontaneous", "kept", f"|c0| {what} = {format_ratio(r)}" + (" >= 0.1" if r >= DROP else ", keep-all: forced")
+           + (f": {effect}" if effect else "") + f" (model {carried_by})", r, False)
+    c.options["spontaneous"] = True
 
 
 def membrane_thermal_term(c: PlanContext, L):
@@ -98,7 +105,11 @@ def analyse_flat_membrane(c: PlanContext) -> str:
             c.terms.append(dropped_term("tension", r, "gamma/(kappa q^2)"))
             c.options["tension"] = False
     stretching_constraint(c, Lbox, "box" if "L" in p else "2 pi/q_min")
-    spontaneous_curvature_term(c, 1 / qmin, "/q_min")
+    if model == "membrane.ripple":
+        spontaneous_curvature_term(c, 1 / qmin, "/q_min", carried_by=model,
+                                   effect="on a flat membrane it acts as the extra tension kappa c0^2/2")
+    else:
+        spontaneous_curvature_term(c, 1 / qmin, "/q_min")
     if "eta_s" in p:
         r = c.scale("l_SD q", "l_SD q", p["eta_s"] / eta * qmax, "", "at the largest q")
         c.term("membrane-viscosity", "dropped", f"l_SD q = {format_ratio(r)}, but with no tangential flow at linear order it "

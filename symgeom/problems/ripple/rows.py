@@ -20,4 +20,17 @@ def _rate(ctx):
                                  "factor i (incompressibility) and p^+- the factor e^(iqx -+ qz)")
 
 
-ROWS = (Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _rate, "symgeom.stability.ripple"),)
+def _spontaneous_tension(ctx):
+    import sympy as sp
+
+    from .derivation import spontaneous_ripple
+    d = spontaneous_ripple()
+    R = d.ripple
+    extra = sp.cancel((d.rate - d.rate.subs(d.c0, 0)) / (-R.kappa * d.c0**2 * R.q / (4 * R.eta)))
+    return Computed(extra, "the extra tension on a flat membrane in units of kappa c0^2, from the normal force of "
+                           "(kappa/2)(2H - c0)^2 + gamma by Guven's method on the Monge chart, linearized")
+
+
+ROWS = (Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _rate, "symgeom.stability.ripple"),
+        Row("ripple.spontaneous_tension", "extra tension of spontaneous curvature on a flat membrane / (kappa c0^2)",
+            None, _spontaneous_tension, "symgeom.problems.ripple.derivation"))

@@ -41,23 +41,36 @@ def run_ripple(plan, ctx) -> ModelOutput:
 
     The rate -(kappa q^3 + gamma q)/(4 eta) is the one derived by
     :class:`symgeom.stability.ripple.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
-    drops the tension).  Returns rates and relaxation times per q, and the crossover q_c = sqrt(gamma/kappa).
+    drops the tension); with the spontaneous curvature kept, the one derived from the energy
+    (kappa/2)(2H - c0)^2 + gamma by :mod:`symgeom.problems.ripple.derivation`.  Returns rates and relaxation times per q, and the crossover q_c = sqrt(gamma/kappa).
     """
     import sympy as sp
 
     from ...stability.ripple import RippleDerivation
-    R = RippleDerivation()
     tension = tension_kept(plan)
+    spontaneous = bool(plan.options.get("spontaneous", False))
     kappa, eta = parameter(plan, "kappa"), parameter(plan, "eta")
     gamma = parameter(plan, "gamma", 0.0) if tension else 0.0
-    f = sp.lambdify((R.q, R.kappa, R.gamma, R.eta), R.rate, "numpy")
+    c0 = parameter(plan, "c0", 0.0) if spontaneous else 0.0
+    if spontaneous:
+        from .derivation import spontaneous_ripple
+        derived = spontaneous_ripple()
+        R, rate_expr = derived.ripple, derived.rate
+        f = sp.lambdify((R.q, R.kappa, R.gamma, R.eta, derived.c0), rate_expr, "numpy")
+    else:
+        R = RippleDerivation()
+        rate_expr = R.rate
+        f = sp.lambdify((R.q, R.kappa, R.gamma, R.eta), rate_expr, "numpy")
     q = _q_values(plan)
-    rate = np.asarray(f(q, kappa, gamma, eta), dtype=float) * np.ones_like(q)
-    summary = json_values(rate_formula=str(R.rate), q=[float(x) for x in q], rates=[float(x) for x in rate],
+    values = (q, kappa, gamma, eta, c0) if spontaneous else (q, kappa, gamma, eta)
+    rate = np.asarray(f(*values), dtype=float) * np.ones_like(q)
+    effective = gamma + kappa * c0**2 / 2
+    summary = json_values(rate_formula=str(rate_expr), q=[float(x) for x in q], rates=[float(x) for x in rate],
                   relaxation_times=[float(-1 / x) for x in rate], slowest_rate=float(rate.max()),
-                  tension=tension, gamma=gamma,
-                  q_crossover=math.sqrt(gamma / kappa) if gamma > 0 else "inf",
-                  note="hdot/h = -(kappa q^3 + gamma q)/(4 eta) (Sec. IV D); relaxation time -1/rate")
+                  tension=tension, gamma=gamma, spontaneous=spontaneous, c0=c0, effective_tension=effective,
+                  q_crossover=math.sqrt(effective / kappa) if effective > 0 else "inf",
+                  note="hdot/h = -(kappa q^3 + (gamma + kappa c0^2/2) q)/(4 eta) (Sec. IV D; c0 through the "
+                       "derived force of (kappa/2)(2H - c0)^2); relaxation time -1/rate")
     arrays = {"q": q, "rate": rate}
 
     def fig(plt):
@@ -71,7 +84,7 @@ def run_ripple(plan, ctx) -> ModelOutput:
 
 
 MODELS = (
-    Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L"), run_ripple,
+    Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L", "c0"), run_ripple,
           "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), plan_requires=("kappa", "eta"), boundaries=(("periodic",),),
           check=_check_ripple),
 )

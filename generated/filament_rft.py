@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 40ad0497a4e32bb066fa12906d8ed037e75d19fe74ac934774f0d3200eeabb14
-# content signature: 37b0ad720518b478c1cfd7696823bda932474ea32ab7fcdaa0dbea6cdebfe3aa
+# spec signature: b96410d22681c4180df2d989961df2f6ced02f711ae8e0552c5f7944fc1acc3e
+# content signature: e468b6654d6bd856f21fb257c33d549c11ad4415e647f76b40711ffe7b976672
 """Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
 
 Right-hand-side pieces of the equations of motion of an inextensible, twistable Kirchhoff rod
@@ -40,8 +40,10 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy and the shared runtime
-``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
+use the principal branch of the square root.
+
+This module imports numpy and the shared runtime ``symgeom.generated.runtime`` only
+(numba lazily, for the ``*_fast`` functions, if installed).
 """
 
 import numpy as np
@@ -50,7 +52,7 @@ from symgeom.generated import runtime as _rt
 
 __all__ = ["elastic_force", "ElasticForce", "elastic_force_fast", "velocity", "Velocity", "velocity_fast", "tension_coefficients", "TensionCoefficients", "tension_coefficients_fast", "spin_rate", "spin_rate_fast", "twist_rate", "twist_rate_fast", "rft_rhs", "RFTRightHandSide", "rft_rhs_fast", ]
 
-SIGNATURE = "40ad0497a4e32bb066fa12906d8ed037e75d19fe74ac934774f0d3200eeabb14"
+SIGNATURE = "b96410d22681c4180df2d989961df2f6ced02f711ae8e0552c5f7944fc1acc3e"
 
 # ---------------------------------------------------------------------------------------------
 # elastic_force: rhs, eq. F; signature 3b1e1e6ff9af58ffdb2310c14db2443896a349e287ee93ae75f869680a5af58b

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 0c6877bf8d647f0dd743c841dafd4af0ac301a18a93ef15b73b52c22b7bf849f
-# content signature: 39e987701ad9b22166fd5366f2cf6b80ae2e64d63209263cef377d9d65b7a4c6
+# spec signature: 645a75fe5df3d81c8023271ad7a56948d52b5ebae6c144a3fe1473af1bef5d1a
+# content signature: 7c293554b2cdf2549cc924bf6982ce9d4ea9626f05fdd4d1c2f57dd333bc673f
 """Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z),
@@ -44,8 +44,10 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy and the shared runtime
-``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
+use the principal branch of the square root.
+
+This module imports numpy and the shared runtime ``symgeom.generated.runtime`` only
+(numba lazily, for the ``*_fast`` functions, if installed).
 """
 
 import numpy as np
@@ -54,7 +56,7 @@ from symgeom.generated import runtime as _rt
 
 __all__ = ["bending_force_normal", "bending_force_normal_fast", "tension_force_normal", "tension_force_normal_fast", "mean_curvature", "mean_curvature_fast", "gaussian_curvature", "gaussian_curvature_fast", "sqrt_g", "sqrt_g_fast", "membrane_forces", "MembraneForces", "membrane_forces_fast", ]
 
-SIGNATURE = "0c6877bf8d647f0dd743c841dafd4af0ac301a18a93ef15b73b52c22b7bf849f"
+SIGNATURE = "645a75fe5df3d81c8023271ad7a56948d52b5ebae6c144a3fe1473af1bef5d1a"
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d63fd599f6176331d93798f51625a6c743d2f5e61fe936540a4d62eb09766d45

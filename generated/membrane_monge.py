@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 6ed573e8cbaf17f26d91ee0c3c2325729fde5fe8c6055a4dff1bc4c92987f473
-# content signature: d7257b992c92780356b950fc4742f9f161056105ebf5f20379ef348dc0e0bca2
+# spec signature: 5c5a4c3f11943970d6295e5d8d5a1d9866645ff1aff762bf4e82ad9deccc9222
+# content signature: 825d468948e5a795818fa266bcc4f03c993f57054bb4c04dd7125b8b1fc0fc3d
 """Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a Monge patch z = h(x, y), derived from symgeom.geometry
@@ -43,8 +43,10 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy and the shared runtime
-``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
+use the principal branch of the square root.
+
+This module imports numpy and the shared runtime ``symgeom.generated.runtime`` only
+(numba lazily, for the ``*_fast`` functions, if installed).
 """
 
 import numpy as np
@@ -53,7 +55,7 @@ from symgeom.generated import runtime as _rt
 
 __all__ = ["bending_force_normal", "bending_force_normal_fast", "tension_force_normal", "tension_force_normal_fast", "mean_curvature", "mean_curvature_fast", "gaussian_curvature", "gaussian_curvature_fast", "sqrt_g", "sqrt_g_fast", "membrane_forces", "MembraneForces", "membrane_forces_fast", ]
 
-SIGNATURE = "6ed573e8cbaf17f26d91ee0c3c2325729fde5fe8c6055a4dff1bc4c92987f473"
+SIGNATURE = "5c5a4c3f11943970d6295e5d8d5a1d9866645ff1aff762bf4e82ad9deccc9222"
 
 # ---------------------------------------------------------------------------------------------
 # bending_force_normal: pointwise, eq. fmembrane; signature d40cec9e70a2999bcce6127515c7cec57a3948882bf5efa89019860a14ab7cb0

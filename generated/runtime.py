@@ -1,6 +1,6 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template runtime.j2
-# source: symgeom/codegen/runtime.py (sha256 cdc9fab7d05d7cc9b2deb3620181b3ef8c04706142fbc481f384a778eda8b63f)
+# source: symgeom/codegen/runtime.py (sha256 c2052b855905845d71484981071d1399d18887870ec1fa2cbc4f76c4f00c01ea)
 """The shared runtime of the generated modules, ``symgeom.generated.runtime``.
 
 Every module that ``symgeom generate`` writes contains only its kernels; what they share lives
@@ -216,12 +216,14 @@ def piecewise(arrays, pieces):
         if out.shape != shape:
             out = np.array(np.broadcast_to(out, shape))
     else:
-        full = [np.broadcast_to(a, shape) for a in arrays]
+        full = [a if np.shape(a) == shape else np.broadcast_to(a, shape) for a in arrays]
         out = np.empty(shape)
         todo = np.ones(shape, dtype=bool)
         for when, kernel in pieces:
-            take = todo & when
+            take = todo if when is True else todo & when
             if take.any():
                 out[take] = kernel(*(a[take] for a in full))
-            todo &= ~take
+                if when is True:
+                    break
+                todo &= ~take
     return out if out.ndim else float(out)

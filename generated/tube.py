@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
-# provenance: symgeom 0.1.0, SymPy 1.14.0, template tube_module.j2
-# spec signature: 14a45d1fd002a008a5c1936cf6d445806aa72f644afee10e8379eb8aee6715bd
-# content signature: 2d688ad7928ba4d8d70551bbf28935b215330019e6ccc1c25ff4ff8d9707d1b7
+# provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
+# spec signature: d9c99913da60f1b848e24230d2e514b63e0946d51eef811434c37b5ee1e59b81
+# content signature: d9cc3f13ce0488de91f8dc065cf3d80aba1cdd7cdac3dbca045bb2ffe5b3d0b7
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -19,6 +19,12 @@ dynamical_factor_parts
 growth_rate_kernel
     Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived by
     symgeom.stability.tube_linear. Eq. (polygrowth).
+dynamical_factor
+    Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14. Eq. ((unlabelled,
+    after gispk)).
+growth_rate
+    Growth rate lambda mu a^2/kappa of the tube, with lsd_over_a = numpy.inf allowed. Eq.
+    (polygrowth).
 
 Conventions
 -----------
@@ -27,8 +33,14 @@ arrays (any shape), converts them to float64, or to complex128 if any is complex
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass
 ``check_finite=True`` to get a ValueError naming the offending arguments instead.  Complex inputs
-use the principal branch of the square root.  This module imports numpy, scipy.special and the shared runtime
-``symgeom.generated.runtime`` only (numba lazily, for the ``*_fast`` functions, if installed).
+use the principal branch of the square root.
+
+Functions with pieces take real arguments (array_like, positionally or by keyword) that broadcast
+against each other, check their domain (ValueError naming the condition) and evaluate each point
+by the first piece whose condition holds there; 0-d arguments give a float.
+
+This module imports numpy, scipy.special and the shared runtime ``symgeom.generated.runtime`` only
+(numba lazily, for the ``*_fast`` functions, if installed).
 """
 
 import numpy as np
@@ -36,12 +48,12 @@ from scipy import special
 
 from symgeom.generated import runtime as _rt
 
-__all__ = ["dynamical_factor", "growth_rate", "dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", ]
+__all__ = ["dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", "dynamical_factor", "growth_rate", ]
 
-SIGNATURE = "14a45d1fd002a008a5c1936cf6d445806aa72f644afee10e8379eb8aee6715bd"
+SIGNATURE = "d9c99913da60f1b848e24230d2e514b63e0946d51eef811434c37b5ee1e59b81"
 
 # ---------------------------------------------------------------------------------------------
-# dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 62a7ec4b8bdd8c006a94819b66f753bda8a9b8d62950c81341f6b21af7f764e2
+# dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 26075b59f23af7615f01451581d0b2759b114e880c67c5869ec478e4774d9650
 # flops per point: add 9, mul 21, div 0, sqrt 0, call 0; total 30; 7 common subexpressions
 
 class DynamicalFactorParts(tuple):
@@ -132,7 +144,7 @@ def dynamical_factor_parts(*, x, i0, i1, k0, k1, check_finite=False):
     return DynamicalFactorParts(_rt.finish(-2*_c0 - _c2 + _c3*x, _shape, _dtype, False), _rt.finish(2*_c4 + _c5*x - _c6*x, _shape, _dtype, False), _rt.finish(2*x*(-_c0*_c5 - _c0*_c6 - _c1*_c4 - _c2*_c5 - _c3*_c4 + _c3*_c6*x), _shape, _dtype, False), )
 
 # ---------------------------------------------------------------------------------------------
-# growth_rate_kernel: pointwise, eq. polygrowth; signature 63a8eb09d2f716be481ea567d856f0e167885d6e1065570b0d98ef334fa8539e
+# growth_rate_kernel: pointwise, eq. polygrowth; signature c932342aa5108fa313688ddfc3068a8418e50a377e855e587c02241c1090f7c8
 # flops per point: add 4, mul 7, div 1, sqrt 0, call 0; total 12; 0 common subexpressions
 
 _ARGS_growth_rate_kernel = ("x", "pbar", "Lambda_a", "inv_l", )
@@ -181,57 +193,159 @@ def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
         "growth_rate_kernel", _ARGS_growth_rate_kernel, (x, pbar, Lambda_a, inv_l, ), check_finite)
     return _rt.finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
 
+# ---------------------------------------------------------------------------------------------
+# dynamical_factor: piecewise, eq. (unlabelled, after gispk); signature e8efd4e6e0e9300de8c72f99e4b17870571e4d1cf93a893af46e0aa5a6abe70d
+# piece 0 (qa <= 2.0): add 7, mul 21, div 1, call 6; 12 common subexpressions
+# piece 1 (qa < 30.0): add 9, mul 21, div 1, call 4; 12 common subexpressions
+# piece 2 (otherwise): mul 2, div 1, call 1; 1 common subexpressions
 
-# ------------------------------------------------------------------------------------------------
-# Layout of the numerically robust evaluation (the expressions above are generated; the series
-# coefficients below were computed in exact rational arithmetic by symgeom.stability.tube).
-
-SMALL_X = 2.0
-LARGE_X = 30.0
-#: N_I = x sum_k NI_SERIES[k] y^k, y = x^2/4 (small-x branch; removes the cancellation in N_I)
+#: N_I = x sum_k NI_SERIES[k] y^k, y = x^2/4 (small-x piece; removes the cancellation in N_I);
+#: exact coefficients from symgeom.stability.tube
 NI_SERIES = np.array([0.0, -0.5, -0.3333333333333333, -0.10416666666666667, -0.019444444444444445, -0.0024305555555555556, -0.00021825396825396825, -1.4777612433862434e-05, -7.818842557599171e-07, -3.323008086979648e-08, -1.1595436850801342e-09, -3.382002414817058e-11, -8.368591236233711e-13, -1.779037252600704e-14, -3.2843764663397607e-16, -5.315118165393586e-18, -7.601783765960838e-20, -9.678196924255697e-22, -1.1039168725727534e-23, -1.1345812301442187e-25, -1.0561801641156351e-27, -8.946980729078727e-30, -6.926279077331627e-32, -4.919232299241213e-34, -3.2167501643733844e-36, -1.9430566821288934e-38, -1.0874720525495041e-40, -5.655025391005074e-43, -2.7394759017508178e-45, -1.2392867174587032e-47, -5.247257980556424e-50, -2.0838719844657676e-52, -7.777714684756263e-55, -2.733301549033073e-57, -9.060294559565411e-60, -2.8375105510621524e-62, -8.409193326741639e-65, -2.361769440028238e-67, -6.29503022556703e-70, -1.5944648926600698e-72, -3.8427287335116617e-75, ])
-#: Lambda/a = R(1/x)/(4x), R(t) = sum_k ASYM_SERIES[k] t^k (large-x branch; Hankel expansions)
+
+#: Lambda/a = R(1/x)/(4x), R(t) = sum_k ASYM_SERIES[k] t^k (large-x piece; Hankel expansions
+#: combined exactly by symgeom.stability.tube)
 ASYM_SERIES = np.array([1.0, 0.0, -0.875, 0.0, -2.1640625, 0.0, -12.5498046875, 0.0, -148.13711547851562, 0.0, -3017.262424468994, 0.0, -93794.8229982853, 0.0, -4105512.09192881, 0.0, -239749671.87646046, 0.0, -17976127863.212925, 0.0, -1681356148382.8457, 0.0, -191792039355875.56, 0.0, -2.6198133598830616e+16, 0.0, -4.220954306471575e+18, 0.0, -7.91986792289552e+20, 0.0, ])
 
+_ARGS_dynamical_factor = ("qa", )
 
-def _horner(coeffs, t):
-    out = np.zeros_like(t)
-    for c in coeffs[::-1]:
-        out = out * t + c
-    return out
+
+def _dynamical_factor_piece0(qa):
+    _c0 = special.kve(0, qa)
+    _c1 = _c0*_c0
+    _c2 = _c1*qa
+    _c3 = special.kve(1, qa)
+    _c4 = _c3*_c3
+    _c5 = _c4*qa
+    _c6 = _c0*_c3
+    _c7 = special.ive(1, qa)
+    _c8 = _c7*_c7
+    _c9 = special.ive(0, qa)
+    _c10 = _c7*_c9
+    _c11 = _c9*_c9
+    return -0.5*(_c2 - _c5 + 2*_c6)*_rt.horner(NI_SERIES, 0.25*qa*qa)*np.exp(-2*qa)/(_c1*_c10 + _c10*_c4 - _c11*_c5 + _c11*_c6 + _c2*_c8 + _c6*_c8)
+
+
+def _dynamical_factor_piece1(qa):
+    _c0 = special.ive(1, qa)
+    _c1 = _c0*_c0
+    _c2 = _c1*qa
+    _c3 = special.ive(0, qa)
+    _c4 = _c3*_c3
+    _c5 = _c4*qa
+    _c6 = _c0*_c3
+    _c7 = special.kve(0, qa)
+    _c8 = _c7*_c7
+    _c9 = special.kve(1, qa)
+    _c10 = _c9*_c9
+    _c11 = _c7*_c9
+    return 0.5*(_c2 - _c5 + 2*_c6)*(-_c10*qa + 2*_c11 + _c8*qa)/(qa*(_c1*_c11 - _c10*_c5 + _c10*_c6 + _c11*_c4 + _c2*_c8 + _c6*_c8))
+
+
+def _dynamical_factor_piece2(qa):
+    _c0 = 1/qa
+    return 0.25*_c0*_rt.horner(ASYM_SERIES, _c0)
 
 
 def dynamical_factor(qa):
-    """Lambda/a of the tube as a function of x = q a > 0 (vectorized), accurate to ~1e-14.
+    """Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14.
 
-    Three branches: x <= 2 (N_I from its exact power series, the rest from scaled Bessel
-    functions), 2 < x < 30 (generated kernel ``dynamical_factor_scaled`` on scipy's ive/kve, in
-    which every exponential cancels), x >= 30 (asymptotic series).  Raises ValueError unless qa > 0.
+    Review eq. ((unlabelled, after gispk)). The naive Bessel formula overflows for qa > ~700 and
+    cancels for small qa.
+
+    Parameters
+    ----------
+    qa : array_like
+        x = q a [1] (field).
+
+    Returns
+    -------
+    float or ndarray
+        Lambda/a [1]; float64, of the broadcast shape of the arguments
+        (a float for 0-d arguments).
+
+    Raises
+    ------
+    TypeError
+        An argument that is not a real number or array.
+    ValueError
+        Arguments whose shapes do not broadcast (named in the message); "qa must be positive".
+
+    Notes
+    -----
+    Each point is evaluated by the first piece whose condition holds:
+
+    ``qa <= 2.0``: N_I from its exact power series, N_K and Den from scaled Bessel functions.
+    ``qa < 30.0``: N_I N_K / Den in scaled Bessel functions ive, kve.
+    ``otherwise``: the asymptotic series R(1/x)/(4x).
+
+    Examples
+    --------
+    >>> round(dynamical_factor(0.1), 10)
+    0.0012423342
     """
-    x = np.asarray(qa, dtype=float)
-    if np.any(~(x > 0)):
-        raise ValueError("dynamical_factor: qa must be positive")
-    out = np.empty_like(x)
-    lo, hi = x <= SMALL_X, x >= LARGE_X
-    mid = ~(lo | hi)
-    for sel, small in ((lo, True), (mid, False)):
-        if sel.any():
-            xs = x[sel]
-            i0, i1 = special.ive(0, xs), special.ive(1, xs)
-            k0, k1 = special.kve(0, xs), special.kve(1, xs)
-            parts = dynamical_factor_parts(x=xs, i0=i0, i1=i1, k0=k0, k1=k1)
-            NI = xs * _horner(NI_SERIES, xs * xs / 4) * np.exp(-2 * xs) if small else parts.N_I
-            out[sel] = NI * parts.N_K / parts.Den
-    if hi.any():
-        xh = x[hi]
-        out[hi] = _horner(ASYM_SERIES, 1.0 / xh) / (4 * xh)
-    return out if out.ndim else float(out)
+    qa, = _rt.real_arrays("dynamical_factor", _ARGS_dynamical_factor, (qa, ))
+    _rt.require("dynamical_factor", np.greater(qa, 0), 'qa must be positive')
+    return _rt.piecewise((qa, ), (
+        (np.less_equal(qa, 2.0), _dynamical_factor_piece0),
+        (np.less(qa, 30.0), _dynamical_factor_piece1),
+        (True, _dynamical_factor_piece2),
+    ))
+
+# ---------------------------------------------------------------------------------------------
+# growth_rate: piecewise, eq. polygrowth; signature 96d009a078052f069c532f07e4f7836143ebe78bdfd2f3f1de4e8c7c19182bc8
+# piece 0 (otherwise): add 4, mul 7, div 1; 0 common subexpressions
+
+_ARGS_growth_rate = ("qa", "pbar", "lsd_over_a", )
+
+
+def _growth_rate_piece0(qa, pbar, lsd_over_a, Lambda_a, inv_l):
+    return -Lambda_a*(pbar*qa*qa - pbar + qa*qa*qa*qa + 1)/(2*Lambda_a + inv_l)
 
 
 def growth_rate(qa, pbar, lsd_over_a):
-    """lambda mu a^2/kappa of the tube (eq. polygrowth), vectorized; ``lsd_over_a = numpy.inf`` allowed."""
-    lsd = np.asarray(lsd_over_a, dtype=float)
-    if np.any(~(lsd > 0)):
-        raise ValueError("growth_rate: lsd_over_a must be positive (numpy.inf allowed)")
-    out = growth_rate_kernel(x=qa, pbar=pbar, Lambda_a=dynamical_factor(qa), inv_l=1.0 / lsd)
-    return out if np.ndim(out) else float(out)
+    """Growth rate lambda mu a^2/kappa of the tube, with lsd_over_a = numpy.inf allowed.
+
+    Review eq. (polygrowth).
+
+    Parameters
+    ----------
+    qa : array_like
+        x = q a [1] (field).
+    pbar : array_like
+        p a^3/kappa [1] (parameter).
+    lsd_over_a : array_like
+        l_SD / a (numpy.inf allowed) [1] (parameter).
+
+    Returns
+    -------
+    float or ndarray
+        lambda mu a^2/kappa [1]; float64, of the broadcast shape of the arguments
+        (a float for 0-d arguments).
+
+    Raises
+    ------
+    TypeError
+        An argument that is not a real number or array.
+    ValueError
+        Arguments whose shapes do not broadcast (named in the message); "lsd_over_a must be
+        positive (numpy.inf allowed)".
+
+    Notes
+    -----
+    Each point is evaluated by the first piece whose condition holds:
+
+    ``otherwise``: the growth-rate kernel.
+
+    Examples
+    --------
+    >>> round(growth_rate(0.1, 2.0, 2.5), 10)
+    0.0030246202
+    """
+    qa, pbar, lsd_over_a, = _rt.real_arrays("growth_rate", _ARGS_growth_rate, (qa, pbar, lsd_over_a, ))
+    _rt.require("growth_rate", np.greater(lsd_over_a, 0), 'lsd_over_a must be positive (numpy.inf allowed)')
+    Lambda_a = dynamical_factor(qa)
+    inv_l = 1/lsd_over_a
+    return _rt.piecewise((qa, pbar, lsd_over_a, Lambda_a, inv_l, ), (
+        (True, _growth_rate_piece0),
+    ))

@@ -195,10 +195,15 @@ def test_trivial_cse_aliases_are_substituted():
 
 
 def test_catalogue_has_no_alias_lines():
-    from symgeom.codegen.render import function_context
+    from symgeom.codegen.branched import BranchedFunction
+    from symgeom.codegen.render import branched_context, function_context
     for e in entries():
         for f in e.build().functions:
-            for name, text in function_context(f)["lines"]:
+            if isinstance(f, BranchedFunction):
+                lines = [ln for p in branched_context(f)["pieces"] for ln in p["lines"]]
+            else:
+                lines = function_context(f)["lines"]
+            for name, text in lines:
                 if name.startswith("_c"):
                     assert not text.isidentifier() and not text.replace(".", "").isdigit(), (f.name, name, text)
 

@@ -167,16 +167,14 @@ def test_content_signature_covers_metadata_and_templates(monkeypatch):
     assert cs(_module(x + 2 * y)) != base
     assert cs(_module(x + y, units="length")) != base
     assert cs(_module(x + y, description="the y")) != base
-    assert cs(_module(x + y, template="tube_module.j2")) != base
-    assert R._template_names("tube_module.j2") == ["numpy_module.j2", "tube_module.j2"]
-    # editing a template (here the parent of tube_module.j2) changes the signature of its modules
+    assert cs(_module(x + y, template="keyword_function.j2")) != base
+    assert R._template_names("numpy_module.j2") == ["branched_function.j2", "keyword_function.j2", "numpy_module.j2"]
+    # editing a template (here one that numpy_module.j2 includes) changes the signature of its modules
     import jinja2
     env = R._environment()
     sources = {n: env.loader.get_source(env, n)[0] for n in env.list_templates()}
-    tube = cs(_module(x + y, template="tube_module.j2"))
-    sources["numpy_module.j2"] += "\n# edited\n"
+    sources["branched_function.j2"] += "\n# edited\n"
     edited = jinja2.Environment(loader=jinja2.DictLoader(sources))
     monkeypatch.setattr(R, "_environment", lambda: edited)
     monkeypatch.setattr(R, "_templates_digest", R._templates_digest.__wrapped__)
-    assert cs(_module(x + y, template="tube_module.j2")) != tube
     assert cs(_module(x + y)) != base

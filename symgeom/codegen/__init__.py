@@ -1,7 +1,12 @@
 """Code generation: symbolic results -> verified NumPy modules, shipped as ``symgeom.generated``.
 
 * :mod:`~symgeom.codegen.spec`: validated, frozen specs (:class:`FunctionSpec`, :class:`ModuleSpec`);
-* :mod:`~symgeom.codegen.printer`: the one NumPy printer, CSE and flop counting;
+* :mod:`~symgeom.codegen.branched`: branched functions (:class:`BranchedFunction`: pieces chosen
+  by conditions, :class:`Series` summed by Horner's rule, :class:`Call` of numpy/scipy.special);
+* :mod:`~symgeom.codegen.printer`: the one NumPy printer (a subclass of SymPy's), CSE and flop
+  counting;
+* :mod:`~symgeom.codegen.runtime`: the source of ``symgeom.generated.runtime``, the helpers every
+  generated module imports;
 * :mod:`~symgeom.codegen.render`: jinja2 templates, atomic writing, :func:`generate` and the
   freshness check;
 * :mod:`~symgeom.codegen.catalog`: the catalogue of generated modules;
@@ -33,14 +38,15 @@ import sys
 from pathlib import Path
 
 __all__ = ["load", "generated_dir", "user_generated_dir", "checkout_root", "installed_location",
-           "GENERATED_PACKAGE", "FunctionSpec", "ModuleSpec", "Input", "Output", "generate",
-           "render_module", "entries"]
+           "GENERATED_PACKAGE", "FunctionSpec", "ModuleSpec", "Input", "Output", "BranchedFunction",
+           "Piece", "Series", "Call", "generate", "render_module", "entries"]
 
 #: the import name of the shipped generated modules
 GENERATED_PACKAGE = "symgeom.generated"
 
 _LAZY = {
     "FunctionSpec": "spec", "ModuleSpec": "spec", "Input": "spec", "Output": "spec",
+    "BranchedFunction": "branched", "Piece": "branched", "Series": "branched", "Call": "branched",
     "generate": "render", "render_module": "render", "entries": "catalog",
 }
 

@@ -31,6 +31,7 @@ from typing import Callable
 import sympy as sp
 
 from ..errors import SpecError
+from .branched import BranchedFunction, Call, Piece, Series
 from .spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
 from ..parsing import to_sympy
 
@@ -301,15 +302,16 @@ def _tube_parts():
         if e2.has(sp.exp):
             raise SpecError(f"tube: exponentials do not cancel in {k}")
         out[k] = e2
-    return x, (i0, i1, k0, k1), out
+    return x, (i0, i1, k0, k1), out, La
 
 
 @lru_cache(maxsize=None)
 def tube() -> ModuleSpec:
-    """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV E)."""
+    """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV E), their
+    numerically robust evaluation as branched functions (series, scaled Bessel functions, asymptotics)."""
     from ..stability import tube as numerics
     from ..stability.tube_linear import TubeLinearization
-    x, (i0, i1, k0, k1), P = _tube_parts()
+    x, (i0, i1, k0, k1), P, La = _tube_parts()
     xin = Input("x", x, "field", "1", "x = q a")
     bess = [Input(n, s_, "field", "1", d) for n, s_, d in (
         ("i0", i0, "exp(-x) I_0(x)"), ("i1", i1, "exp(-x) I_1(x)"),
@@ -337,16 +339,47 @@ def tube() -> ModuleSpec:
         (Output("growth_rate", g, "1", "lambda mu a^2/kappa"),),
         kind="pointwise", summary="Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived "
         "by symgeom.stability.tube_linear.", equation="polygrowth")
+    # the robust evaluation as branched functions: N_I from its exact series for qa <= 2, scaled
+    # Bessel functions (every exponential cancels) below 30, the asymptotic series from 30 on
+    qa, pbar, lsd = sp.symbols("qa pbar lsd_over_a", real=True)
+    ive, kve = Call("ive", "scipy.special.ive"), Call("kve", "scipy.special.kve")
+    scaled = {x: qa, i0: ive(0, qa), i1: ive(1, qa), k0: kve(0, qa), k1: kve(1, qa)}
+    NI, NK, Den = (P[k].xreplace(scaled) for k in ("N_I", "N_K", "Den"))
+    ni = Series("ni_series", numerics._ni_series(), "N_I = x sum_k NI_SERIES[k] y^k, y = x^2/4 (small-x piece; "
+                "removes the cancellation in N_I); exact coefficients from symgeom.stability.tube")
+    asym = Series("asym_series", numerics._asym_series(), "Lambda/a = R(1/x)/(4x), R(t) = sum_k ASYM_SERIES[k] t^k "
+                  "(large-x piece; Hankel expansions combined exactly by symgeom.stability.tube)")
+    factor = BranchedFunction(
+        "dynamical_factor", (Input("qa", qa, "field", "1", "x = q a"),), (
+            Piece(qa <= numerics.SMALL_X, qa * ni(qa**2 / 4) * sp.exp(-2 * qa) * NK / Den,
+                  "N_I from its exact power series, N_K and Den from scaled Bessel functions"),
+            Piece(qa < numerics.LARGE_X, NI * NK / Den, "N_I N_K / Den in scaled Bessel functions ive, kve"),
+            Piece(True, asym(1 / qa) / (4 * qa), "the asymptotic series R(1/x)/(4x)")),
+        requires=((qa > 0, "qa must be positive"),), series=(ni, asym), calls=(ive, kve),
+        units="1", description="Lambda/a", reference=La.xreplace({x: qa}),
+        summary="Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14.",
+        equation="(unlabelled, after gispk)",
+        notes="The naive Bessel formula overflows for qa > ~700 and cancels for small qa.")
+    La_s, inv_s = sp.Symbol("Lambda_a"), sp.Symbol("inv_l")
+    call = Call("dynamical_factor", "dynamical_factor")
+    rate = BranchedFunction(
+        "growth_rate", (Input("qa", qa, "field", "1", "x = q a"), Input("pbar", pbar, "parameter", "1", "p a^3/kappa"),
+                        Input("lsd_over_a", lsd, "parameter", "1", "l_SD / a (numpy.inf allowed)")),
+        (Piece(True, g.xreplace({gx: qa, syms["pbar"]: pbar, syms["Lambda_a"]: La_s, inv_l: inv_s}),
+               "the growth-rate kernel"),),
+        requires=((lsd > 0, "lsd_over_a must be positive (numpy.inf allowed)"),),
+        bindings=((La_s, call(qa)), (inv_s, 1 / lsd)), calls=(call,), units="1", description="lambda mu a^2/kappa",
+        reference=g.xreplace({gx: qa, syms["pbar"]: pbar, syms["Lambda_a"]: La.xreplace({x: qa}), inv_l: 1 / lsd}),
+        summary="Growth rate lambda mu a^2/kappa of the tube, with lsd_over_a = numpy.inf allowed.",
+        equation="polygrowth")
     return ModuleSpec("tube", "Pearling and buckling of a tubular polymersome: dynamical factor and growth rate "
-                      "(generated from symgeom's Stokes solution and linearization).", (parts, growth),
-                      section="Sec. IV E, eq. (polygrowth)", template="tube_module.j2", fast=False,
+                      "(generated from symgeom's Stokes solution and linearization).", (parts, growth, factor, rate),
+                      section="Sec. IV E, eq. (polygrowth)", fast=False,
                       description="dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = "
                                   "lambda mu a^2/kappa, vectorized, with lsd_over_a = numpy.inf allowed. The "
                                   "naive Bessel formula overflows for qa > ~700 and cancels for small qa: the "
                                   "evaluation uses scaled Bessel functions, the exact power series of N_I for "
-                                  "qa <= 2 and the asymptotic series for qa >= 30.",
-                      data=(("ni_series", tuple(numerics._ni_series())),
-                            ("asym_series", tuple(numerics._asym_series()))))
+                                  "qa <= 2 and the asymptotic series for qa >= 30.")
 
 
 _ENTRIES = (

@@ -47,6 +47,7 @@ import sympy as sp
 
 from .._version import __version__
 from ..errors import SymgeomError
+from .branched import BranchedFunction
 from .fast import loop_names
 from .printer import NumPyCodePrinter, count_flops, cse, drop_aliases
 from .spec import RUNTIME, FunctionSpec, ModuleSpec, runtime_digest, runtime_source
@@ -173,6 +174,73 @@ def function_context(f: FunctionSpec, *, fast: bool = True) -> dict:
     }
 
 
+def _call_printers(f: BranchedFunction) -> dict:
+    """How the series and calls of ``f`` print: Horner sums, np./special. functions, module functions."""
+    out = {s.name: (lambda t, c=s.constant: f"_rt.horner({c}, {t})") for s in f.series}
+    prefix = {"numpy": "np.", "scipy.special": "special.", "": ""}
+    for c in f.calls:
+        name = prefix[c.module] + c.target.rpartition(".")[2]
+        out[c.name] = lambda *a, name=name: f"{name}({', '.join(a)})"
+    return out
+
+
+def _condition_text(when) -> str:
+    return "otherwise" if when is sp.true else sp.sstr(when)
+
+
+def branched_context(f: BranchedFunction) -> dict:
+    """Everything the template needs for one branched function: the printed checks, bindings and
+    pieces (each its own kernel after common-subexpression elimination), the series constants,
+    docs and, from ``f.reference``, the example."""
+    printer = NumPyCodePrinter(calls=_call_printers(f))
+    P = f.prepared
+    args = [i.name for i in f.inputs] + [n for n, _ in P.bindings]
+    pieces = []
+    for k, ((when, expr), piece) in enumerate(zip(P.pieces, f.pieces)):
+        reps, reduced = drop_aliases(*cse([expr]))
+        fl = flops_of(reps, [("", reduced[0])])
+        pieces.append({
+            "kernel": f"_{f.name}_piece{k}",
+            "when": "True" if when is sp.true else printer.doprint(when),
+            "when_text": _condition_text(when),
+            "lines": [(s.name, printer.doprint(e)) for s, e in reps],
+            "result": printer.doprint(reduced[0]),
+            "flops_text": ", ".join(f"{k_} {v}" for k_, v in fl.items() if v) or "no flops",
+            "doc": _wrap(f"``{_condition_text(when)}``: {piece.description or 'the expression of this piece'}.",
+                         8, first=4)})
+    example_call = example_value = None
+    if f.reference is not None:
+        vals = _example_values(f)
+        ref = f.reference.xreplace({i.symbol: sp.Float(vals[i.name], 30) for i in f.inputs})
+        example_value = repr(round(float(sp.re(sp.N(ref, 30))), 10))
+        example_call = f"round({f.name}({', '.join(repr(float(vals[i.name])) for i in f.inputs)}), 10)"
+    head = _wrap(" " * 7 + f.summary, 4, first=0).lstrip()
+    more = " ".join(t for t in (f"Review eq. ({f.equation})." if f.equation else "", f.notes) if t)
+    return {
+        "name": f.name, "kind": f.kind, "summary": f.summary, "equation": f.equation,
+        "signature": None, "fast": False, "tuple_name": "",
+        "inputs": [{"name": i.name, "role": i.role, "units": i.units, "description": i.description or i.name}
+                   for i in f.inputs],
+        "units": f.units, "description": f.description or f.name,
+        "requires": [(printer.doprint(c), m, repr(m)) for c, m in P.requires],
+        "value_error": _wrap("Arguments whose shapes do not broadcast (named in the message)" +
+                             "".join(f'; "{m}"' for _, m in P.requires) + ".", 8),
+        "bindings": [(n, printer.doprint(e)) for n, e in P.bindings],
+        "args": args, "pieces": pieces,
+        "series": [{"constant": s.constant, "coefficients": [repr(float(c)) for c in s.coefficients],
+                    "doc": _wrap(f"#: {s.description or s.name}", 0).replace("\n", "\n#: ")} for s in f.series],
+        "doc_head": head + ("\n\n" + _wrap(more, 4) if more else ""),
+        "list_text": f"{f.name}\n" + _wrap(f.summary + (f" Eq. ({f.equation})." if f.equation else ""), 4),
+        "example_call": example_call, "example_value": example_value,
+    }
+
+
+def _imports(m: ModuleSpec) -> list:
+    """(import line, module) the functions' calls need besides numpy and the runtime."""
+    mods = {c.module for f in m.functions if isinstance(f, BranchedFunction) for c in f.calls}
+    return [("from scipy import special", "scipy.special")] if "scipy.special" in mods else []
+
+
 def render_module(m: ModuleSpec) -> str:
     """The text of generated module ``m`` (memoised: rendering is a pure function of the spec)."""
     if not isinstance(m, ModuleSpec):
@@ -186,9 +254,10 @@ def _render(m: ModuleSpec) -> str:
     template = env.get_template(m.template)
     funcs = []
     for f in m.functions:
-        ctx = function_context(f, fast=m.fast)
+        ctx = branched_context(f) if isinstance(f, BranchedFunction) else function_context(f, fast=m.fast)
         ctx["signature"] = f.signature(m.template)
         funcs.append(ctx)
+    imports = _imports(m)
     return template.render(
         symgeom_version=__version__,
         sympy_version=sp.__version__,
@@ -200,7 +269,9 @@ def _render(m: ModuleSpec) -> str:
         review=_wrap("Review: T. R. Powers, Rev. Mod. Phys. 82, 1607 (2010)" +
                      (f", {m.section}" if m.section else "") + ".", 0),
         functions=funcs,
-        data={k: [repr(x) for x in v] for k, v in m.data},
+        imports=[line for line, _ in imports],
+        imported=", ".join(["numpy"] + [mod for _, mod in imports]),
+        branched=any(isinstance(f, BranchedFunction) for f in m.functions),
     )
 
 
@@ -395,18 +466,36 @@ def content_signature(m: ModuleSpec) -> str:
     put(f"content signature 1; symgeom {__version__}; templates {_templates_digest(m.template)}; "
         f"runtime {runtime_digest()}")
     put(f"module {m.name!r} {m.template!r} {m.fast} {m.summary!r} {m.section!r} {m.description!r}")
-    for k, v in m.data:
-        put(f"data {k!r} {[repr(x) for x in v]}")
     for f in m.functions:
         put(f"function {f.name!r} {f.kind!r} {f.summary!r} {f.equation!r} {f.notes!r} {f.tuple_name!r}")
         for i in f.inputs:
             put(f"input {i.name!r} {i.role!r} {i.symbol.name!r} {i.units!r} {i.description!r}")
+        if isinstance(f, BranchedFunction):
+            _put_branched(put, f)
+            continue
         P = f.prepared
         for n, e in P.derived:
             put(f"derived {n!r}", e)
         for o, e in zip(f.outputs, P.outputs):
             put(f"output {o.name!r} {o.units!r} {o.description!r}", e)
     return h.hexdigest()
+
+
+def _put_branched(put, f: BranchedFunction) -> None:
+    P = f.prepared
+    put(f"returns {f.units!r} {f.description!r}")
+    for c, msg in P.requires:
+        put(f"requires {msg!r}", c)
+    for n, e in P.bindings:
+        put(f"binding {n!r}", e)
+    for (when, e), piece in zip(P.pieces, f.pieces):
+        put(f"piece {piece.description!r}", when, e)
+    for s in f.series:
+        put(f"series {s.name!r} {s.description!r}", *s.coefficients)
+    for c in f.calls:
+        put(f"call {c.name!r} {c.target!r}")
+    if f.reference is not None:
+        put("reference", f.reference)
 
 
 _PROVENANCE = re.compile(r"^# provenance: symgeom (?P<symgeom>\S+), SymPy (?P<sympy>\S+), template (?P<template>\S+)$")

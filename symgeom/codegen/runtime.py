@@ -213,12 +213,14 @@ def piecewise(arrays, pieces):
         if out.shape != shape:
             out = np.array(np.broadcast_to(out, shape))
     else:
-        full = [np.broadcast_to(a, shape) for a in arrays]
+        full = [a if np.shape(a) == shape else np.broadcast_to(a, shape) for a in arrays]
         out = np.empty(shape)
         todo = np.ones(shape, dtype=bool)
         for when, kernel in pieces:
-            take = todo & when
+            take = todo if when is True else todo & when
             if take.any():
                 out[take] = kernel(*(a[take] for a in full))
-            todo &= ~take
+                if when is True:
+                    break
+                todo &= ~take
     return out if out.ndim else float(out)

@@ -43,8 +43,9 @@ from ..errors import SpecError
 from ..jets import InverseSymbol, JetSymbol, RootSymbol
 from ..parsing import to_sympy
 
-__all__ = ["Input", "Output", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES", "DEFAULT_TEMPLATE",
-           "RUNTIME", "runtime_source", "runtime_digest", "jet_symbols", "jet_units", "jet_inputs"]
+__all__ = ["Input", "Output", "KernelSpec", "FunctionSpec", "ModuleSpec", "Prepared", "KINDS", "ROLES",
+           "DEFAULT_TEMPLATE", "RUNTIME", "runtime_source", "runtime_digest", "check_name", "jet_symbols",
+           "jet_units", "jet_inputs"]
 
 KINDS = ("pointwise", "rhs", "linear_operator")
 ROLES = ("jet", "field", "parameter")
@@ -66,7 +67,9 @@ def runtime_digest() -> str:
     return hashlib.sha256(runtime_source().encode()).hexdigest()
 
 
-def _check_name(what: str, name: str) -> None:
+def check_name(what: str, name: str) -> None:
+    """Raise SpecError unless ``name`` may name ``what`` in a generated module (an identifier, no
+    keyword, no leading underscore, none of the names the generated code uses itself)."""
     if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
         raise SpecError(f"{what} {name!r} is not a valid Python identifier")
     if name.startswith("_"):
@@ -87,7 +90,7 @@ class Input:
     description: str = ""
 
     def __post_init__(self):
-        _check_name("input", self.name)
+        check_name("input", self.name)
         if not isinstance(self.symbol, sp.Symbol):
             raise SpecError(f"input {self.name!r}: symbol must be a sympy Symbol, got {self.symbol!r}")
         if isinstance(self.symbol, (RootSymbol, InverseSymbol)):
@@ -189,7 +192,7 @@ class Output:
     description: str = ""
 
     def __post_init__(self):
-        _check_name("output", self.name)
+        check_name("output", self.name)
         try:
             e = to_sympy(self.expr)
         except (sp.SympifyError, TypeError) as exc:
@@ -262,8 +265,26 @@ def _sorted_names(syms) -> str:
     return ", ".join(sorted({s.name for s in syms}))
 
 
+class KernelSpec:
+    """What a :class:`ModuleSpec` holds: a :class:`FunctionSpec` (keyword function with outputs)
+    or a :class:`~symgeom.codegen.branched.BranchedFunction` (real function chosen by pieces).
+
+    Subclasses have ``name``, ``inputs``, ``kind``, ``tuple_name`` and ``signature(template)``.
+    """
+
+    tuple_name = ""
+
+    def module_names(self) -> tuple:
+        """Module-level names the function defines besides itself and its tuple (e.g. constants)."""
+        return ()
+
+    def module_calls(self) -> tuple:
+        """Names of functions of the same module that this function calls."""
+        return ()
+
+
 @dataclass(frozen=True)
-class FunctionSpec:
+class FunctionSpec(KernelSpec):
     """Specification of one generated function.
 
     Parameters
@@ -302,7 +323,7 @@ class FunctionSpec:
     tuple_name: str = ""
 
     def __post_init__(self):
-        _check_name("function", self.name)
+        check_name("function", self.name)
         object.__setattr__(self, "inputs", tuple(self.inputs))
         object.__setattr__(self, "outputs", tuple(self.outputs))
         where = f"function {self.name!r}"
@@ -468,23 +489,23 @@ class ModuleSpec:
     description: str = ""
     template: str = DEFAULT_TEMPLATE
     fast: bool = True
-    data: tuple = ()
 
     def __post_init__(self):
-        _check_name("module", self.name)
+        check_name("module", self.name)
         if self.name == RUNTIME:
             raise SpecError(f"module {self.name!r}: the name of the shared runtime module is reserved")
-        object.__setattr__(self, "data", tuple((str(k), tuple(float(x) for x in v)) for k, v in self.data))
         object.__setattr__(self, "functions", tuple(self.functions))
         if not self.functions:
             raise SpecError(f"module {self.name!r}: no functions")
         names = []
         for f in self.functions:
-            if not isinstance(f, FunctionSpec):
-                raise SpecError(f"module {self.name!r}: functions must be FunctionSpec objects, got {f!r}")
+            if not isinstance(f, KernelSpec):
+                raise SpecError(f"module {self.name!r}: functions must be FunctionSpec or BranchedFunction "
+                                f"objects, got {f!r}")
             names.append(f.name)
             names.extend([f.tuple_name] if f.tuple_name else [])
-            if self.fast:
+            names.extend(f.module_names())
+            if self.fast and isinstance(f, FunctionSpec):
                 names.append(f.name + "_fast")
         dups = sorted({n for n in names if names.count(n) > 1})
         if dups:
@@ -494,6 +515,10 @@ class ModuleSpec:
             if shadow:
                 raise SpecError(f"module {self.name!r}: input(s) {', '.join(shadow)} of {f.name!r} would shadow "
                                 "a function of the module")
+            missing = sorted(set(f.module_calls()) - {g.name for g in self.functions if g is not f})
+            if missing:
+                raise SpecError(f"module {self.name!r}: {f.name!r} calls {', '.join(missing)}, which the module "
+                                "does not define")
 
     def signature(self) -> str:
         """Hex SHA-256 over the function signatures, the module metadata, the template name and
@@ -501,8 +526,6 @@ class ModuleSpec:
         h = hashlib.sha256()
         h.update(f"module {self.name} {self.template} {self.fast} {self.summary!r} {self.section!r} "
                  f"{self.description!r}\nruntime {runtime_digest()}\n".encode())
-        for k, v in self.data:
-            h.update(f"data {k} {[repr(x) for x in v]}\n".encode())
         for f in self.functions:
             h.update((f.signature(self.template) + "\n").encode())
         return h.hexdigest()

@@ -57,6 +57,23 @@ def test_vectorized_and_errors(tube):
         tube.growth_rate(0.5, 3.0, 0.0)
 
 
+def test_docstring_examples(tube):
+    """The examples' values come from the exact Stokes solution (the spec's reference)."""
+    import doctest
+    res = doctest.testmod(tube)
+    assert res.attempted >= 4 and res.failed == 0
+
+
+def test_pieces_join_continuously(tube, reference):
+    """Across the piece boundaries qa = 2 and 30 the values agree with the exact function on both sides."""
+    for b in (2.0, 30.0):
+        xs = b * (1 + np.array([-1e-12, 0.0, 1e-12]))
+        v = tube.dynamical_factor(xs)
+        with mp.workdps(50):
+            ref = [reference(mp.mpf(float(x))) for x in xs]
+        assert max(abs(float((a - r) / r)) for a, r in zip(v, ref)) < 3e-14
+
+
 def test_imports_no_sympy():
     import subprocess
     import sys

@@ -6,7 +6,9 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from symgeom.audit import checks, extract, ledger
+from symgeom import registry
+from symgeom.audit import check_catalog, checks, cli, extract, forms, ledger
+from symgeom.audit.forms import AuditError
 
 TEX = Path("/work/shared/seed/powers-rmp-2010.tex")
 if not TEX.exists():  # the review ships next to the repository in other checkouts
@@ -148,15 +150,13 @@ def test_registry_backed_entries_name_real_identities(rows):
 
 
 def test_mutants_of_a_dimension_check():
-    f = (checks.parse_form(("tau_s", "eta/Y*(L/a)**2")),)
+    f = (forms.parse_form(("tau_s", "eta/Y*(L/a)**2")),)
     assert checks.run_check("scaling", f, {"balance": ("eta*u/tau_s", "a**2*Y*u/L**2")}).passed
     for desc, m in checks.mutants(f, "scaling"):
         assert not checks.run_check("scaling", m, {"balance": ("eta*u/tau_s", "a**2*Y*u/L**2")}).passed, desc
 
 
 def test_cli_json_section(capsys):
-    from symgeom.audit import cli
-
     class A:
         json, section, write, thorough, status = True, "II A", None, False, None
     assert cli.main(A) == 0
@@ -172,3 +172,103 @@ def test_markdown_report(rows):
     rs = list(rows.values())
     md = report.markdown(rs, ledger.summary(rs), 1.0)
     assert "## Errata" in md and "txt-293" in md and "## II A" in md
+
+
+# ------------------------------------------------------------------ check names: generic or registered
+def _exact_check_names():
+    return {c.id: c.param_dict["fn"] for c in ledger.curations().values() if c.check == "exact"}
+
+
+def test_every_check_name_used_by_an_entry_resolves():
+    names = _exact_check_names()
+    assert len(names) >= 100
+    for eid, name in names.items():
+        assert callable(check_catalog.find_check(name)), eid
+    # and every check defined, generic or registered, is used by an entry (no dead checks)
+    assert set(check_catalog.all_check_names()) == set(names.values())
+
+
+def test_problem_checks_live_with_their_problems():
+    """The audit holds no check of a particular problem: the tube's, the twirling filament's, the
+    ripple's and the tether's come from the registered problems, and none of the audit's generic
+    modules defines them."""
+    owners = {"tube_linear": "tube", "tube_continuity": "tube", "tube_E": "tube", "tube_growth": "tube",
+              "pearling_threshold": "tube", "buckling_threshold": "tube", "tube_dynamical_factor": "tube",
+              "twist_profile": "twirling", "complex_linearised": "twirling", "ripple_stokes": "ripple",
+              "ripple_stress_jump": "ripple", "cylinder_balance": "tether", "tubule_stress": "tether"}
+    for name, problem in owners.items():
+        assert check_catalog.check_owner(name) == problem, name
+        assert registry.get(problem).check_map()[name] is check_catalog.find_check(name)
+        assert not any(hasattr(m, name) for m in check_catalog.GENERIC_MODULES), name
+    generic = check_catalog.generic_checks()
+    assert {"chart_identity", "metric_identity", "frenet", "rod_shape", "substitute"} <= set(generic)
+    assert not set(generic) & set(check_catalog.problem_checks())
+
+
+def _mutated(eid, **params):
+    """The curations with entry ``eid``'s parameters changed."""
+    from dataclasses import replace
+
+    cur = dict(ledger.curations())
+    c = cur[eid]
+    cur[eid] = replace(c, params=tuple(sorted({**c.param_dict, **params}.items())))
+    return cur
+
+
+def test_an_entry_naming_a_missing_check_is_an_error(monkeypatch):
+    """Mutation: eq-147 names 'tube_growht' instead of 'tube_growth'.  The entry is reported as an error
+    naming the check -- never skipped, never counted as an erratum of the review -- and the other
+    entries still run."""
+    bad = _mutated("eq-147", fn="tube_growht")
+    c = bad["eq-147"]
+    with pytest.raises(AuditError, match="no ledger check 'tube_growht'.*did you mean 'tube_growth'"):
+        ledger.evaluate(c, ledger.forms_of(c))
+    monkeypatch.setattr(ledger, "curations", lambda: bad)
+    results = cli.run(section="IV E")
+    errors = [err for _, err in results if err is not None]
+    assert [e["id"] for e in errors] == ["eq-147"]
+    assert errors[0]["status"] == "error" and "tube_growht" in errors[0]["note"]
+    rows = {r.id: r for r, err in results if err is None}
+    assert rows["txt-283"].status == "verified" and rows["txt-284"].status == "verified"
+
+
+@pytest.fixture
+def fresh_catalog():
+    check_catalog.generic_checks.cache_clear()
+    check_catalog.problem_checks.cache_clear()
+    yield
+    check_catalog.generic_checks.cache_clear()
+    check_catalog.problem_checks.cache_clear()
+
+
+def _problem(pid, checks):
+    return registry.Problem(id=pid, title="t", reference="r", checks=checks)
+
+
+def test_a_check_name_defined_twice_is_an_error(monkeypatch, fresh_catalog):
+    def check(forms, params):
+        return []
+
+    cases = [((_problem("one", {"chart_identity": check}),), "already one of the audit's generic checks"),
+             ((_problem("one", {"new_check": check}), _problem("two", lambda: {"new_check": check})),
+              "registered by two problems"),
+             ((_problem("one", {"new_check": "not a function"}),), "is a str, not a function")]
+    for found, message in cases:
+        monkeypatch.setattr(registry, "problems", lambda found=found: found)
+        check_catalog.problem_checks.cache_clear()
+        with pytest.raises(AuditError, match=message):
+            check_catalog.find_check("new_check")
+    # a well-formed registration resolves, callable ``checks`` included
+    monkeypatch.setattr(registry, "problems", lambda: (_problem("one", lambda: {"new_check": check}),))
+    check_catalog.problem_checks.cache_clear()
+    assert check_catalog.find_check("new_check") is check and check_catalog.check_owner("new_check") == "one"
+
+
+@pytest.mark.parametrize("module", ["symgeom.ledger_forms", "symgeom.audit.forms", "symgeom.audit.check_catalog",
+                                    "symgeom.audit.entries.factories"])
+def test_docstring_examples(module):
+    import doctest
+    import importlib
+
+    result = doctest.testmod(importlib.import_module(module))
+    assert result.attempted and not result.failed

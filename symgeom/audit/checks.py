@@ -2,8 +2,8 @@
 
 Every check takes the printed equation *as data*: a tuple of *forms*, each a relation
 ``(lhs, rhs)`` of SymPy source strings hand-transcribed from the entry's LaTeX quote (see
-:mod:`symgeom.audit.entries`).  :func:`parse_form` turns a form into SymPy; a check function
-``fn(forms, params) -> Outcome`` decides whether the relation holds.  Because the equation is
+:mod:`symgeom.audit.entries`), parsed by :func:`symgeom.audit.forms.parse_form`; a check kind
+``kind(forms, params) -> Outcome`` decides whether the relation holds.  Because the equation is
 input, a *mutant* (a sign flipped, a term doubled or dropped, a term multiplied by a length,
 a number scaled by ten -- :func:`mutants`) must make the check fail; the test-suite asserts this
 for every verified entry.
@@ -19,8 +19,10 @@ Kinds
     a quoted number: the form's left side evaluated with ``params['values']`` (SI quantities) agrees
     with the right side to within ``params['factor']`` (default 3, an order-of-magnitude claim);
 ``exact``
-    a named function of :mod:`symgeom.audit.exact_checks` returning residuals that must be exact
-    zeros (:func:`symgeom.algebra.prove_zero`) or a :class:`~symgeom.verify.registry.Numeric`;
+    a check function named by ``params['fn']`` -- one of the audit's generic checks or one a
+    registered problem provides (:mod:`symgeom.audit.check_catalog`) -- returning residuals that
+    must be exact zeros (:func:`symgeom.algebra.prove_zero`) or, for the audit's few numerical
+    checks, a :class:`~symgeom.verify.registry.Numeric`;
 ``registry``
     a named identity of ``symgeom verify`` (another layer's derivation; the equation is not
     re-transcribed here).
@@ -28,22 +30,20 @@ Kinds
 
 from __future__ import annotations
 
-import itertools
-import re
 from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
 
-from ..errors import SymgeomError
-from ..parsing import parse_expression, to_sympy
+from ..algebra import prove_zero
+from ..ledger_forms import sym
+from ..parsing import parse_expression
 from ..units import DimensionError, check_homogeneous, default_registry, dim
+from ..verify.registry import Numeric
+from .check_catalog import find_check
+from .forms import AuditError, parse_form
 
-__all__ = ["AuditError", "Outcome", "parse_form", "namespace", "run_check", "mutants", "KINDS"]
-
-
-class AuditError(SymgeomError, ValueError):
-    """A ledger entry or check is malformed (unknown check, unparsable form, ...)."""
+__all__ = ["Outcome", "run_check", "mutants", "KINDS", "MUTATION_FAMILIES"]
 
 
 @dataclass(frozen=True)
@@ -55,91 +55,6 @@ class Outcome:
     detail: str = ""
     method: str = ""
     available: bool = True
-
-
-# ------------------------------------------------------------------ parsing
-_POSITIVE = ("a", "L", "R", "A", "C", "Y", "eta", "mu", "kappa", "k", "k_BT", "l_mol", "q", "ell", "rho",
-             "zeta_perp", "zeta_par", "zeta_r", "omega_0", "gamma", "phi_0", "v", "lam", "l_SD", "u", "h0")
-def _column(*components):
-    return sp.Matrix(components)
-
-
-_FUNCS = {
-    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
-    "Rational": sp.Rational, "Integral": sp.Integral, "Derivative": sp.Derivative,
-    "besseli": sp.besseli, "besselk": sp.besselk, "Abs": sp.Abs, "vector": _column,
-}
-_CONSTANTS = {"I": sp.I, "pi": sp.pi, "oo": sp.oo}
-#: the functions of ledger forms for :func:`symgeom.parsing.parse_expression` (any number of arguments)
-FORM_FUNCTIONS = {k: (v, None) for k, v in _FUNCS.items()}
-
-
-@lru_cache(maxsize=None)
-def namespace(extra: tuple = ()) -> dict:
-    """Symbols of ledger forms: review symbols (positive where physical) by name.
-
-    Names that are SymPy functions or Python keywords in plain SymPy parsing (``gamma``,
-    ``beta``, ``zeta``, ``lambda``) are symbols here; ``lam`` is the review's lambda.
-    """
-    ns = {}
-    for n in set(default_registry("scales").mapping) | set(default_registry("rod").mapping) | set(
-            default_registry("membrane").mapping) | {"beta", "zeta", "gamma", "lam", "pbar", "x", "y", "z", "s", "t"}:
-        ns[n] = sp.Symbol(n, positive=True) if n in _POSITIVE else sp.Symbol(n, real=True)
-    for n in extra:
-        ns[n] = sp.Symbol(n, real=True)
-    return ns
-
-
-def parse_text_form(text: str, extra: tuple = (), symbols: dict | None = None):
-    """One ledger string -> SymPy, by symgeom's safe parser (no ``eval``): the review's symbols,
-    the form functions (:data:`FORM_FUNCTIONS`), calls of other names as undefined functions and
-    other names as plain symbols; decimals are Floats (quoted approximate values)."""
-    table = dict(namespace(tuple(extra)))
-    table.update(symbols or {})
-    return parse_expression(text, table, what="ledger form", undeclared="symbol", functions=FORM_FUNCTIONS,
-                            constants=_CONSTANTS, new_functions=True, decimals="float")
-
-
-def parse_form(form, extra: tuple = ()):
-    """``(lhs, rhs)`` strings -> a pair of SymPy expressions (``lhs`` may be ``"0"``)."""
-    try:
-        return tuple(parse_text_form(s, extra) if isinstance(s, str) else to_sympy(s) for s in form)
-    except SymgeomError as e:
-        raise AuditError(f"cannot parse form {form!r}: {e}") from e
-
-
-def sym(name: str) -> sp.Symbol:
-    """The ledger's symbol called ``name`` (same assumptions as in parsed forms)."""
-    return namespace().get(name) or sp.Symbol(name, real=True)
-
-
-def expand_template(form, index=()):
-    """Expand ``{a}`` placeholders over 1, 2 for each index letter, and ``SUM_d[...]`` sums."""
-    def sums(s):
-        for _ in range(6):
-            m = re.search(r"SUM_([a-z])\[", s)
-            if not m:
-                return s
-            i, depth = m.end(), 1
-            while depth:
-                depth += {"[": 1, "]": -1}.get(s[i], 0)
-                i += 1
-            body = s[m.end():i - 1]
-            d = m.group(1)
-            s = s[:m.start()] + "(" + " + ".join("(" + body.replace("{" + d + "}", str(k)) + ")" for k in (1, 2)) + ")" + s[i:]
-        return s
-
-    out = []
-    for vals in itertools.product((1, 2), repeat=len(index)):
-        f = []
-        for side in form:
-            s = side
-            for letter, v in zip(index, vals):
-                s = s.replace("{" + letter + "}", str(v))
-            f.append(sums(s))
-        out.append(tuple(f))
-    return out
-
 
 
 # ------------------------------------------------------------------ mutations
@@ -316,24 +231,11 @@ def check_numeric(forms, params) -> Outcome:
     return Outcome(True, "; ".join(details), "numeric")
 
 
-EXACT_MODULES = ("symgeom.audit.exact_checks", "symgeom.audit.rod_checks", "symgeom.audit.surface_checks",
-                 "symgeom.audit.membrane_checks")
-
-
 def check_exact(forms, params) -> Outcome:
-    from ..algebra import prove_zero
-    from ..verify.registry import Numeric
-    import importlib
-
-    name = params["fn"].replace("-", "_")
-    fn = None
-    for m in EXACT_MODULES:
-        fn = getattr(importlib.import_module(m), name, None)
-        if fn is not None:
-            break
-    if fn is None:
-        raise AuditError(f"no exact check {params['fn']!r} in {EXACT_MODULES}")
-    out = fn(forms, params)
+    """The check function ``params['fn']`` (:func:`symgeom.audit.check_catalog.find_check`: generic
+    or registered by a problem): its residuals must be proved zero, or its
+    :class:`~symgeom.verify.registry.Numeric` error within tolerance."""
+    out = find_check(params["fn"])(forms, params)
     if isinstance(out, Numeric):
         return Outcome(out.ok, f"error {out.error:.3g} (tol {out.tol:.1g}); {out.method}", "numeric: " + out.method)
     methods = set()
@@ -421,9 +323,18 @@ KINDS = {
 
 
 def run_check(kind: str, forms, params) -> Outcome:
-    """Run check ``kind`` on parsed ``forms``; exceptions become failed outcomes with the reason."""
+    """Run check ``kind`` on parsed ``forms``; exceptions become failed outcomes with the reason.
+
+    Raises
+    ------
+    AuditError
+        When ``kind`` is not a check kind, or the check function of an ``exact`` check is neither
+        generic nor registered by a problem: a malformed entry is an error, never a finding.
+    """
     if kind not in KINDS:
         raise AuditError(f"unknown check kind {kind!r}; choose from {sorted(KINDS)}")
+    if kind == "exact":
+        find_check(params["fn"])
     try:
         return KINDS[kind](forms, params)
     except (AuditError, DimensionError) as e:

@@ -6,66 +6,17 @@ parameters, and returns a list of residuals that must be exact zeros (proved by
 contains the printed equation: they derive the quantity independently (from symgeom's geometry,
 a variational derivative, an integral, a Stokes solution...) and compare with the form.
 
-Names in forms are bound to chart objects by :func:`bind`: ``h_xx`` -> the jet of the Monge height,
-coordinates and parameters by name.
+Names in forms are bound to chart objects by :func:`symgeom.ledger_forms.bind`: ``h_xx`` -> the
+jet of the Monge height, coordinates and parameters by name.
 """
 
 from __future__ import annotations
 
-import re
-
 import sympy as sp
 
-from ..jets import InverseSymbol, JetSymbol, RootSymbol, jet, total_diff, unknown
-from .checks import parse_form, sym
-
-# ------------------------------------------------------------------ helpers
-
-
-def explicit(expr):
-    """Replace RootSymbol w by sqrt(w.square) and InverseSymbol u by 1/u.of (recursively)."""
-    for _ in range(4):
-        reps = {}
-        for a in (expr.atoms(RootSymbol) if hasattr(expr, "atoms") else ()):
-            reps[a] = sp.sqrt(a.square)
-        for a in (expr.atoms(InverseSymbol) if hasattr(expr, "atoms") else ()):
-            reps[a] = 1 / a.of
-        if not reps:
-            break
-        expr = expr.xreplace(reps)
-    return expr
-
-
-def bind(expr, functions=(), coords=(), params=()):
-    """Rebind plain symbols of a parsed form to jets of ``functions`` (JetSymbols over ``coords``),
-    coordinates and parameters, by name (``h_xx`` -> jet(h, x, x))."""
-    coords = tuple(coords)
-    cnames = {c.name: c for c in coords}
-    fns = {f.function if isinstance(f, JetSymbol) else f.name: f for f in functions}
-    pnames = {p.name: p for p in params}
-    reps = {}
-    for s in getattr(expr, "free_symbols", ()):
-        n = s.name
-        if n in cnames:
-            reps[s] = cnames[n]
-        elif n in pnames:
-            reps[s] = pnames[n]
-        elif n in fns:
-            reps[s] = fns[n]
-        else:
-            m = re.fullmatch(r"(.+?)_([a-z_]+)", n)
-            if m and m.group(1) in fns:
-                base = fns[m.group(1)]
-                letters = m.group(2)
-                names = letters.split("_") if "_" in letters else list(letters)
-                if all(x in cnames for x in names):
-                    reps[s] = jet(base, *[cnames[x] for x in names])
-    return expr.xreplace(reps)
-
-
-def _rhs(forms, i=0):
-    return forms[i][1]
-
+from ..jets import JetSymbol, total_diff, unknown
+from ..ledger_forms import bind, explicit, sym
+from .forms import parse_form
 
 # ------------------------------------------------------------------ generic
 
@@ -159,3 +110,9 @@ def disc_integral(forms, params):
     L, lm, q, kBT, kappa = sym("L"), sym("l_mol"), sym("q"), sym("k_BT"), sym("kappa")
     val = sp.integrate(2 * sp.pi * q / (2 * sp.pi) ** 2 * kBT / (kappa * q ** 2), (q, 2 * sp.pi / L, 2 * sp.pi / lm))
     return [sp.simplify(sp.expand_log(val - forms[0][1], force=True))]
+
+
+#: the checks of this module by name (see :mod:`symgeom.audit.check_catalog`)
+CHECKS = {"consistent": consistent, "substitute": substitute, "solve": solve, "euler_lagrange": euler_lagrange,
+          "monge_quadratic_energy": monge_quadratic_energy, "monge_normal_first_order": monge_normal_first_order,
+          "qint_sum_to_integral": qint_sum_to_integral, "disc_integral": disc_integral}

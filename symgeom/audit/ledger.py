@@ -25,8 +25,9 @@ import time
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 
-from .checks import AuditError, Outcome, expand_template, parse_form, run_check
+from .checks import Outcome, run_check
 from .extract import DATA_FILE
+from .forms import AuditError, expand_template, parse_form
 
 __all__ = ["Curation", "Row", "load", "run", "run_entry", "summary", "STATUSES", "PENDING_PREFIXES"]
 

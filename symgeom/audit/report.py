@@ -28,7 +28,7 @@ def _summary_lines(summary: dict, seconds: float | None) -> list:
         f"{summary['pending']} (another layer's check not available, or not yet curated)",
         f"- **coverage = (verified + discrepancy) / checkable = {summary['coverage']:.1%}**"
         if summary["coverage"] is not None else "- coverage: n/a",
-        f"- verified by kind of check: " + ", ".join(f"{k} {v}" for k, v in sorted(summary.get("verified_by", {}).items())),
+        "- verified by kind of check: " + ", ".join(f"{k} {v}" for k, v in sorted(summary.get("verified_by", {}).items())),
         f"- curated by hand: {summary['curated']}; auto-classified inline notation/definitions (not individually "
         f"reviewed): {summary['auto_classified']}; display entries not yet curated: {summary['not_curated']}",
     ]

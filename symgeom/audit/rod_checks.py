@@ -1,9 +1,10 @@
-"""Exact and numerical checks of Sec. III (filaments) entries.
+"""Generic exact and numerical checks of Sec. III (filaments): curves, frames, rod shapes, drag.
 
 Vector equations are transcribed with placeholder symbols and the functions ``cross(u, v)``,
-``dot(u, v)`` and ``D(u)`` (arclength derivative); :func:`vec_eval` evaluates them on a subject
-(the generic curve's Frenet frame, the generic Euler-angle director frame, ...), so a mutated
-transcription is evaluated exactly like the printed one.
+``dot(u, v)`` and ``D(u)`` (arclength derivative); :func:`symgeom.ledger_forms.vec_eval` evaluates
+them on a subject (the generic curve's Frenet frame, the generic Euler-angle director frame, ...),
+so a mutated transcription is evaluated exactly like the printed one.  The checks of the twirling
+filament (Sec. III F) belong to that problem (:mod:`symgeom.problems.twirling.audit`).
 """
 
 from __future__ import annotations
@@ -13,71 +14,14 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from ..geometry.surface import cross, dot
+from ..geometry.surface import dot
 from ..jets import total_diff, unknown
-from ..verify.registry import Numeric
-from .checks import AuditError, parse_form, parse_text_form, sym
+from ..ledger_forms import sym, vec_eval, vsub
 from ..parsing import to_sympy
+from ..verify.registry import Numeric
+from .forms import AuditError, parse_form, parse_text_form
 
 R_NUM = 1.3
-
-
-def vec_eval(expr, env: dict, deriv=None, funcs=None):
-    """Evaluate a placeholder expression: symbols by name from ``env`` (scalars or 3x1 matrices),
-    ``cross``/``dot``/``D`` (``deriv``) applied to evaluated arguments."""
-    if isinstance(expr, sp.Symbol):
-        if expr.name in env:
-            return env[expr.name]
-        return expr
-    if expr.is_Number or isinstance(expr, sp.NumberSymbol) or expr is sp.I:
-        return expr
-    if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(lambda c: vec_eval(c, env, deriv, funcs))
-    args = [vec_eval(a, env, deriv, funcs) for a in expr.args]
-    if isinstance(expr, sp.Add):
-        kinds = {isinstance(a, sp.MatrixBase) for a in args}
-        if len(kinds) > 1:
-            raise AuditError(f"sum of vectors and scalars in {sp.sstr(expr)} (an index or vector is missing)")
-        out = args[0]
-        for a in args[1:]:
-            out = out + a
-        return out
-    if isinstance(expr, sp.Mul):
-        scal = [a for a in args if not isinstance(a, sp.MatrixBase)]
-        mats = [a for a in args if isinstance(a, sp.MatrixBase)]
-        if len(mats) > 1:
-            raise AuditError(f"product of two vectors in {expr}; use dot() or cross()")
-        out = sp.Mul(*scal)
-        return out * mats[0] if mats else out
-    if isinstance(expr, sp.Pow):
-        return args[0] ** args[1]
-    name = getattr(expr.func, "__name__", str(expr.func))
-    if funcs and name in funcs:
-        return funcs[name](*args)
-    if name == "cross":
-        return sp.Matrix(cross(args[0], args[1]))
-    if name == "dot":
-        return dot(args[0], args[1])
-    if name == "D":
-        if deriv is None:
-            raise AuditError("D() used where no derivative is defined")
-        a = args[0]
-        return a.applyfunc(deriv) if isinstance(a, sp.MatrixBase) else deriv(a)
-    return expr.func(*args)
-
-
-def vsub(a, b):
-    """a - b for scalars and 3-vectors (a vector minus the scalar 0 is allowed)."""
-    am, bm = isinstance(a, sp.MatrixBase), isinstance(b, sp.MatrixBase)
-    if am and not bm:
-        if b != 0:
-            raise AuditError(f"vector minus non-zero scalar {b}")
-        return a
-    if bm and not am:
-        if a != 0:
-            raise AuditError(f"scalar {a} minus a vector")
-        return -b
-    return a - b
 
 
 def _residual(forms, env, deriv, simp=None):
@@ -320,36 +264,7 @@ def rft_inverse(forms, params):
     return [r.applyfunc(sp.cancel) for r in _residual(forms, env, None)]
 
 
-# ------------------------------------------------------------------ twirling (Sec. III F)
-def twist_profile(forms, params):
-    """Omega(s) solves C Omega' = zeta_r omega_0 with the free end Omega(L) = 0."""
-    s, L, C, zr, w0 = sym("s"), sym("L"), sym("C"), sym("zeta_r"), sym("omega_0")
-    Om = forms[0][1]
-    return [sp.expand(C * sp.diff(Om, s) - zr * w0), Om.subs(s, L)]
-
-
-def complex_linearised(forms, params):
-    """ExLinrEqn in complex notation: zeta_perp d_t r_perp = -A r_perp'''' + C z x (Omega r_perp'')'
-    with Omega = zeta_r omega_0 (s - L)/C and r_perp = (x, y); the form is in xi = x + i y jets
-    (``xi_t``, ``xi_ss``, ...), compared as X + iY of the vector equation."""
-    s, t = sp.Symbol("s", real=True), sp.Symbol("t", real=True)
-    x, y = unknown("x", s, t, real=True), unknown("y", s, t, real=True)
-    A, C, zr, w0, L, zp = sym("A"), sym("C"), sym("zeta_r"), sym("omega_0"), sym("L"), sym("zeta_perp")
-    Om = zr * w0 * (sym("s") - L) / C
-    Om = Om.xreplace({sym("s"): s})
-    D = lambda e, n=1: total_diff(e, s, n)  # noqa: E731
-    rhs_vec = [-A * D(x, 4) + C * D(-Om * D(y, 2)), -A * D(y, 4) + C * D(Om * D(x, 2))]
-    lhs_vec = [zp * total_diff(x, t), zp * total_diff(y, t)]
-    vec = (rhs_vec[0] - lhs_vec[0]) + sp.I * (rhs_vec[1] - lhs_vec[1])
-    lhs, rhs = forms[0]
-    reps = {}
-    for e in (lhs - rhs).free_symbols:
-        if e.name.startswith("xi"):
-            suffix = e.name[3:] if e.name.startswith("xi_") else ""
-            dirs = [s if ch == "s" else t for ch in suffix]
-            xe, ye = x, y
-            for c in dirs:
-                xe, ye = total_diff(xe, c), total_diff(ye, c)
-            reps[e] = xe + sp.I * ye
-    printed = (rhs - lhs).xreplace(reps).xreplace({sym("s"): s, sym("L"): L})
-    return [sp.expand(printed - vec)]
+#: the checks of this module by name (see :mod:`symgeom.audit.check_catalog`)
+CHECKS = {"frenet": frenet, "material_frame": material_frame, "director_frame": director_frame,
+          "rod_shape": rod_shape, "droplet_force": droplet_force, "first_variation_ds": first_variation_ds,
+          "rotating_cylinder": rotating_cylinder, "rft_inverse": rft_inverse}

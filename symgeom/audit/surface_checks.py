@@ -23,8 +23,8 @@ from functools import lru_cache
 import sympy as sp
 
 from ..jets import unknown
+from ..ledger_forms import vec_eval, vsub
 from ..tensor import Tensor
-from .rod_checks import vec_eval, vsub
 
 
 @lru_cache(maxsize=None)
@@ -101,3 +101,7 @@ def chart_identity(forms, params):
     for lhs, rhs in forms:
         out.append(vsub(_eval(lhs, env), _eval(rhs, env)))
     return out
+
+
+#: the checks of this module by name (see :mod:`symgeom.audit.check_catalog`)
+CHECKS = {"chart_identity": chart_identity}

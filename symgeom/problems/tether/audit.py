@@ -54,7 +54,7 @@ def tubule_stress(forms, params):
     kappa = 2 gamma a^2 (R = sqrt(kappa/(2 gamma)))."""
     S, a = _cylinder()
     ph = S.coords[0]
-    g, gi = S.metric, S.inverse_metric
+    gi = S.inverse_metric
     H, K = S.mean_curvature, S.second_form
     Kuu = gi * K * gi
     t = [sp.Matrix(S.tangents[k]) for k in range(2)]

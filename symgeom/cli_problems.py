@@ -1,7 +1,7 @@
 """``symgeom problems list [--json]``: every registered problem, symgeom's own and installed ones.
 
 For each problem: id, title, the review's section or a reference, the package that registers it,
-its scene models, reproduce rows and generated kernels (the table counts the rows; ``--json`` lists
+its scene objects, scene models, reproduce rows, generated kernels, figures and scene files (the table counts the rows; ``--json`` lists
 them and names the package).  A problem that cannot be loaded is listed
 on stderr with the reason and the command exits 1 (the others are still listed).
 
@@ -16,6 +16,7 @@ id ...
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 __all__ = ["add_arguments", "main", "describe"]
@@ -37,11 +38,15 @@ def describe(problem) -> dict:
     Returns
     -------
     dict
-        ``id, title, reference, package, models, rows, kernels`` (kernels as ``{name, shipped}``).
+        ``id, title, reference, package, scene_objects, models, rows, kernels`` (kernels as
+        ``{name, shipped}``), ``figures``, ``scenes``.
     """
     return {"id": problem.id, "title": problem.title, "reference": problem.reference, "package": problem.package,
+            "scene_objects": [o.name for o in problem.scene_object_list()],
             "models": list(problem.model_ids()), "rows": [r.id for r in problem.row_list()],
-            "kernels": [{"name": k.name, "shipped": k.shipped} for k in problem.kernel_list()]}
+            "kernels": [{"name": k.name, "shipped": k.shipped} for k in problem.kernel_list()],
+            "figures": [f.name for f in problem.figure_list()],
+            "scenes": [os.path.splitext(os.path.basename(p))[0] for p in problem.scene_files()]}
 
 
 def _table(entries) -> str:
@@ -54,9 +59,9 @@ def _table(entries) -> str:
 
 
 def main(args) -> int:
-    from .registry import load
+    from .registry import report as current
 
-    report = load()
+    report = current()
     entries, failures = [], list(report.failures)
     for problem in report.problems:
         try:

@@ -33,7 +33,8 @@ from typing import Callable, Mapping
 
 from .errors import SymgeomError
 
-__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Problem", "LoadReport", "load", "problems", "get",
+__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Problem", "LoadReport", "load", "reload",
+           "generation", "report", "problems", "get",
            "all_rows", "all_kernels", "all_figures", "evaluate", "ENTRY_POINT_GROUP"]
 
 ENTRY_POINT_GROUP = "symgeom.problems"
@@ -197,6 +198,9 @@ class Problem:
         The reproduce rows; a callable is called once, when rows are first needed.
     models : tuple or callable
         Scene models the problem provides (:class:`symgeom.scenemodel.Model`).
+    scenes : tuple or callable
+        Paths of the scene files the problem ships (``symgeom scene run <stem>`` finds them by
+        their file stem, like symgeom's built-in scenes).
     scene_objects : tuple or callable
         Scene objects the problem provides (:class:`symgeom.sceneobject.SceneObject`): what a
         scene file's ``object`` may be, its parameters, boundary conditions, questions and analysis.
@@ -225,6 +229,7 @@ class Problem:
     rows: object = ()
     models: object = ()
     scene_objects: object = ()
+    scenes: object = ()
     checks: object = field(default_factory=dict)
     figures: object = ()
     order: int = 1000
@@ -249,6 +254,10 @@ class Problem:
     def model_list(self) -> tuple:
         """The scene models."""
         return tuple(self.models() if callable(self.models) else self.models)
+
+    def scene_files(self) -> tuple:
+        """The paths of the scene files it ships."""
+        return tuple(str(p) for p in (self.scenes() if callable(self.scenes) else self.scenes))
 
     def scene_object_list(self) -> tuple:
         """The scene objects."""
@@ -323,7 +332,38 @@ def load(entries=None) -> LoadReport:
     return LoadReport(tuple(sorted(found, key=lambda p: (p.order, p.id))), tuple(failures))
 
 
-_CACHE: dict = {}
+_CACHE: dict = {"generation": 0}
+
+
+def reload(entries=None) -> LoadReport:
+    """Load the problems again (after installing a package, or from ``entries`` in a test).
+
+    Tables derived from the registry (scene objects and models) are rebuilt on their next use.
+
+    Parameters
+    ----------
+    entries : iterable, optional
+        Entry points as for :func:`load`; default the installed ones.
+
+    Returns
+    -------
+    LoadReport
+    """
+    _CACHE["report"] = load(entries)
+    _CACHE["generation"] += 1
+    return _CACHE["report"]
+
+
+def generation() -> int:
+    """A number that changes whenever :func:`reload` replaced the registered problems."""
+    return _CACHE["generation"]
+
+
+def report() -> LoadReport:
+    """The current :class:`LoadReport` (problems and failures), loading the installed problems on first use."""
+    if "report" not in _CACHE:
+        _CACHE["report"] = load()
+    return _CACHE["report"]
 
 
 def problems() -> tuple:

@@ -116,6 +116,14 @@ class Model:
     plan_requires : tuple of str
         Parameters the plan needs before it can analyse a scene for this model (given or derived,
         e.g. ``zeta_par`` from eta; checked with the required ones).
+    diagram_metric : tuple of (str, str)
+        The summary number a sweep's stability diagram draws, as (key, SI unit) pairs: the first
+        key the points report is used (e.g. shear or extension).
+    diagram_signed : bool
+        Whether the metric's sign is the stability (positive: unstable).
+    ratio_axes : tuple of (str, str, str)
+        (swept parameter, summary key, label): a sweep axis drawn as the dimensionless ratio the
+        points report (e.g. l_SD -> l_SD/a).
     """
 
     id: str
@@ -130,6 +138,9 @@ class Model:
     check: Callable = None
     notes: tuple = ()
     plan_requires: tuple = ()
+    diagram_metric: tuple = ()
+    diagram_signed: bool = False
+    ratio_axes: tuple = ()
 
     def modules(self, plan) -> tuple:
         """The generated-module recipes (:mod:`symgeom.codegen.cache`) this model needs for ``plan``."""
@@ -235,8 +246,10 @@ def model_table() -> Mapping:
         A problem failed to load, provides something that is not a :class:`Model`, or two problems
         provide the same model id.
     """
+    from .registry import RegistryError, generation, problems
+    if _TABLE.get("generation") != generation():
+        _TABLE.pop("models", None)
     if "models" not in _TABLE:
-        from .registry import RegistryError, problems
         table, owner = {}, {}
         for problem in problems():
             for model in problem.model_list():
@@ -246,4 +259,5 @@ def model_table() -> Mapping:
                     raise RegistryError(f"scene model {model.id!r} is provided by {owner[model.id]} and {problem.id}")
                 table[model.id], owner[model.id] = model, problem.id
         _TABLE["models"] = MappingProxyType(table)
+        _TABLE["generation"] = generation()
     return _TABLE["models"]

@@ -236,7 +236,8 @@ class SceneObject:
         ``analyse(context: PlanContext) -> model id``: the scale analysis and the choice of model.
     options : mapping
         question -> {option name: kind}; kinds ``time``, ``int``, ``bool``, ``length``, ``qrange``
-        (1/length values), ``range`` (dimensionless), ``pairs``.  Its keys are the questions the
+        (1/length values), ``range`` (dimensionless values), ``interval`` ([min, max],
+        dimensionless), ``pairs``.  Its keys are the questions the
         object answers.
     boundary : mapping
         key -> allowed values (e.g. ``{"base": (...), "tip": (...)}``).
@@ -246,6 +247,10 @@ class SceneObject:
         The values of ``geometry.base`` (the first is the default).
     energy_terms : tuple of str
         The ``[energy] terms`` it allows.
+    required_terms : tuple of str
+        Terms every scene of the object must list (``bend`` for symgeom's own objects).
+    energy_requires : mapping
+        term -> the parameter it needs (e.g. ``twist`` -> ``C``).
     derived : mapping
         name -> (inputs, formula text, function of the parameter dict): computed when not given.
     exclusive : tuple of tuple
@@ -264,6 +269,8 @@ class SceneObject:
     boundary_defaults: Mapping = field(default_factory=dict)
     base_states: tuple = ()
     energy_terms: tuple = ()
+    required_terms: tuple = ()
+    energy_requires: Mapping = field(default_factory=dict)
     derived: Mapping = field(default_factory=dict)
     exclusive: tuple = ()
     complete: Callable = None
@@ -281,7 +288,7 @@ class SceneObject:
             if self.boundary_defaults.get(key, values[0] if values else None) not in values:
                 raise SceneError(f"scene object {self.name!r}: boundary default of {key!r} is not one of {values}")
         object.__setattr__(self, "parameters", MappingProxyType({**COMMON_PARAMETERS, **self.parameters}))
-        for name in ("options", "boundary", "boundary_defaults", "derived"):
+        for name in ("options", "boundary", "boundary_defaults", "derived", "energy_requires"):
             object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
 
     @property
@@ -307,8 +314,10 @@ def object_table() -> Mapping:
         A problem failed to load, provides something that is not a :class:`SceneObject`, or two
         problems provide the same object name.
     """
+    from .registry import RegistryError, generation, problems
+    if _TABLE.get("generation") != generation():
+        _TABLE.pop("objects", None)
     if "objects" not in _TABLE:
-        from .registry import RegistryError, problems
         table, owner = {}, {}
         for problem in problems():
             for obj in problem.scene_object_list():
@@ -319,4 +328,5 @@ def object_table() -> Mapping:
                     raise RegistryError(f"scene object {obj.name!r} is provided by {owner[obj.name]} and {problem.id}")
                 table[obj.name], owner[obj.name] = obj, problem.id
         _TABLE["objects"] = MappingProxyType(table)
+        _TABLE["generation"] = generation()
     return _TABLE["objects"]

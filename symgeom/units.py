@@ -47,6 +47,11 @@ __all__ = [
     "check_homogeneous",
     "BASE",
     "NAMED",
+    "ONE",
+    "ENERGY",
+    "FORCE",
+    "PRESSURE",
+    "VISCOSITY",
 ]
 
 BASE = ("mass", "length", "time", "current", "temperature", "amount_of_substance", "luminous_intensity")

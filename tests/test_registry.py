@@ -110,11 +110,15 @@ def test_problems_list_cli(capsys):
 def test_problems_list_exits_1_naming_a_broken_problem(monkeypatch, capsys):
     from symgeom.cli import main
     broken = FakeEntryPoint("broken", "somewhere.broken:PROBLEM", error=ImportError("nope"))
-    real = registry._entry_points
-    monkeypatch.setattr(registry, "_entry_points", lambda: real() + (broken,))
-    assert main(["problems", "list"]) == 1
-    err = capsys.readouterr().err
-    assert "somewhere.broken" in err and "ImportError: nope" in err
+    from importlib.metadata import EntryPoint
+    installed = [EntryPoint(p.id, f"{p.package}:PROBLEM", registry.ENTRY_POINT_GROUP) for p in registry.reload().problems]
+    try:
+        registry.reload(installed + [broken])
+        assert main(["problems", "list"]) == 1
+        err = capsys.readouterr().err
+        assert "somewhere.broken" in err and "ImportError: nope" in err
+    finally:
+        registry.reload()
 
 
 def test_reproduce_only_a_problem_id(capsys):

@@ -257,7 +257,7 @@ def test_other_rejections():
     _rejects(_replace(FILAMENT, 'C = "A"', 'C = "C*1"'), "circular")
     _rejects(_replace(FILAMENT, 'terms = ["bend", "twist"]', 'terms = ["bend", "twsit"]'), "energy.terms",
              "did you mean 'twist'")
-    _rejects(_replace(FILAMENT, 'terms = ["bend", "twist"]', 'terms = ["twist"]'), "'bend' is required")
+    _rejects(_replace(FILAMENT, 'terms = ["bend", "twist"]', 'terms = ["twist"]'), "needs 'bend'")
     _rejects(_replace(FILAMENT, 'C = "A"\n', "") .replace('[energy]', '[energy]'), "'twist' needs parameter 'C'")
     _rejects(_with(FILAMENT, "question", 't_end = "1 s"\ndt = "2 s"'), "question.dt", "exceeds")
     _rejects(_with(FILAMENT, "question", 'dt = "2 m"'), "question.dt", "inconsistent dimension")

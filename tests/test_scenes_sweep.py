@@ -235,9 +235,9 @@ def test_sigterm_stops_the_workers_and_the_sweep_resumes(tmp_path):
 def test_diagram_axis_in_lsd_over_a():
     from symgeom.scenes.sweep import _axis_ticks
     pts = [{"summary": {"lsd_over_a": 10.0}}, {"summary": {"lsd_over_a": 1000.0}}]
-    label, ticks = _axis_ticks("tube", "l_SD", [1e-5, 1e-3], pts)
+    label, ticks = _axis_ticks("tube", "l_SD", [1e-5, 1e-3], pts, "tube.pearling")
     assert label.startswith("l_SD/a") and "l_SD (m)" in label and ticks == ["10\n(1e-05)", "1e+03\n(0.001)"]
-    assert _axis_ticks("tube", "pbar", [0.5, 3.0], pts) == ("pbar", ["0.5", "3"])
+    assert _axis_ticks("tube", "pbar", [0.5, 3.0], pts, "tube.pearling") == ("pbar", ["0.5", "3"])
     assert _axis_ticks("tube", "kappa", [1e-19], pts[:1]) == ("kappa (J)", ["1e-19"])
 
 

@@ -154,11 +154,22 @@ def source_digest() -> str:
 
 
 def _builder_source(recipe: Recipe) -> str:
-    """The source of the recipe's build function (a user's problem lives outside symgeom's tree)."""
+    """The source the recipe's build function depends on: for symgeom's own (covered by
+    :func:`source_digest`) the function's source; for a build function outside symgeom (a user's
+    problem package) every ``.py`` file of its top-level package, so that an edited derivation is
+    derived again."""
+    import sys
+    fn = recipe.build_spec
+    module = getattr(fn, "__module__", "") or ""
+    top = module.split(".")[0]
+    if top and top != "symgeom" and top in sys.modules and getattr(sys.modules[top], "__file__", None):
+        root = Path(sys.modules[top].__file__).resolve().parent
+        files = sorted(root.rglob("*.py")) if Path(sys.modules[top].__file__).name == "__init__.py" else [root / (top + ".py")]
+        return "\n".join(f"{q.relative_to(root.parent)}\n{q.read_text(encoding='utf-8')}" for q in files if q.is_file())
     try:
-        return inspect.getsource(recipe.build_spec)
+        return inspect.getsource(fn)
     except (OSError, TypeError):
-        return getattr(recipe.build_spec, "__qualname__", repr(recipe.build_spec))
+        return getattr(fn, "__qualname__", repr(fn))
 
 
 def _fingerprint(recipe: Recipe) -> str:
@@ -253,10 +264,14 @@ class KernelCache:
 
     def __init__(self, directory=None):
         d = Path(directory).expanduser() if directory is not None else _usable_default()
-        from . import generated_dir
+        from . import generated_dir, installed_location
         if d.resolve() == generated_dir().resolve():
             raise KernelCacheError(f"cache directory {d} is the repository's generated/ directory; choose another "
-                             "(--cache-dir or $SYMGEOM_CACHE)")
+                                   "(--cache-dir or $SYMGEOM_CACHE)")
+        inside = installed_location(d)
+        if inside is not None:
+            raise KernelCacheError(f"cache directory {d} is inside the installed location {inside}; generated "
+                                   "modules never go there (choose another: --cache-dir or $SYMGEOM_CACHE)")
         self.directory = d.resolve()
         # an explicit choice (argument or $SYMGEOM_CACHE) is never replaced; the default falls back
         # to the temporary directory when writing into it fails (permissions checks can pass and the

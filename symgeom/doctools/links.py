@@ -361,7 +361,7 @@ def check_commands(paths) -> list[str]:
     return problems
 
 
-_REPO_DIRS = ("derivations", "docs", "symgeom", "tests", "generated", "benchmarks", ".ci")
+_REPO_DIRS = ("derivations", "docs", "symgeom", "tests", "generated", "benchmarks", "examples", ".ci")
 _PATH = re.compile(r"(?<![\w./-])((?:%s)/[\w./-]*?\w\.(?:py|md|toml|png|json|j2))(?![\w/-])"
                    % "|".join(re.escape(d) for d in _REPO_DIRS))
 

@@ -206,26 +206,41 @@ class Scene:
 _BUILTIN_DIR = os.path.join(os.path.dirname(__file__), "builtin")
 
 
+def _named_scenes() -> dict:
+    """name -> path: symgeom's built-in scenes (``symgeom/scenes/builtin/*.toml``) and the scene files
+    the registered problems ship (:attr:`symgeom.registry.Problem.scenes`); a name given twice is an error."""
+    from ..registry import problems
+    try:
+        files = sorted(f for f in os.listdir(_BUILTIN_DIR) if f.endswith(".toml"))
+    except FileNotFoundError:
+        files = []
+    out = {f[:-5]: os.path.join(_BUILTIN_DIR, f) for f in files}
+    for problem in problems():
+        for path in problem.scene_files():
+            name = os.path.splitext(os.path.basename(path))[0]
+            if name in out and os.path.abspath(out[name]) != os.path.abspath(path):
+                raise SceneError(f"scene name {name!r} is shipped twice: {out[name]} and {path} (problem {problem.id})")
+            out[name] = path
+    return out
+
+
 def builtin_names() -> tuple:
-    """Names of the built-in scenes (files ``symgeom/scenes/builtin/*.toml``), sorted.
+    """Names of the scenes symgeom finds by name: its built-in ones and the registered problems' scenes.
 
     >>> "twirling" in builtin_names()
     True
     """
-    try:
-        files = os.listdir(_BUILTIN_DIR)
-    except FileNotFoundError:
-        return ()
-    return tuple(sorted(f[:-5] for f in files if f.endswith(".toml")))
+    return tuple(sorted(_named_scenes()))
 
 
 def builtin_path(name: str) -> str:
-    """Path of the built-in scene ``name`` (SceneError with a suggestion if unknown)."""
-    if name not in builtin_names():
+    """Path of the named scene ``name`` (SceneError with a suggestion if unknown)."""
+    scenes = _named_scenes()
+    if name not in scenes:
         from .spec import suggest
 
-        raise SceneError(f"no scene file or built-in scene named {name!r}{suggest(name, builtin_names())}")
-    return os.path.join(_BUILTIN_DIR, name + ".toml")
+        raise SceneError(f"no scene file or named scene {name!r}{suggest(name, tuple(scenes))}")
+    return scenes[name]
 
 
 def load(source) -> Scene:

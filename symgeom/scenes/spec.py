@@ -314,6 +314,10 @@ def _range(section, key, v, want: Dim, env) -> tuple:
 
 
 def _options(obj, question, table, env) -> dict:
+    if (obj, question) not in OPTIONS:
+        answers = object_table()[obj].questions
+        raise SceneError(f"scene.question: a {obj} scene answers {', '.join(answers) or 'no question'}; "
+                         f"got {question!r}")
     allowed = OPTIONS[(obj, question)]
     out = {}
     for key, v in table.items():
@@ -345,14 +349,17 @@ def _options(obj, question, table, env) -> dict:
             if not val > 0:
                 raise SceneError(f"{where}: unphysical value {val:g} (must be > 0)")
             out[key] = val
-        else:
-            want = ONE if kind == "range" else _L ** -1
+        elif kind in ("range", "qrange", "interval"):
+            want = _L ** -1 if kind == "qrange" else ONE
             vals = _range("question", key, v, want, env)
             if any(not x > 0 for x in vals):
-                raise SceneError(f"{where}: wavenumbers must be > 0")
-            if key == "q_range" and (len(vals) != 2 or not vals[0] < vals[1]):
-                raise SceneError(f"{where}: expected [min, max] of q a with min < max, got {v!r}")
+                raise SceneError(f"{where}: values must be > 0" + (" (wavenumbers)" if kind == "qrange" else ""))
+            if kind == "interval" and (len(vals) != 2 or not vals[0] < vals[1]):
+                raise SceneError(f"{where}: expected [min, max] with min < max, got {v!r}")
             out[key] = vals
+        else:
+            raise SceneError(f"{where}: option kind {kind!r} is not one the scene format reads (declared by the "
+                             f"{obj} object)")
     _check_times(out)
     return out
 
@@ -398,7 +405,12 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
     for k in geo:
         if k not in SECTIONS["geometry"] or (k != "base" and k not in spec):
             raise _unknown("geometry", k, [g for g in SECTIONS["geometry"] if g == "base" or g in spec])
-    base = _expect_str("geometry", "base", geo.get("base", BASE_STATES[obj][0]), BASE_STATES[obj])
+    if BASE_STATES[obj]:
+        base = _expect_str("geometry", "base", geo.get("base", BASE_STATES[obj][0]), BASE_STATES[obj])
+    elif "base" in geo:
+        raise SceneError(f"geometry.base: a {obj} declares no base states")
+    else:
+        base = ""
     for sec, table in (("geometry", {k: v for k, v in geo.items() if k != "base"}),
                        ("dissipation", data.get("dissipation", {})), ("parameters", data.get("parameters", {}))):
         for k, v in table.items():
@@ -441,10 +453,12 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
                              f"(allowed: {', '.join(ENERGY_ALLOWED[obj])})")
     if len(set(terms)) != len(terms):
         raise SceneError(f"energy.terms: duplicate term in {terms}")
-    if "bend" not in terms:
-        raise SceneError("energy.terms: 'bend' is required (every model of the review is a bending model)")
-    needs = {"twist": "C", "stretching": "a" if obj == "filament" else "k", "spontaneous": "c0"}
-    for t, par in needs.items():
+    declared = object_table()[obj]
+    missing_terms = [t for t in declared.required_terms if t not in terms]
+    if missing_terms:
+        raise SceneError(f"energy.terms: a {obj} scene needs {', '.join(repr(t) for t in missing_terms)} (every "
+                         f"model of a {obj} has it)")
+    for t, par in declared.energy_requires.items():
         if t in terms and par not in params:
             raise SceneError(f"energy.terms: {t!r} needs parameter {par!r} ({spec[par][2]})")
 

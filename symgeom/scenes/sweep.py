@@ -62,17 +62,7 @@ from typing import Mapping
 from ..errors import SymgeomError
 from .scene import Scene, SceneError, load
 
-__all__ = ["SweepResult", "run_sweep", "point_key", "fingerprint", "METRICS"]
-
-#: the summary value drawn in the stability diagram, per model (and whether its sign means unstable)
-METRICS = {
-    "tube.pearling": ("fastest_rate", True), "tube.buckling": ("fastest_rate", True),
-    "filament.twirling": ("growth_rate", True), "filament.twirling.dynamics": ("growth_rate", True),
-    "filament.relaxation": ("decay_rate", False), "filament.driven": ("mean_force", False),
-    "membrane.ripple": ("slowest_rate", False), "membrane.flat.dynamics": ("max_rel_diff", False),
-    "tube.tether": ("force", False),
-    "filament.flow": ("final_angle|max_tension", False),     # shear | extension: the first one present
-}
+__all__ = ["SweepResult", "run_sweep", "point_key", "fingerprint"]
 
 
 @dataclass(frozen=True)
@@ -244,15 +234,6 @@ def _write_text_atomic(path: Path, text: str) -> None:
     write_text(path, text, parents=False)
 
 
-#: units of the diagram metrics (SI)
-METRIC_UNITS = {"fastest_rate": "1/s", "growth_rate": "1/s", "decay_rate": "1/s", "mean_force": "N",
-                "slowest_rate": "1/s", "max_rel_diff": "", "force": "N", "final_angle": "rad", "max_tension": "N"}
-
-#: axes drawn as a dimensionless ratio read from the points' summaries: (axis, summary key) -> label
-RATIO_AXES = {("l_SD", "lsd_over_a"): "l_SD/a", ("eta_s", "lsd_over_a"): "l_SD/a",
-              ("omega0", "omega0_over_omega_c"): "omega0/omega_c"}
-
-
 def _axis_label(obj, name):
     from .quantities import format_dim
     from .spec import PARAMETERS
@@ -261,10 +242,17 @@ def _axis_label(obj, name):
     return f"{name} ({unit})" if unit else name
 
 
-def _axis_ticks(obj, name, values, pts):
-    """(label, tick texts): SI values with the unit, or the dimensionless ratio of RATIO_AXES when
-    every point of the axis reports it (the tube's l_SD/a, the twirling omega0/omega_c)."""
-    for (axis, key), label in RATIO_AXES.items():
+def _ratio_axes(model) -> dict:
+    """(swept parameter, summary key) -> label, as the model declares them (Model.ratio_axes)."""
+    from ..scenemodel import model_table
+    declared = model_table().get(model)
+    return {(axis, key): label for axis, key, label in (declared.ratio_axes if declared else ())}
+
+
+def _axis_ticks(obj, name, values, pts, model=""):
+    """(label, tick texts): SI values with the unit, or the dimensionless ratio the model declares
+    when every point of the axis reports it (the tube's l_SD/a, the twirling omega0/omega_c)."""
+    for (axis, key), label in _ratio_axes(model).items():
         if axis != name:
             continue
         ratios = [(p.get("summary") or {}).get(key) for p in pts]
@@ -288,12 +276,15 @@ def _diagram(path: Path, axes, shape, points, model, obj=""):
     except ImportError:
         return "matplotlib is not installed (install the 'plot' extra)"
     import numpy as np
-    metric, signed = METRICS.get(model, (None, False))
-    if metric is None:
-        return f"no diagram metric for model {model!r}"
-    choices = metric.split("|")
-    metric = next((m for m in choices if any(m in (p.get("summary") or {}) for p in points)), choices[0])
-    unit = METRIC_UNITS.get(metric, "")
+    from ..scenemodel import model_table
+    declared = model_table().get(model)
+    if declared is None or not declared.diagram_metric:
+        return f"no diagram metric for model {model!r} (Model.diagram_metric)"
+    signed = declared.diagram_signed
+    choices = dict(declared.diagram_metric)
+    metric = next((m for m in choices if any(m in (p.get("summary") or {}) for p in points)), next(iter(choices)))
+    unit = choices[metric]
+    ratio_axes = _ratio_axes(model)
     mlabel = f"{metric} ({unit})" if unit else metric
 
     def val(p):
@@ -312,12 +303,12 @@ def _diagram(path: Path, axes, shape, points, model, obj=""):
             ax.legend()
         ax.set_xlabel(_axis_label(obj, axes[0]))
         ax.set_ylabel(mlabel)
-        key = next((k for (a, k) in RATIO_AXES if a == axes[0]), None)
+        key = next((k for (a, k) in ratio_axes if a == axes[0]), None)
         r = [(p.get("summary") or {}).get(key) for p in points] if key else []
         if r and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in r):
             for xi, yi, ri in zip(x, vals, r):
                 ax.annotate(f"{ri:.3g}", (xi, yi), textcoords="offset points", xytext=(4, -10), fontsize=7)
-            ax.set_xlabel(_axis_label(obj, axes[0]) + f"   (numbers: {RATIO_AXES[(axes[0], key)]})")
+            ax.set_xlabel(_axis_label(obj, axes[0]) + f"   (numbers: {ratio_axes[(axes[0], key)]})")
     elif len(axes) == 2:
         Z = vals.reshape(shape)          # first axis slowest: rows = axis 0, columns = axis 1
         v0 = [p["parameters"][axes[0]] for p in points][:: shape[1]]
@@ -340,8 +331,8 @@ def _diagram(path: Path, axes, shape, points, model, obj=""):
         for i in range(shape[0]):
             for j in range(shape[1]):
                 ax.text(j, i, "-" if np.isnan(Z[i, j]) else f"{Z[i, j]:.3g}", ha="center", va="center", fontsize=8)
-        xl, xt = _axis_ticks(obj, axes[1], v1, [c[0] for c in cols])
-        yl, yt = _axis_ticks(obj, axes[0], v0, [r[0] for r in rows])
+        xl, xt = _axis_ticks(obj, axes[1], v1, [c[0] for c in cols], model)
+        yl, yt = _axis_ticks(obj, axes[0], v0, [r[0] for r in rows], model)
         ax.set_xticks(range(shape[1]), xt)
         ax.set_yticks(range(shape[0]), yt)
         ax.set_xlabel(xl, fontsize=8 if len(xl) > 40 else None)

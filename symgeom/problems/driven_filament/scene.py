@@ -99,7 +99,8 @@ def run_driven(plan, ctx) -> ModelOutput:
 MODELS = (
     Model("filament.driven", FILAMENT_PARAMETERS + ("omega", "amplitude"), ("zeta_par", "C", "zeta_r"), run_driven,
           "propulsive force of a filament with an oscillated base vs the linear theory", filament_modules,
-          options=("n", "periods", "steps_per_period"), plan_requires=("L", "A", "zeta_perp", "zeta_par", "omega", "amplitude"), boundaries=(("driven", "free"), ("clamped", "free")),
+          options=("n", "periods", "steps_per_period"), diagram_metric=(("mean_force", "N"),), 
+          plan_requires=("L", "A", "zeta_perp", "zeta_par", "omega", "amplitude"), boundaries=(("driven", "free"), ("clamped", "free")),
           check=_check_driven,
           boundary_note="the driven filament has a clamped base oscillated across the axis and a free tip "
                         "(the linear theory it is compared with)"),

@@ -69,7 +69,8 @@ def run_buckling(plan, ctx) -> ModelOutput:
             bar.advance()
     summary = json_values(critical_load=loads[0] * load_unit, critical_loads=[float(x * load_unit) for x in loads],
                           critical_load_dimensionless=loads[0], compression=P, load_ratio=pbar / loads[0],
-                          growth_rates=[float(x * rate_unit) for x in rates], unstable_modes=int(np.sum(rates > 0)),
+                          growth_rates=[float(x * rate_unit) for x in rates], largest_growth_rate=rates[0] * rate_unit,
+                          unstable_modes=int(np.sum(rates > 0)),
                           stable=bool(rates[0] <= 0), ends=f"{ends[0]}-{ends[1]}", n=n, tau_b=1 / rate_unit,
                           note="P_n = pbar_n A/L^2 with pbar_n the eigenvalues of f'''' = -pbar f''; sigma = "
                                "sigma~ A/(zeta_perp L^4) from f'''' + pbar f'' = -sigma~ f (derived from eq. reqn)")
@@ -91,7 +92,8 @@ def run_buckling(plan, ctx) -> ModelOutput:
 MODELS = (
     Model("filament.buckling", ("L", "A", "zeta_perp", "compression"), ("zeta_par",), run_buckling,
           "Euler buckling of a compressed filament: critical loads of every mode, growth rates at the load",
-          options=("n", "modes", "points"), plan_requires=("L", "A", "zeta_perp", "compression"),
+          options=("n", "modes", "points"), diagram_metric=(("largest_growth_rate", "1/s"),), diagram_signed=True, ratio_axes=(("compression", "load_ratio", "P/P_c"),), 
+          plan_requires=("L", "A", "zeta_perp", "compression"),
           boundaries=BUCKLING_ENDS, check=_check,
           boundary_note="the load is applied through the supports: both ends are held (clamped or hinged), the "
                         "tip sliding along the axis"),

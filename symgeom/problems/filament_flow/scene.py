@@ -121,7 +121,8 @@ def run_flow(plan, ctx) -> ModelOutput:
 MODELS = (
     Model("filament.flow", FILAMENT_PARAMETERS, ("zeta_par", "C", "zeta_r", "shear_rate", "strain_rate"), run_flow,
           "a free filament in a linear flow: rotation in shear vs arctan(rate t), tension in extension",
-          filament_modules, options=("n",) + TIME_OPTIONS, plan_requires=("L", "A", "zeta_perp", "zeta_par"), boundaries=(("free", "free"),),
+          filament_modules, options=("n",) + TIME_OPTIONS, diagram_metric=(("final_angle", "rad"), ("max_tension", "N")), 
+          plan_requires=("L", "A", "zeta_perp", "zeta_par"), boundaries=(("free", "free"),),
           notes=(("amplitude", "the rod starts straight along z: Jeffery's orbit and the extensional tension are "
                                "the straight rod's; bending would need a perturbed shape this model does not set"),
                  ("mode", "the rod starts straight")),

@@ -91,7 +91,8 @@ def run_relaxation(plan, ctx) -> ModelOutput:
 MODELS = (
     Model("filament.relaxation", FILAMENT_PARAMETERS, ("zeta_par", "C", "zeta_r", "amplitude"), run_relaxation,
           "relaxation of a bending mode: decay rate vs (beta_n L)^4 A/(zeta_perp L^4)", filament_modules,
-          options=("n", "mode") + TIME_OPTIONS, plan_requires=("L", "A", "zeta_perp", "zeta_par"), boundaries=RELAXATION_ENDS, check=_check_relaxation,
+          options=("n", "mode") + TIME_OPTIONS, diagram_metric=(("decay_rate", "1/s"),), 
+          plan_requires=("L", "A", "zeta_perp", "zeta_par"), boundaries=RELAXATION_ENDS, check=_check_relaxation,
           boundary_note="a relaxation has neither a motor (base = \"motor\" needs omega0 > 0: the twirling "
                         "models) nor a driven base (base = \"driven\" needs omega: filament.driven)"),
 )

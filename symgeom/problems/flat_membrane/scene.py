@@ -137,5 +137,6 @@ def monge_modules(plan):
 MODELS = (
     Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma", "amplitude"), run_flat_dynamics,
           "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", monge_modules,
-          options=("n", "modes") + TIME_OPTIONS, plan_requires=("kappa", "eta", "L"), boundaries=(("periodic",),), check=_check_flat_dynamics),
+          options=("n", "modes") + TIME_OPTIONS, diagram_metric=(("max_rel_diff", ""),), 
+          plan_requires=("kappa", "eta", "L"), boundaries=(("periodic",),), check=_check_flat_dynamics),
 )

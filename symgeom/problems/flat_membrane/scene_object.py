@@ -144,5 +144,7 @@ FLAT_MEMBRANE = SceneObject(
         "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
     },
     exclusive=(("eta_s", "l_SD"),),
+    required_terms=("bend",),
+    energy_requires={"stretching": "k", "spontaneous": "c0"},
 )
 """The scene object ``flat-membrane``."""

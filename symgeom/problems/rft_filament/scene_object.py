@@ -200,6 +200,8 @@ FILAMENT = SceneObject(
         "strain_rate": (_T ** -1, "+", "background uniaxial extension along the rod u = strain_rate (-x/2, -y/2, z)"),
     },
     analyse=analyse_filament,
+    required_terms=("bend",),
+    energy_requires={"twist": "C", "stretching": "a"},
     options={"stability": {"n": "int", "points": "int"}, "dynamics": {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
                                "mode": "int", "twist": "bool", "periods": "int", "steps_per_period": "int"}, "equilibrium": {}},
     boundary={"base": ("clamped", "free", "hinged", "motor", "driven"), "tip": ("free", "clamped", "hinged")},

@@ -85,6 +85,7 @@ def run_ripple(plan, ctx) -> ModelOutput:
 
 MODELS = (
     Model("membrane.ripple", ("kappa", "eta"), ("gamma", "L", "c0"), run_ripple,
-          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), plan_requires=("kappa", "eta"), boundaries=(("periodic",),),
+          "relaxation rate of a ripple on a flat membrane", options=("q", "modes"), diagram_metric=(("slowest_rate", "1/s"),), 
+          plan_requires=("kappa", "eta"), boundaries=(("periodic",),),
           check=_check_ripple),
 )

@@ -30,5 +30,6 @@ def run_tether(plan, ctx) -> ModelOutput:
 
 MODELS = (
     Model("tube.tether", ("kappa", "gamma"), (), run_tether, "radius and force of a membrane tether",
+          diagram_metric=(("force", "N"),), 
           plan_requires=("kappa", "gamma"), boundaries=(("infinite",),), boundary_note="a tether is a long tube pulled from a reservoir vesicle"),
 )

@@ -119,12 +119,14 @@ def tube_modules(plan):
 MODELS = (
     Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
           "growth-rate curve of the pearling instability of a membrane tube", tube_modules,
-          options=("q_range", "points"), plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,
+          options=("q_range", "points"), diagram_metric=(("fastest_rate", "1/s"),), diagram_signed=True, ratio_axes=(("l_SD", "lsd_over_a", "l_SD/a"), ("eta_s", "lsd_over_a", "l_SD/a")), 
+          plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,
           boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
                         "periodic tube's discrete wavenumbers are not modelled"),
     Model("tube.buckling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
           "growth-rate curve of the buckling instability of a membrane tube", tube_modules,
-          options=("q_range", "points"), plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,
+          options=("q_range", "points"), diagram_metric=(("fastest_rate", "1/s"),), diagram_signed=True, ratio_axes=(("l_SD", "lsd_over_a", "l_SD/a"), ("eta_s", "lsd_over_a", "l_SD/a")), 
+          plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,
           boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
                         "periodic tube's discrete wavenumbers are not modelled"),
 )

@@ -116,7 +116,7 @@ TUBE = SceneObject(
         "amplitude": (_L, "+", "initial perturbation amplitude"),
     },
     analyse=analyse_tube,
-    options={"stability": {"q_range": "range", "points": "int"}, "dynamics": {}, "equilibrium": {}},
+    options={"stability": {"q_range": "interval", "points": "int"}, "dynamics": {}, "equilibrium": {}},
     boundary={"ends": ("infinite", "periodic")},
     boundary_defaults={"ends": "infinite"},
     base_states=("cylinder",),
@@ -131,5 +131,7 @@ TUBE = SceneObject(
     },
     exclusive=(("p", "pbar", "gamma"), ("eta_s", "l_SD")),
     complete=complete_tube,
+    required_terms=("bend",),
+    energy_requires={"stretching": "k", "spontaneous": "c0"},
 )
 """The scene object ``tube``."""

@@ -133,11 +133,13 @@ TWIRLING_ENDS = (("motor", "free"), ("clamped", "free"), ("hinged", "free"))
 MODELS = (
     Model("filament.twirling", FILAMENT_PARAMETERS + ("zeta_r", "omega0"), ("C", "zeta_par"), run_twirling,
           "linear stability of a twirled filament: onset omega_c, whirl rate chi, the mode at omega0",
-          options=("n", "points"), plan_requires=("L", "A", "zeta_perp", "zeta_r", "omega0"), boundaries=TWIRLING_ENDS, check=_check_twirling,
+          options=("n", "points"), diagram_metric=(("growth_rate", "1/s"),), diagram_signed=True, ratio_axes=(("omega0", "omega0_over_omega_c", "omega0/omega_c"),), 
+          plan_requires=("L", "A", "zeta_perp", "zeta_r", "omega0"), boundaries=TWIRLING_ENDS, check=_check_twirling,
           boundary_note="the twirling eigenproblem has a motor base (clamped or hinged) and a free tip (Sec. III F)"),
     Model("filament.twirling.dynamics", FILAMENT_PARAMETERS + ("C", "zeta_r", "omega0"), ("zeta_par", "amplitude"),
           run_twirling_dynamics, "nonlinear run of a motor-driven filament: tip growth rate vs the eigenproblem",
-          filament_modules, options=("n",) + TIME_OPTIONS, plan_requires=("L", "A", "C", "zeta_perp", "zeta_par", "zeta_r", "omega0"), boundaries=TWIRLING_ENDS[:2], check=_check_twirling_dynamics,
+          filament_modules, options=("n",) + TIME_OPTIONS, diagram_metric=(("growth_rate", "1/s"),), diagram_signed=True, 
+          plan_requires=("L", "A", "C", "zeta_perp", "zeta_par", "zeta_r", "omega0"), boundaries=TWIRLING_ENDS[:2], check=_check_twirling_dynamics,
           boundary_note="the nonlinear run spins a clamped base and compares with the clamped eigenproblem; a "
                         "hinged motor base is only in the linear model (question = \"stability\")"),
 )

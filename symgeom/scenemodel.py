@@ -31,7 +31,7 @@ from .errors import SceneError, SymgeomError
 
 __all__ = ["Model", "ModelOutput", "RunContext", "NullProgress", "model_table", "check_declared", "parameter",
            "option", "number_option", "twist_kept", "json_values", "relative_difference", "boundary_value",
-           "TIME_OPTIONS"]
+           "TIME_OPTIONS", "check_profile", "profile_values"]
 
 #: the time options of a dynamics model: duration, step or number of steps
 TIME_OPTIONS = ("t_end", "dt", "steps")
@@ -227,6 +227,108 @@ def boundary_value(plan, name, default):
     if name in plan.options:
         return str(plan.options[name])
     return str(plan.scene.boundary.get(name, default))
+
+
+#: length units a profile may be written in (their value in metres)
+PROFILE_UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6, "nm": 1e-9}
+
+
+def _profile_expression(text, variables, names, where):
+    import sympy as sp
+
+    from .parsing import parse_expression
+    symbols = {name: sp.Symbol(name, real=True) for name in (*PROFILE_UNITS, *names, *variables)}
+    return parse_expression(text, symbols, what=where, decimals="float",
+                            hint="the profile may use " + ", ".join(variables) + " and the scene's parameters"), symbols
+
+
+def check_profile(text, variables, dimensions, where) -> str:
+    """Validate a ``profile`` option: an expression of ``variables`` (lengths), the scene's parameters
+    (``dimensions``: name -> Dim) and the length units of :data:`PROFILE_UNITS`, whose dimension is a
+    length (a displacement).
+
+    Parameters
+    ----------
+    text : str
+    variables : tuple of str
+        The coordinates it is a function of (``("s",)``, ``("x", "y")``).
+    dimensions : mapping
+        The scene's parameters and their dimensions.
+    where : str
+        The option's key, for messages.
+
+    Returns
+    -------
+    str
+        The text, unchanged.
+
+    Raises
+    ------
+    SceneError
+        Not a string, not parsable by the safe parser, or not a length.
+
+    Examples
+    --------
+    >>> from symgeom.units import Dim
+    >>> check_profile("amplitude*sin(pi*s/L)**2", ("s",), {"amplitude": Dim.of(length=1), "L": Dim.of(length=1)},
+    ...               "question.shape")
+    'amplitude*sin(pi*s/L)**2'
+    """
+    from .errors import ParseError
+    from .units import Dim, DimensionError, DimensionRegistry, dim
+    if not isinstance(text, str):
+        raise SceneError(f"{where}: expected an expression of {', '.join(variables)} as a string, got {text!r}")
+    length = Dim.of(length=1)
+    try:
+        expr, _ = _profile_expression(text, variables, tuple(dimensions), where)
+        registry = DimensionRegistry.from_mapping({**{u: length for u in PROFILE_UNITS}, **dimensions,
+                                                   **{v: length for v in variables}}, "scene profile")
+        d = dim(expr, registry)
+    except ParseError as e:
+        raise SceneError(str(e)) from None
+    except DimensionError as e:
+        raise SceneError(f"{where}: {e}") from None
+    if d != length:
+        raise SceneError(f"{where}: the profile is a displacement and must be a length, {text!r} is {d}: multiply "
+                         f"by a length -- a parameter (L, amplitude) or a unit ({', '.join(PROFILE_UNITS)})")
+    return text
+
+
+def profile_values(plan, name, grids: Mapping, derivative: str | None = None) -> np.ndarray:
+    """The profile option ``name`` evaluated on ``grids`` (variable -> SI array), in metres.
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+        The option (declared by the model).
+    grids : mapping
+        Coordinate name -> array of SI values (broadcast together).
+    derivative : str, optional
+        Evaluate the derivative along this coordinate instead (exact, of the parsed expression).
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    SceneError
+        A non-finite value (e.g. a division by zero at a grid point).
+    """
+    import sympy as sp
+    text = option(plan, name)
+    params = {**PROFILE_UNITS, **dict(plan.scene.parameters)}
+    expr, symbols = _profile_expression(text, tuple(grids), tuple(params), f"question.{name}")
+    expr = expr.xreplace({symbols[k]: sp.Float(v) for k, v in params.items()})
+    if derivative is not None:
+        expr = sp.diff(expr, symbols[derivative])
+    function = sp.lambdify([symbols[v] for v in grids], expr, "numpy")
+    values = np.asarray(function(*[np.asarray(g, dtype=float) for g in grids.values()]), dtype=float)
+    values = np.broadcast_to(values, np.broadcast(*[np.asarray(g) for g in grids.values()]).shape).copy()
+    if not np.all(np.isfinite(values)):
+        raise SceneError(f"question.{name}: {text!r} is not finite everywhere on the grid")
+    return values
 
 
 _TABLE: dict = {}

@@ -237,7 +237,8 @@ class SceneObject:
     options : mapping
         question -> {option name: kind}; kinds ``time``, ``int``, ``bool``, ``length``, ``qrange``
         (1/length values), ``range`` (dimensionless values), ``interval`` ([min, max],
-        dimensionless), ``pairs``.  Its keys are the questions the
+        dimensionless), ``pairs``, ``profile:s`` or ``profile:x,y`` (a displacement, m, written as an
+        expression of those coordinates and the scene's parameters).  Its keys are the questions the
         object answers.
     boundary : mapping
         key -> allowed values (e.g. ``{"base": (...), "tip": (...)}``).

@@ -337,6 +337,10 @@ def _options(obj, question, table, env) -> dict:
             if any(m == [0, 0] for m in v):
                 raise SceneError(f"{where}: the mode [0, 0] is not a ripple")
             out[key] = tuple(tuple(m) for m in v)
+        elif kind.startswith("profile:"):
+            from ..scenemodel import check_profile
+            out[key] = check_profile(v, tuple(kind.split(":", 1)[1].split(",")), {k: d for k, (_, d) in env.items()},
+                                     where)
         elif kind == "bool":
             if not isinstance(v, bool):
                 raise SceneError(f"{where}: expected true or false, got {v!r}")

@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from ...errors import SceneError
-from ...scenemodel import (Model, ModelOutput, TIME_OPTIONS, json_values, number_option, option, parameter,
+from ...scenemodel import (Model, ModelOutput, TIME_OPTIONS, json_values, number_option, option, parameter, profile_values,
                            relative_difference)
 from ..rft_filament.scene import amplitude_figure
 
@@ -76,6 +76,8 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
         extras = {"membrane_forces": no_tension_forces(kern.module)}
     m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n),
                       kernel=kern.adapter(extras))
+    if option(plan, "shape") is not None:
+        return _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension)
     modes = _flat_modes(plan, n)
     amp = parameter(plan, "amplitude", 1e-6 * Lb) / ell
     rows = []
@@ -114,6 +116,58 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma (box area) (J)", "excess_energy"),))
 
 
+def _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension) -> ModelOutput:
+    """A relaxation from ``question.shape`` h(x, y) (m): the excess energy against the linear theory of the
+    shape's own Fourier content, each mode decaying at -(kappa q^3 + gamma q)/(4 eta)."""
+    if "modes" in plan.scene.options or "amplitude" in plan.scene.given:
+        raise SceneError("question.shape: give a shape, or modes with an amplitude, not both")
+    X, Y = np.meshgrid(m.x, m.y)
+    h0 = profile_values(plan, "shape", {"x": X * ell, "y": Y * ell}) / ell
+    h0 = h0 - h0.mean()                                   # the mean height is not a ripple (it does not relax)
+    spectrum = np.fft.fft2(h0) / h0.size
+    kx = np.fft.fftfreq(n, d=1.0 / n)                      # box 2 pi: integer wavenumbers
+    KX, KY = np.meshgrid(kx, kx)
+    q = np.hypot(KX, KY)
+    present = (np.abs(spectrum) > 1e-10 * np.abs(spectrum).max()) & (q > 0)
+    if not present.any():
+        raise SceneError("question.shape: the shape is flat (no Fourier mode beyond the mean)")
+    # content the grid cannot hold (it would alias onto resolved modes): sampled on a grid twice as fine
+    fine_axis = np.arange(2 * n) * (2 * np.pi / (2 * n))
+    FX, FY = np.meshgrid(fine_axis, fine_axis)
+    fine = np.fft.fft2(profile_values(plan, "shape", {"x": FX * ell, "y": FY * ell}) / ell)
+    kf = np.fft.fftfreq(2 * n, d=1.0 / (2 * n))
+    KFX, KFY = np.meshgrid(kf, kf)
+    beyond = (np.abs(KFX) >= n // 2) | (np.abs(KFY) >= n // 2)
+    if np.abs(fine[beyond]).max() > 1e-8 * np.abs(fine).max():
+        raise SceneError(f"question.shape: the shape has Fourier modes at |m| >= n/2 = {n // 2} that n = {n} points "
+                         "per side do not resolve; raise question.n")
+    rate = -(q**3 + gamma * q) / 4                        # units kappa = eta = 1, ell = 1
+    slow = float(np.min(-rate[present]))
+    T = number_option(plan, "t_end", 2.0 / slow * tscale) / tscale
+    steps = number_option(plan, "steps", 40, int)
+    dt = number_option(plan, "dt", T / steps * tscale) / tscale
+    with ctx.bar(1, "membrane shape") as bar:
+        res = m.solve(h0, T, dt)
+        bar.advance()
+    flat = gamma * (2 * np.pi) ** 2
+    excess = np.asarray(res.energy) - flat
+    weight = (q**4 + gamma * q**2) * np.abs(spectrum) ** 2
+    e_lin = np.array([float(np.sum(weight[present] * np.exp(2 * rate[present] * t))) for t in res.t])
+    e_lin = excess[0] * e_lin / e_lin[0]
+    summary = json_values(shape=option(plan, "shape"), modes=int(present.sum()), tension=tension, n=n, box=Lb,
+                          amplitude=float(np.abs(h0).max()) * ell, time_unit=tscale, steps=res.steps, t_end=T * tscale,
+                          excess_energy_ratio=float(excess[-1] / excess[0]) if excess[0] else "nan",
+                          linear_excess_energy_ratio=float(e_lin[-1] / e_lin[0]),
+                          rel_diff=relative_difference(float(excess[-1] / excess[0]), float(e_lin[-1] / e_lin[0])),
+                          flat_energy=flat * kappa, kernel=kern.name,
+                          note="excess energy E - gamma (box area) against its linear theory sum_q E_q exp(2 rate_q t) "
+                               "over the shape's Fourier modes, E_q ~ (kappa q^4 + gamma q^2)|h_q|^2 (the mean "
+                               "height removed)")
+    arrays = {"t": res.t * tscale, "energy": res.energy * kappa, "excess_energy": excess * kappa,
+              "linear_excess_energy": e_lin * kappa, "h_final": res.h[-1] * ell, "h_initial": res.h[0] * ell}
+    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma (box area) (J)", "excess_energy"),))
+
+
 def no_tension_forces(module):
     """membrane_forces of the bend-only kernel, completed with a zero film force."""
     from collections import namedtuple
@@ -137,6 +191,6 @@ def monge_modules(plan):
 MODELS = (
     Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma", "amplitude"), run_flat_dynamics,
           "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", monge_modules,
-          options=("n", "modes") + TIME_OPTIONS, diagram_metric=(("max_rel_diff", ""),), 
+          options=("n", "modes", "shape") + TIME_OPTIONS, diagram_metric=(("max_rel_diff", ""),), 
           plan_requires=("kappa", "eta", "L"), boundaries=(("periodic",),), check=_check_flat_dynamics),
 )

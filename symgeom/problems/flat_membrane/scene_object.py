@@ -134,7 +134,7 @@ FLAT_MEMBRANE = SceneObject(
     },
     analyse=analyse_flat_membrane,
     options={"stability": {"q": "qrange", "modes": "int"}, "dynamics": {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
-                                    "modes": "pairs"}, "equilibrium": {}},
+                                    "modes": "pairs", "shape": "profile:x,y"}, "equilibrium": {}},
     boundary={"edges": ("periodic",)},
     boundary_defaults={"edges": "periodic"},
     base_states=("flat",),

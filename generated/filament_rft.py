@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: b96410d22681c4180df2d989961df2f6ced02f711ae8e0552c5f7944fc1acc3e
-# content signature: e468b6654d6bd856f21fb257c33d549c11ad4415e647f76b40711ffe7b976672
+# content signature: f6dbf184a47971cd1bc81711e40011e36d03d2fa889d582c4eb6a8a8d56e5cf7
 """Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
 
 Right-hand-side pieces of the equations of motion of an inextensible, twistable Kirchhoff rod

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: 645a75fe5df3d81c8023271ad7a56948d52b5ebae6c144a3fe1473af1bef5d1a
-# content signature: 7c293554b2cdf2549cc924bf6982ce9d4ea9626f05fdd4d1c2f57dd333bc673f
+# content signature: f5e1d5ed882a9f0afc08f34caa8d0938bd58f61e65bfa9661599c11e4cac96ae
 """Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z),

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: 5c5a4c3f11943970d6295e5d8d5a1d9866645ff1aff762bf4e82ad9deccc9222
-# content signature: 825d468948e5a795818fa266bcc4f03c993f57054bb4c04dd7125b8b1fc0fc3d
+# content signature: 672030e3c410b757bf15a8c72e4606bdfb279b6428baec1a4d2927003a4b3cde
 """Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 
 Exact nonlinear expressions on a Monge patch z = h(x, y), derived from symgeom.geometry

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
 # spec signature: d9c99913da60f1b848e24230d2e514b63e0946d51eef811434c37b5ee1e59b81
-# content signature: d9cc3f13ce0488de91f8dc065cf3d80aba1cdd7cdac3dbca045bb2ffe5b3d0b7
+# content signature: f5f8b7be466c83559ba557209f7a57c8554f762a42fbf3d2b0f7953d1093d8a3
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -28,7 +28,7 @@ growth_rate
 
 Conventions
 -----------
-Every function takes keyword-only arguments that broadcast against each other like NumPy
+Each keyword function takes keyword-only arguments that broadcast against each other like NumPy
 arrays (any shape), converts them to float64, or to complex128 if any is complex, and returns
 arrays of the broadcast shape (several outputs: a named tuple of arrays).  Non-finite inputs are
 not rejected by default: nan and inf propagate elementwise through IEEE arithmetic; pass

@@ -1,11 +1,12 @@
 """The optional numba fast path.
 
 Every generated function ``f`` comes with ``f_fast``: the *same* CSE lines as ``f``, printed by the
-same printer, inside an elementwise loop ``_f_loop`` that the generated module compiles lazily with
-``numba.njit(error_model='numpy')`` on first use (single-threaded, no ``fastmath``, so results
-agree with the NumPy function to rounding).  numba is an optional dependency (extra ``fast``);
-without it ``f_fast`` simply calls ``f``.  The loop is plain Python, so it can also be run
-uncompiled on small arrays, which the tests do to check it without numba.
+same printer, inside an elementwise loop ``_f_loop``; the shared runtime compiles it lazily with
+``numba.njit(error_model='numpy')`` on first use (``symgeom.generated.runtime.jit``, once per loop;
+single-threaded, no ``fastmath``, so results agree with the NumPy function to rounding) and runs
+it (``runtime.elementwise``).  numba is an optional dependency (extra ``fast``); without it
+``f_fast`` simply calls ``f``.  The loop is plain Python, so it can also be run uncompiled on small
+arrays, which the tests do to check it without numba.
 
 This module holds the generator-side pieces: the loop's variable naming and the availability probe.
 

@@ -66,6 +66,20 @@ def _fastest_with_tension(pbar, lsd, what):
     return compute
 
 
+def _spontaneous_shift(ctx):
+    import sympy as sp
+
+    from .spontaneous import spontaneous_tube
+    T = spontaneous_tube()
+    shift = sp.expand(T.E_dimensionless - T.E_dimensionless.subs(T.c0, 0))
+    coefficient = sp.cancel(shift / (T.c0 * T.a * T.x**2))
+    if coefficient.free_symbols:
+        raise ArithmeticError(f"the spontaneous curvature does not shift only the q^2 term: {shift}")
+    return Computed(coefficient, "E(q) a^4/kappa = x^4 + (pbar + 2 c0 a) x^2 + 1 - pbar from the Guven force of "
+                                 "(kappa/2)(2H - c0)^2 on the perturbed tube (outward normal: c0 = -1/a suits the "
+                                 "cylinder); the pearling threshold pbar = 1 is unchanged")
+
+
 _P = "symgeom.stability.tube_linear"
 ROWS = (
     Row("tube.p0", "p_0 a^3/kappa", -0.5, _p0, _P),
@@ -88,4 +102,6 @@ ROWS = (
         None, _fastest_with_tension(3, 1000.0, "rate"), _P),
     Row("tube.tension_perturbation.max_rate.p3_lsdinf", "max lambda mu a^2/kappa with gamma_1, pbar = 3, l_SD/a = inf",
         None, _fastest_with_tension(3, math.inf, "rate"), _P),
+    Row("tube.spontaneous.q2_shift", "shift of the q^2 coefficient of E(q) a^4/kappa per c0 a", None, _spontaneous_shift,
+        "symgeom.problems.tube.spontaneous"),
 )

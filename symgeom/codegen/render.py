@@ -1,8 +1,11 @@
 """Render module specs through the jinja2 templates and write them atomically.
 
-Templates live in ``symgeom/codegen/templates`` (package data) and only lay the module out; every
-expression is printed beforehand by :class:`~symgeom.codegen.printer.NumPyCodePrinter` from the
-common-subexpression elimination over all outputs of a function (:func:`~symgeom.codegen.printer.cse`).
+Templates live in ``symgeom/codegen/templates`` (package data) and only lay the module out
+(``numpy_module.j2`` including ``keyword_function.j2`` and ``branched_function.j2``; ``runtime.j2``
+puts the provenance header on ``symgeom/codegen/runtime.py``); every expression is printed
+beforehand by :class:`~symgeom.codegen.printer.NumPyCodePrinter` from the common-subexpression
+elimination over all outputs of a function, or of each piece of a branched function
+(:func:`~symgeom.codegen.printer.cse`, :func:`~symgeom.codegen.printer.drop_aliases`).
 Rendering is a pure function of the spec, so regeneration is byte-identical across runs and hash
 seeds.  Files are written through a temporary file in the target directory and ``os.replace``;
 :func:`write_atomic` refuses paths outside the target directory and directories that are not
@@ -210,9 +213,13 @@ def branched_context(f: BranchedFunction) -> dict:
                          8, first=4)})
     example_call = example_value = None
     if f.reference is not None:
+        import mpmath
+
         vals = _example_values(f)
-        ref = f.reference.xreplace({i.symbol: sp.Float(vals[i.name], 30) for i in f.inputs})
-        example_value = repr(round(float(sp.re(sp.N(ref, 30))), 10))
+        exact = sp.lambdify([i.symbol for i in f.inputs], f.reference, modules="mpmath", cse=True)
+        with mpmath.workdps(50):
+            ref = exact(*[mpmath.mpf(vals[i.name].p) / vals[i.name].q for i in f.inputs])
+        example_value = repr(round(float(mpmath.re(ref)), 10))
         example_call = f"round({f.name}({', '.join(repr(float(vals[i.name])) for i in f.inputs)}), 10)"
     head = _wrap(" " * 7 + f.summary, 4, first=0).lstrip()
     more = " ".join(t for t in (f"Review eq. ({f.equation})." if f.equation else "", f.notes) if t)
@@ -432,8 +439,10 @@ def content_signature(m: ModuleSpec) -> str:
     """Hex SHA-256 of what a generated module is made of, independent of how SymPy prints.
 
     It covers the symgeom version, the source of the module's templates (with those it extends),
-    the module metadata and, per function, its kind, docs, inputs (names, roles, units,
-    descriptions), the derived lines and the outputs as :attr:`FunctionSpec.prepared` has them.
+    the digest of the shared runtime, the module metadata and, per function, its kind, docs,
+    inputs (names, roles, units, descriptions), the derived lines and the outputs as
+    :attr:`FunctionSpec.prepared` has them (a branched function: its requirements, bindings,
+    pieces, series coefficients, calls and reference).
     Expressions enter through a structural digest: class names, symbols by name (and the
     assumptions they were created with), numbers exactly, the arguments of sums and commutative
     products as a set.  Unlike :meth:`ModuleSpec.signature` it does not go through

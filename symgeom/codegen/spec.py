@@ -474,12 +474,16 @@ class FunctionSpec(KernelSpec):
 @dataclass(frozen=True)
 class ModuleSpec:
     """One generated module: a file stem ``name`` (``generated/<name>.py``), a summary, the review
-    section it implements, its functions and the template.
+    section it implements, its functions (:class:`FunctionSpec` and
+    :class:`~symgeom.codegen.branched.BranchedFunction`) and the template; ``fast`` adds the numba
+    twin ``f_fast`` of every keyword function.
 
     Raises
     ------
     SpecError
-        If the name is not an identifier, two functions share a name or the module is empty.
+        If the name is not an identifier or ``'runtime'``, two functions (or constants) share a
+        name, an input shadows a function, a function calls one the module does not define, or the
+        module is empty.
     """
 
     name: str

@@ -21,7 +21,7 @@ import time
 import numpy as np
 
 from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
-from symgeom.stability import twirling
+from symgeom.problems.twirling import linear as twirling
 
 
 def run(frac=1.05, dt=2e-3, t_end=14.0, n=20, order=3, progress=False, eps=1e-2):

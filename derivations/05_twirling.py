@@ -17,7 +17,7 @@
 #
 # A motor at s = 0 spins a straight elastic rod about its axis at rate ω₀ in a viscous fluid. Twist
 # builds up, and above a critical rate the straight state is unstable: the rod whirls. What this
-# notebook derives and computes, with `symgeom.stability.twirling` and the nonlinear solver:
+# notebook derives and computes, with `symgeom.problems.twirling.linear` and the nonlinear solver:
 #
 # * the base state: the twist profile Ω = ζ_r ω₀ (s − L)/C (eq. ExTwistProfile) from the torque
 #   balance, and the estimate ω_crit ~ A/(ζ_r L²) (eq. ExOmegaCritEst);
@@ -43,7 +43,7 @@ import sympy as sp
 from symgeom.algebra import prove_zero
 from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
 from symgeom.notebook import pyplot, show
-from symgeom.stability import twirling
+from symgeom.problems.twirling import linear as twirling
 
 plt = pyplot()
 

@@ -43,7 +43,7 @@ import sympy as sp
 
 from symgeom.dynamics.monge import MongeMembrane, MongeParams
 from symgeom.notebook import pyplot, show
-from symgeom.stability.ripple import RippleDerivation, flow
+from symgeom.problems.ripple.linear import RippleDerivation, flow
 
 plt = pyplot()
 

@@ -48,9 +48,9 @@ import sympy as sp
 
 from symgeom.notebook import pyplot, show
 from symgeom.problems.tube.figures import curves
-from symgeom.stability.stokes_tube import TubeStokes, review_dynamical_factor
-from symgeom.stability.tube import dynamical_factor, growth_rate
-from symgeom.stability.tube_linear import TubeLinearization, fastest_growth
+from symgeom.problems.tube.stokes import TubeStokes, review_dynamical_factor
+from symgeom.problems.tube.evaluation import dynamical_factor, growth_rate
+from symgeom.problems.tube.linear import TubeLinearization, fastest_growth
 
 plt = pyplot()
 
@@ -189,7 +189,7 @@ assert abs(fg["qa"] - float(b["qa"])) < 1e-3
 #
 # The dimensionless growth rate against q a for several pbar at l_SD/a = 1000 (solid) and
 # l_SD/a = infinity (dashed): `symgeom.problems.tube.figures.curves` evaluates the fast implementation
-# `symgeom.stability.tube.growth_rate` checked above (the same curves as `docs/figures/`). The solvent
+# `symgeom.problems.tube.evaluation.growth_rate` checked above (the same curves as `docs/figures/`). The solvent
 # makes the pearling rate vanish at q = 0 even for l_SD/a >> 1; just past the buckling threshold only
 # a band around q* a grows.
 

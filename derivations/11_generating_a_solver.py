@@ -58,7 +58,7 @@ from symgeom.mechanics import energies as en
 from symgeom.mechanics.membrane import (MembraneMechanics, ou_yang_helfrich_force, review_bending_force,
                                         review_soap_force)
 from symgeom.notebook import pyplot, show
-from symgeom.stability.ripple import RippleDerivation
+from symgeom.problems.ripple.linear import RippleDerivation
 
 plt = pyplot()
 

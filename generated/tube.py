@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: d9c99913da60f1b848e24230d2e514b63e0946d51eef811434c37b5ee1e59b81
-# content signature: f5f8b7be466c83559ba557209f7a57c8554f762a42fbf3d2b0f7953d1093d8a3
+# spec signature: 64f0c305e91ffa34b54abe96ef4cef58903645a65287fb71e853f52eaed35b53
+# content signature: 3c14eb950474e48124b2fd4fe60aab6cb539f1e9bf7ce4b0bcdadaed08b15cb3
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -18,7 +18,7 @@ dynamical_factor_parts
     outside the tube, no slip at rho = a). Eq. ((unlabelled, after gispk)).
 growth_rate_kernel
     Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived by
-    symgeom.stability.tube_linear. Eq. (polygrowth).
+    symgeom.problems.tube.linear. Eq. (polygrowth).
 dynamical_factor
     Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14. Eq. ((unlabelled,
     after gispk)).
@@ -50,7 +50,7 @@ from symgeom.generated import runtime as _rt
 
 __all__ = ["dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", "dynamical_factor", "growth_rate", ]
 
-SIGNATURE = "d9c99913da60f1b848e24230d2e514b63e0946d51eef811434c37b5ee1e59b81"
+SIGNATURE = "64f0c305e91ffa34b54abe96ef4cef58903645a65287fb71e853f52eaed35b53"
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 26075b59f23af7615f01451581d0b2759b114e880c67c5869ec478e4774d9650
@@ -144,7 +144,7 @@ def dynamical_factor_parts(*, x, i0, i1, k0, k1, check_finite=False):
     return DynamicalFactorParts(_rt.finish(-2*_c0 - _c2 + _c3*x, _shape, _dtype, False), _rt.finish(2*_c4 + _c5*x - _c6*x, _shape, _dtype, False), _rt.finish(2*x*(-_c0*_c5 - _c0*_c6 - _c1*_c4 - _c2*_c5 - _c3*_c4 + _c3*_c6*x), _shape, _dtype, False), )
 
 # ---------------------------------------------------------------------------------------------
-# growth_rate_kernel: pointwise, eq. polygrowth; signature c932342aa5108fa313688ddfc3068a8418e50a377e855e587c02241c1090f7c8
+# growth_rate_kernel: pointwise, eq. polygrowth; signature 0c209f4b7a94fdbe6f5d31dd0a89764c6980516777d8787d321a64c4b4fee16d
 # flops per point: add 4, mul 7, div 1, sqrt 0, call 0; total 12; 0 common subexpressions
 
 _ARGS_growth_rate_kernel = ("x", "pbar", "Lambda_a", "inv_l", )
@@ -152,7 +152,7 @@ _ARGS_growth_rate_kernel = ("x", "pbar", "Lambda_a", "inv_l", )
 
 def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
     """Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived by
-    symgeom.stability.tube_linear.
+    symgeom.problems.tube.linear.
 
     Review eq. (polygrowth).
 
@@ -194,17 +194,17 @@ def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
     return _rt.finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
 
 # ---------------------------------------------------------------------------------------------
-# dynamical_factor: piecewise, eq. (unlabelled, after gispk); signature e8efd4e6e0e9300de8c72f99e4b17870571e4d1cf93a893af46e0aa5a6abe70d
+# dynamical_factor: piecewise, eq. (unlabelled, after gispk); signature 32ea907fe4d920f5af39db18b91da356f670fc78de2fc29c41725f9c6afdc165
 # piece 0 (qa <= 2.0): add 7, mul 21, div 1, call 6; 12 common subexpressions
 # piece 1 (qa < 30.0): add 9, mul 21, div 1, call 4; 12 common subexpressions
 # piece 2 (otherwise): mul 2, div 1, call 1; 1 common subexpressions
 
 #: N_I = x sum_k NI_SERIES[k] y^k, y = x^2/4 (small-x piece; removes the cancellation in N_I);
-#: exact coefficients from symgeom.stability.tube
+#: exact coefficients from symgeom.problems.tube.evaluation
 NI_SERIES = np.array([0.0, -0.5, -0.3333333333333333, -0.10416666666666667, -0.019444444444444445, -0.0024305555555555556, -0.00021825396825396825, -1.4777612433862434e-05, -7.818842557599171e-07, -3.323008086979648e-08, -1.1595436850801342e-09, -3.382002414817058e-11, -8.368591236233711e-13, -1.779037252600704e-14, -3.2843764663397607e-16, -5.315118165393586e-18, -7.601783765960838e-20, -9.678196924255697e-22, -1.1039168725727534e-23, -1.1345812301442187e-25, -1.0561801641156351e-27, -8.946980729078727e-30, -6.926279077331627e-32, -4.919232299241213e-34, -3.2167501643733844e-36, -1.9430566821288934e-38, -1.0874720525495041e-40, -5.655025391005074e-43, -2.7394759017508178e-45, -1.2392867174587032e-47, -5.247257980556424e-50, -2.0838719844657676e-52, -7.777714684756263e-55, -2.733301549033073e-57, -9.060294559565411e-60, -2.8375105510621524e-62, -8.409193326741639e-65, -2.361769440028238e-67, -6.29503022556703e-70, -1.5944648926600698e-72, -3.8427287335116617e-75, ])
 
 #: Lambda/a = R(1/x)/(4x), R(t) = sum_k ASYM_SERIES[k] t^k (large-x piece; Hankel expansions
-#: combined exactly by symgeom.stability.tube)
+#: combined exactly by symgeom.problems.tube.evaluation)
 ASYM_SERIES = np.array([1.0, 0.0, -0.875, 0.0, -2.1640625, 0.0, -12.5498046875, 0.0, -148.13711547851562, 0.0, -3017.262424468994, 0.0, -93794.8229982853, 0.0, -4105512.09192881, 0.0, -239749671.87646046, 0.0, -17976127863.212925, 0.0, -1681356148382.8457, 0.0, -191792039355875.56, 0.0, -2.6198133598830616e+16, 0.0, -4.220954306471575e+18, 0.0, -7.91986792289552e+20, 0.0, ])
 
 _ARGS_dynamical_factor = ("qa", )

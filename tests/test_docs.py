@@ -325,7 +325,7 @@ def test_twirling_data():
 def test_growth_data_sign_follows_the_elastic_factor():
     from symgeom.errors import SymgeomError
     from symgeom.problems.tube.figures import growth_data
-    from symgeom.stability.tube import elastic_factor
+    from symgeom.problems.tube.evaluation import elastic_factor
     for kind in ("pearling", "buckling"):
         d = growth_data(kind)
         assert d["ylim"][1] > 0

@@ -116,7 +116,7 @@ def test_linear_operator_reads_coefficients():
 
 @pytest.fixture(scope="module")
 def tube():
-    from symgeom.stability.tube_linear import TubeLinearization
+    from symgeom.problems.tube.linear import TubeLinearization
     return TubeLinearization()
 
 
@@ -165,7 +165,7 @@ def test_tube_bending_force_from_guven_stress_matches(tube):
 
 
 def test_ripple_force_from_mechanics_matches_geometry(monge_forces):
-    from symgeom.stability.ripple import RippleDerivation
+    from symgeom.problems.ripple.linear import RippleDerivation
     R = RippleDerivation()
     P = Perturbation(("h",))
     fb = P.first_order(monge_forces["helfrich"]).subs(sp.Symbol("kappa"), R.kappa)

@@ -2,7 +2,7 @@
 
 import sympy as sp
 
-from symgeom.stability.ripple import RippleDerivation, flow
+from symgeom.problems.ripple.linear import RippleDerivation, flow
 
 R = RippleDerivation()
 

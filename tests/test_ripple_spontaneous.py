@@ -15,7 +15,7 @@ def test_rate_with_spontaneous_curvature():
     R = d.ripple
     q, kappa, gamma, eta, c0 = R.q, R.kappa, R.gamma, R.eta, d.c0
     assert sp.simplify(d.rate - (-(kappa * q**3 + (gamma + kappa * c0**2 / 2) * q) / (4 * eta))) == 0
-    # c0 = 0: the review's ripple (the hand-linearized derivation of symgeom.stability.ripple)
+    # c0 = 0: the review's ripple (the hand-linearized derivation of symgeom.problems.ripple.linear)
     assert sp.simplify(d.rate.subs(c0, 0) - R.rate) == 0
     assert sp.expand(d.normal_force_orders[0]) == 0          # the flat state is an equilibrium for any c0
 

@@ -199,7 +199,7 @@ def test_missing_parameter_and_unknown_model_are_scene_errors(cache_dir):
 
 
 def test_tube_pearling_and_buckling_match_the_growth_rate(cache_dir):
-    from symgeom.stability.tube import growth_rate
+    from symgeom.problems.tube.evaluation import growth_rate
     for name, pbar in (("tube-pearling", 3.0), ("tube-buckling", -6.0)):
         res = run_scene(name, cache_dir=cache_dir, progress=False)
         s, a = res.summary, res.arrays
@@ -295,7 +295,7 @@ def test_bad_question_options_name_the_key(cache_dir):
 def test_tube_without_solvent_needs_no_module_and_is_the_lsd_infinite_limit(tmp_path):
     import dataclasses
 
-    from symgeom.stability.tube import growth_rate
+    from symgeom.problems.tube.evaluation import growth_rate
     p = plan(load("tube-pearling"))
     terms = tuple(dataclasses.replace(t, status="dropped") if t.name == "solvent-viscosity" else t for t in p.terms)
     res = run_scene(dataclasses.replace(p, terms=terms), cache_dir=str(tmp_path), progress=False)

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symgeom.stability import tube as N
-from symgeom.stability.stokes_tube import TubeStokes, review_dynamical_factor
+from symgeom.problems.tube import evaluation as N
+from symgeom.problems.tube.stokes import TubeStokes, review_dynamical_factor
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +105,7 @@ def test_growth_rate_against_mpmath():
 
 @pytest.fixture(scope="module")
 def lin():
-    from symgeom.stability.tube_linear import TubeLinearization
+    from symgeom.problems.tube.linear import TubeLinearization
     return TubeLinearization()
 
 
@@ -126,7 +126,7 @@ def test_growth_rate_derivation_matches_polygrowth(lin):
 
 
 def test_fastest_growth():
-    from symgeom.stability.tube_linear import fastest_growth
+    from symgeom.problems.tube.linear import fastest_growth
     r = fastest_growth(3, math.inf)
     assert r["qa_exact"] == 0 and r["rate_exact"] == 1
     r = fastest_growth(3, 1000.0)

@@ -4,7 +4,7 @@ at c0 = 0 it is the review's linearization exactly; the base tension and E(q) ag
 import sympy as sp
 
 from symgeom.problems.tube.spontaneous import spontaneous_tube
-from symgeom.stability.tube_linear import shared_linearization
+from symgeom.problems.tube.linear import shared_linearization
 
 
 def test_spontaneous_tube_reduces_to_the_review_and_shifts_the_q2_term():

@@ -9,7 +9,7 @@ from symgeom.algebra import prove_zero
 from symgeom.errors import SymgeomError
 from symgeom.jets import JetSymbol
 from symgeom.numerics.evp import BoundaryCondition, EvpError, PolyOdeEvp
-from symgeom.stability import twirling as T
+from symgeom.problems.twirling import linear as T
 
 @pytest.fixture(scope="module")
 def D():

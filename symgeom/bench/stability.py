@@ -1,6 +1,6 @@
 """``symgeom bench stability``: error of the whirling onset (omega_c, chi) against wall time.
 
-Three methods on the same derived eigenproblem (symgeom.stability.twirling), measured in one run:
+Three methods on the same derived eigenproblem (symgeom.problems.twirling.linear), measured in one run:
 the ultraspherical solver (boundary bordering, A^-1 B inversion) at several N, plain Chebyshev
 collocation at several N (the baseline), and shooting (solve_ivp DOP853 + scipy.optimize.root on
 the 2x2 determinant).  The reference is the ultraspherical value at N = 256; its agreement with
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 _WORKER = r"""
 import json, sys, time
-from symgeom.stability import twirling as T
+from symgeom.problems.twirling import linear as T
 quick = sys.argv[1] == "1"
 reps = 2 if quick else 5
 def best(f):

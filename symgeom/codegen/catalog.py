@@ -274,7 +274,7 @@ def filament_rft(energy=None, name: str = "filament_rft", title: str = "") -> Mo
 def _tube_parts():
     """N_I, N_K, Den of Lambda/a = N_I N_K / Den from the derived Stokes solution, in exponentially
     scaled Bessel functions i_n = e^{-x} I_n(x), k_n = e^{x} K_n(x) (every exponential cancels)."""
-    from ..stability.stokes_tube import TubeStokes
+    from ..problems.tube.stokes import TubeStokes
     x = sp.Symbol("x", positive=True)
     La = TubeStokes().dynamical_factor
     xs = [s_ for s_ in La.free_symbols if s_.name == "x"]
@@ -309,8 +309,8 @@ def _tube_parts():
 def tube() -> ModuleSpec:
     """``generated/tube.py``: the tube's dynamical factor Lambda/a and growth rate (Sec. IV E), their
     numerically robust evaluation as branched functions (series, scaled Bessel functions, asymptotics)."""
-    from ..stability import tube as numerics
-    from ..stability.tube_linear import TubeLinearization
+    from ..problems.tube import evaluation as numerics
+    from ..problems.tube.linear import TubeLinearization
     x, (i0, i1, k0, k1), P, La = _tube_parts()
     xin = Input("x", x, "field", "1", "x = q a")
     bess = [Input(n, s_, "field", "1", d) for n, s_, d in (
@@ -338,7 +338,7 @@ def tube() -> ModuleSpec:
          Input("inv_l", inv_l, "parameter", "1", "a / l_SD (0 for l_SD = inf)")),
         (Output("growth_rate", g, "1", "lambda mu a^2/kappa"),),
         kind="pointwise", summary="Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived "
-        "by symgeom.stability.tube_linear.", equation="polygrowth")
+        "by symgeom.problems.tube.linear.", equation="polygrowth")
     # the robust evaluation as branched functions: N_I from its exact series for qa <= 2, scaled
     # Bessel functions (every exponential cancels) below 30, the asymptotic series from 30 on
     qa, pbar, lsd = sp.symbols("qa pbar lsd_over_a", real=True)
@@ -346,9 +346,9 @@ def tube() -> ModuleSpec:
     scaled = {x: qa, i0: ive(0, qa), i1: ive(1, qa), k0: kve(0, qa), k1: kve(1, qa)}
     NI, NK, Den = (P[k].xreplace(scaled) for k in ("N_I", "N_K", "Den"))
     ni = Series("ni_series", numerics._ni_series(), "N_I = x sum_k NI_SERIES[k] y^k, y = x^2/4 (small-x piece; "
-                "removes the cancellation in N_I); exact coefficients from symgeom.stability.tube")
+                "removes the cancellation in N_I); exact coefficients from symgeom.problems.tube.evaluation")
     asym = Series("asym_series", numerics._asym_series(), "Lambda/a = R(1/x)/(4x), R(t) = sum_k ASYM_SERIES[k] t^k "
-                  "(large-x piece; Hankel expansions combined exactly by symgeom.stability.tube)")
+                  "(large-x piece; Hankel expansions combined exactly by symgeom.problems.tube.evaluation)")
     factor = BranchedFunction(
         "dynamical_factor", (Input("qa", qa, "field", "1", "x = q a"),), (
             Piece(qa <= numerics.SMALL_X, qa * ni(qa**2 / 4) * sp.exp(-2 * qa) * NK / Den,

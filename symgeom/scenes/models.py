@@ -9,7 +9,7 @@ plan-time check, and every given value no one reads (a warning, :func:`unused_in
 Examples
 --------
 >>> sorted(MODELS)[:3]
-['filament.driven', 'filament.flow', 'filament.relaxation']
+['filament.buckling', 'filament.driven', 'filament.flow']
 >>> MODELS['tube.tether'].required
 ('kappa', 'gamma')
 """

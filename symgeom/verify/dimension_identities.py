@@ -122,9 +122,9 @@ def _has(module: str) -> bool:
 
 
 def tube_dimensions(name):
-    """Results of symgeom.stability.tube_linear: E(q) is energy/length^4 (E(q) h a pressure); the growth
+    """Results of symgeom.problems.tube.linear: E(q) is energy/length^4 (E(q) h a pressure); the growth
     rate (in units kappa/(mu a^2), variables x = q a, Lambda/a, l_SD/a) and p_0 a^3/kappa are pure numbers."""
-    from ..stability.tube_linear import shared_linearization
+    from ..problems.tube.linear import shared_linearization
 
     T = shared_linearization()
     reg = default_registry("membrane").with_(a="length", q="1/length", pbar="dimensionless", x="dimensionless",
@@ -136,8 +136,8 @@ def tube_dimensions(name):
 
 
 def ripple_dimensions(name):
-    """The ripple's Stokes flow (symgeom.stability.ripple.flow): u_x, u_z velocities, p a pressure."""
-    from ..stability.ripple import flow
+    """The ripple's Stokes flow (symgeom.problems.ripple.linear.flow): u_x, u_z velocities, p a pressure."""
+    from ..problems.ripple.linear import flow
 
     reg = default_registry("membrane").with_(hdot="velocity")
     out = []
@@ -160,8 +160,8 @@ IDENTITIES = [
     Identity("dim-curve", "dN, dB, dT", ("generic-curve",), curve_dimensions,
              "Frenet curvature and torsion are inverse lengths"),
 ] + ([Identity("dim-tube", "gispk, polygrowth", ("tube",), tube_dimensions,
-                 "E(q) ~ energy/length^4, p_0 a pressure, lambda 1/time (symgeom.stability.tube_linear)")]
-     if _has("symgeom.stability.tube_linear") else []) + (
+                 "E(q) ~ energy/length^4, p_0 a pressure, lambda 1/time (symgeom.problems.tube.linear)")]
+     if _has("symgeom.problems.tube.linear") else []) + (
     [Identity("dim-ripple", "(Stokes flow of Sec. IV D)", ("ripple",), ripple_dimensions,
-              "u_x, u_z velocities and p a pressure (symgeom.stability.ripple)")]
-    if _has("symgeom.stability.ripple") else [])
+              "u_x, u_z velocities and p a pressure (symgeom.problems.ripple.linear)")]
+    if _has("symgeom.problems.ripple.linear") else [])

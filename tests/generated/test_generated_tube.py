@@ -19,7 +19,7 @@ def tube():
 @pytest.fixture(scope="module")
 def reference():
     """The derived dynamical factor (not the review's printed form) as an mpmath function."""
-    from symgeom.stability.stokes_tube import TubeStokes
+    from symgeom.problems.tube.stokes import TubeStokes
     e = TubeStokes().dynamical_factor
     (x,) = e.free_symbols
     return sp.lambdify(x, e, modules="mpmath")

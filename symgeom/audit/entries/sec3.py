@@ -193,12 +193,12 @@ CURATED = [
             note="[(s-L) xi'']' written out; z x (x, y) = (-y, x) becomes i xi", expect="ExComplexEqn"),
     curated("eq-062", "quoted from literature", "reproduce", [("omega_crit", "8.9*A/(zeta_r*L**2)")],
             row="twirling.omega_c", decimals=1, context=ROD,
-            note="numerical onset of the twirling instability (symgeom.stability.twirling), Wolgemuth et al. (2000)",
+            note="numerical onset of the twirling instability (symgeom.problems.twirling.linear), Wolgemuth et al. (2000)",
             expect="8.9"),
     curated("eq-063", "quoted from literature", "reproduce", [("chi", "22.9*A/(zeta_perp*L**4)")],
             row="twirling.chi", decimals=1, context=ROD,
             corrected=r"\chi\approx22.8\frac{A}{\zeta_\perp L^4}", corrected_forms=[("chi", "22.8*A/(zeta_perp*L**4)")],
-            note="the converged eigenvalue (symgeom.stability.twirling, clamped/free) gives chi zeta_perp L^4/A = "
+            note="the converged eigenvalue (symgeom.problems.twirling.linear, clamped/free) gives chi zeta_perp L^4/A = "
                  "22.8456, which rounds to 22.8 (the review, quoting Wolgemuth 2009 private communication, prints "
                  "22.9)",
             expect="22.9"),

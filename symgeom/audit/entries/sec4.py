@@ -300,18 +300,18 @@ CURATED = [
                  "length^4; the check compares the terms of the bracket)"),
     curated("txt-283", "derived", "exact", [("E_q", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
             fn="tube_E", context=MEMBRANE, no_dims=True,
-            note="E(q) derived from eqs. fmembrane, fsoap on the perturbed tube (symgeom.stability.tube_linear)"),
+            note="E(q) derived from eqs. fmembrane, fsoap on the perturbed tube (symgeom.problems.tube.linear)"),
     curated("txt-272", "definition", "dimensions", [("pbar", "p*a**3/kappa")], context=MEMBRANE),
     not_checkable("txt-279",
                   "notation: for the axisymmetric flow the review's u = curl(psi z_hat) is planar (it gives "
                   "u_rho = u_z = 0 for psi(rho, z)); the derivation needs the Stokes stream function, u_rho = "
-                  "(1/rho) d_z psi, u_z = -(1/rho) d_rho psi (as in symgeom.stability.stokes_tube, which reproduces "
+                  "(1/rho) d_z psi, u_z = -(1/rho) d_rho psi (as in symgeom.problems.tube.stokes, which reproduces "
                   "eq-146)", kind="definition"),
     curated("eq-146", "quoted from literature", "exact",
             [("Lambda_dyn", "-a/2*(q*a*(I0**2 - I1**2) - 2*I0*I1)*(q*a*(K0**2 - K1**2) + 2*K0*K1)"
                             "/(I1*K1 + I0*K0 + q*a*(I1*K0 - I0*K1))")], fn="tube_dynamical_factor", context=MEMBRANE,
             no_dims=True,
-            note="against the axisymmetric Stokes solution of symgeom.stability.stokes_tube (Stokes stream "
+            note="against the axisymmetric Stokes solution of symgeom.problems.tube.stokes (Stokes stream "
                  "function; the review's u = curl(psi z_hat) is planar notation, the result agrees)"),
     curated("eq-147", "derived", "exact", [("lambda_g", "-kappa/(mu*a**2)*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)"
                                                         "/(2 + (a/Lambda_dyn)*(a/l_SD))")],

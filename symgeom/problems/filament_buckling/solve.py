@@ -11,7 +11,7 @@ one end slides axially, :mod:`symgeom.problems.rft_filament`).  Two problems on 
 
 Examples
 --------
->>> round(critical_loads(("hinged", "hinged"))[0] / 3.141592653589793**2, 10)
+>>> round(float(critical_loads(("hinged", "hinged"))[0]) / 3.141592653589793**2, 10)
 1.0
 """
 

@@ -1,7 +1,7 @@
 """Relaxation of a ripple on a flat membrane (Sec. IV D of the review).
 
 The Stokes flow above and below a membrane h = h_q e^{iqx} is derived in
-:mod:`symgeom.stability.ripple`: hdot = -(kappa q^3 + gamma q) h/(4 eta).
+:mod:`symgeom.problems.ripple.linear`: hdot = -(kappa q^3 + gamma q) h/(4 eta).
 """
 
 from ...registry import Problem

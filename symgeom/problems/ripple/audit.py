@@ -1,7 +1,7 @@
 """The ripple's checks of the equation ledger (Sec. IV D): its Stokes flow and normal-stress jump.
 
 The printed flow above and below the membrane z = h e^{iqx} is checked against the solution of
-:func:`symgeom.stability.ripple.flow`, on the ledger's symbols (:mod:`symgeom.ledger_forms`).
+:func:`symgeom.problems.ripple.linear.flow`, on the ledger's symbols (:mod:`symgeom.ledger_forms`).
 Registered as the problem's ledger checks (:attr:`symgeom.registry.Problem.checks`); each check
 ``check(forms, params)`` returns residuals that must be exact zeros.
 """
@@ -11,13 +11,13 @@ from __future__ import annotations
 import sympy as sp
 
 from ...ledger_forms import sym
-from ...stability.ripple import flow
+from ...problems.ripple.linear import flow
 
 __all__ = ["ripple_stokes", "ripple_stress_jump", "CHECKS"]
 
 
 def _solution(side: int) -> dict:
-    """u_x, u_z and p on ``side`` (+1 above, -1 below) of :func:`~symgeom.stability.ripple.flow` with
+    """u_x, u_z and p on ``side`` (+1 above, -1 below) of :func:`~symgeom.problems.ripple.linear.flow` with
     the ledger's symbols x, z, q, eta, hdot."""
     fields = flow(side)
     on_ledger_symbols = {s: sym(s.name) for e in fields for s in e.free_symbols}

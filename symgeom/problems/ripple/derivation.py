@@ -4,7 +4,7 @@ Not the review's hand-linearized force: the normal force of the energy is comput
 method on the Monge chart z = h(x, y) (:func:`symgeom.mechanics.membrane.normal_force`, exact and
 nonlinear), expanded to first order in h about the flat state (which it checks is an equilibrium:
 the zeroth order vanishes for every c_0), put in the normal mode h = hhat e^{iqx}, and balanced
-against the solvent's normal stress jump of :class:`symgeom.stability.ripple.RippleDerivation`
+against the solvent's normal stress jump of :class:`symgeom.problems.ripple.linear.RippleDerivation`
 (eq. ftot).  The result, hdot/h = -(kappa q^3 + (gamma + kappa c_0^2/2) q)/(4 eta), shows that on a
 flat membrane the spontaneous curvature acts as the extra tension kappa c_0^2/2.
 
@@ -32,8 +32,8 @@ class SpontaneousRipple:
 
     @cached_property
     def ripple(self):
-        """The solvent side (flow, stress jump) of :class:`symgeom.stability.ripple.RippleDerivation`."""
-        from ...stability.ripple import RippleDerivation
+        """The solvent side (flow, stress jump) of :class:`symgeom.problems.ripple.linear.RippleDerivation`."""
+        from ...problems.ripple.linear import RippleDerivation
         return RippleDerivation()
 
     @cached_property

@@ -10,7 +10,7 @@ __all__ = ["ROWS"]
 def _rate(ctx):
     import sympy as sp
 
-    from ...stability.ripple import RippleDerivation
+    from ...problems.ripple.linear import RippleDerivation
     derivation = RippleDerivation()
     if not all(all(r == 0 for r in derivation.stokes_residuals(side)) for side in (1, -1)):
         raise ArithmeticError("ripple flow does not solve Stokes")
@@ -31,6 +31,6 @@ def _spontaneous_tension(ctx):
                            "(kappa/2)(2H - c0)^2 + gamma by Guven's method on the Monge chart, linearized")
 
 
-ROWS = (Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _rate, "symgeom.stability.ripple"),
+ROWS = (Row("ripple.rate", "hdot/h in units of kappa q^3/eta", -0.25, _rate, "symgeom.problems.ripple.linear"),
         Row("ripple.spontaneous_tension", "extra tension of spontaneous curvature on a flat membrane / (kappa c0^2)",
             None, _spontaneous_tension, "symgeom.problems.ripple.derivation"))

@@ -40,13 +40,13 @@ def run_ripple(plan, ctx) -> ModelOutput:
     """Relaxation rate of a ripple h ~ e^{iqx} on a flat membrane (Sec. IV D, eq. ftot).
 
     The rate -(kappa q^3 + gamma q)/(4 eta) is the one derived by
-    :class:`symgeom.stability.ripple.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
+    :class:`symgeom.problems.ripple.linear.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
     drops the tension); with the spontaneous curvature kept, the one derived from the energy
     (kappa/2)(2H - c0)^2 + gamma by :mod:`symgeom.problems.ripple.derivation`.  Returns rates and relaxation times per q, and the crossover q_c = sqrt(gamma/kappa).
     """
     import sympy as sp
 
-    from ...stability.ripple import RippleDerivation
+    from ...problems.ripple.linear import RippleDerivation
     tension = tension_kept(plan)
     spontaneous = bool(plan.options.get("spontaneous", False))
     kappa, eta = parameter(plan, "kappa"), parameter(plan, "eta")

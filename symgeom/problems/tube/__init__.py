@@ -1,9 +1,9 @@
 """Pearling and buckling of a tubular membrane (Sec. IV E of the review).
 
 The perturbed tube, its energy to second order and the thresholds are derived in
-:mod:`symgeom.stability.tube_linear`, the axisymmetric Stokes flow inside and outside in
-:mod:`symgeom.stability.stokes_tube`; the growth rate (eq. polygrowth) is generated into the kernel
-``tube`` whose numerically robust evaluation :mod:`symgeom.stability.tube` prepares.
+:mod:`symgeom.problems.tube.linear`, the axisymmetric Stokes flow inside and outside in
+:mod:`symgeom.problems.tube.stokes`; the growth rate (eq. polygrowth) is generated into the kernel
+``tube`` whose numerically robust evaluation :mod:`symgeom.problems.tube.evaluation` prepares.
 """
 
 from ...registry import Kernel, Problem

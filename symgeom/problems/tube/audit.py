@@ -2,8 +2,8 @@
 membrane continuity, E(q), the growth rate, the pearling and buckling thresholds and the solvent's
 dynamical factor.
 
-E(q) and the dynamical factor come from the problem's derivation (:mod:`symgeom.stability.tube_linear`,
-:mod:`symgeom.stability.stokes_tube`); the checks put them on the ledger's symbols
+E(q) and the dynamical factor come from the problem's derivation (:mod:`symgeom.problems.tube.linear`,
+:mod:`symgeom.problems.tube.stokes`); the checks put them on the ledger's symbols
 (:mod:`symgeom.ledger_forms`) and compare with the printed forms.  Registered as the problem's
 ledger checks (:attr:`symgeom.registry.Problem.checks`); each check ``check(forms, params)`` returns
 residuals that must be exact zeros.  The base cylinder's balance (txt-258, eq-142) is the tether's
@@ -19,8 +19,8 @@ import sympy as sp
 from ...geometry import charts
 from ...jets import unknown
 from ...ledger_forms import bind, first_order, sym
-from ...stability.stokes_tube import TubeStokes, bessel_symbols
-from ...stability.tube_linear import shared_linearization
+from ...problems.tube.stokes import TubeStokes, bessel_symbols
+from ...problems.tube.linear import shared_linearization
 
 __all__ = ["tube_linear", "tube_continuity", "tube_E", "tube_growth", "pearling_threshold", "buckling_threshold",
            "tube_dynamical_factor", "CHECKS"]
@@ -64,7 +64,7 @@ def tube_continuity(forms, params):
 
 
 def _elastic_modulus():
-    """E(q) of the derivation (:attr:`symgeom.stability.tube_linear.TubeLinearization.E`) on the
+    """E(q) of the derivation (:attr:`symgeom.problems.tube.linear.TubeLinearization.E`) on the
     ledger's symbols kappa, q, a, pbar."""
     derived = shared_linearization().E
     return derived.xreplace({s: sym(s.name) for s in derived.free_symbols})
@@ -77,7 +77,7 @@ def _elastic_polynomial(X):
 
 
 def tube_E(forms, params):
-    """E(q) derived by symgeom.stability.tube_linear (n.(f_bend + f_s) to first order = -E(q) h, with
+    """E(q) derived by symgeom.problems.tube.linear (n.(f_bend + f_s) to first order = -E(q) h, with
     the base tension from the normal balance, p = pbar kappa/a^3) against the form."""
     derived = shared_linearization().E
     byname = {s.name: s for s in derived.free_symbols}
@@ -132,7 +132,7 @@ def buckling_threshold(forms, params):
 
 @lru_cache(maxsize=1)
 def _dynamical_factor():
-    """Lambda/a of :class:`~symgeom.stability.stokes_tube.TubeStokes` with the Bessel functions of x = qa
+    """Lambda/a of :class:`~symgeom.problems.tube.stokes.TubeStokes` with the Bessel functions of x = qa
     as symbols (I0, I1, K0, K1), and x."""
     D = TubeStokes()
     derived, syms = bessel_symbols(D.dynamical_factor, D.x)
@@ -141,7 +141,7 @@ def _dynamical_factor():
 
 def tube_dynamical_factor(forms, params):
     """The printed dynamical factor Lambda (Bessel functions at qa as symbols I0, I1, K0, K1) against
-    Lambda/a derived from the axisymmetric Stokes flow of symgeom.stability.stokes_tube; the Wronskian
+    Lambda/a derived from the axisymmetric Stokes flow of symgeom.problems.tube.stokes; the Wronskian
     I0 K1 + I1 K0 = 1/(qa) eliminates K1."""
     derived, (I0, I1, K0, K1), x = _dynamical_factor()
     rhs = forms[0][1]

@@ -1,6 +1,6 @@
 """Figs. fig:pearling and fig:buckling (Sec. IV E): the growth rate lambda mu a^2/kappa against q a.
 
-Eq. polygrowth through :func:`symgeom.stability.tube.growth_rate`: solid for l_SD/a = 1000 at several
+Eq. polygrowth through :func:`symgeom.problems.tube.evaluation.growth_rate`: solid for l_SD/a = 1000 at several
 pbar = p a^3/kappa, dashed for l_SD/a = infinity.
 
 Examples
@@ -26,7 +26,7 @@ BUCKLING = (-5.0, -5.5, -6.0)
 
 def curves(kind: str):
     """[(label, qa, rate, dashed)] for 'pearling' or 'buckling'."""
-    from ...stability.tube import growth_rate
+    from ...problems.tube.evaluation import growth_rate
     qa = np.linspace(1e-3, 1.6 if kind == "pearling" else 2.6, 600)
     out = []
     for pb in (PEARLING if kind == "pearling" else BUCKLING):

@@ -11,7 +11,7 @@ __all__ = ["ROWS"]
 
 def _tube(ctx):
     if "tube" not in ctx:
-        from ...stability.tube_linear import shared_linearization   # the instance fastest_growth uses too
+        from ...problems.tube.linear import shared_linearization   # the instance fastest_growth uses too
         ctx["tube"] = shared_linearization()
     return ctx["tube"]
 
@@ -46,7 +46,7 @@ def _fastest(pbar, lsd, what):
     def compute(ctx):
         key = ("fastest", pbar, lsd)
         if key not in ctx:
-            from ...stability.tube_linear import fastest_growth
+            from ...problems.tube.linear import fastest_growth
             ctx[key] = fastest_growth(pbar, lsd)
         note = ("supremum at q -> 0+ (E increasing in q for pbar >= 0)" if lsd == math.inf
                 else "maximum of lambda mu a^2/kappa over q a (Lambda from the derived Stokes solution)")
@@ -58,7 +58,7 @@ def _fastest_with_tension(pbar, lsd, what):
     def compute(ctx):
         key = ("fastest_tp", pbar, lsd)
         if key not in ctx:
-            from ...stability.tube_linear import fastest_growth_with_tension_perturbation
+            from ...problems.tube.linear import fastest_growth_with_tension_perturbation
             ctx[key] = fastest_growth_with_tension_perturbation(pbar, lsd)
         return Computed(ctx[key][what], "eq. polygrowth plus the tension perturbation gamma_1 fixed by the tangential "
                                         "force balance (omitted in the review): for l_SD = inf the damping doubles, "
@@ -80,7 +80,7 @@ def _spontaneous_shift(ctx):
                                  "cylinder); the pearling threshold pbar = 1 is unchanged")
 
 
-_P = "symgeom.stability.tube_linear"
+_P = "symgeom.problems.tube.linear"
 ROWS = (
     Row("tube.p0", "p_0 a^3/kappa", -0.5, _p0, _P),
     Row("tube.pearling_threshold_pbar", "pearling threshold pbar = p a^3/kappa", 1.0, _pearling_pbar, _P),

@@ -1,6 +1,6 @@
 """The tube with spontaneous curvature: E = (kappa/2)(2H - c_0)^2 + gamma, derived on the perturbed chart.
 
-:class:`SpontaneousTube` is :class:`symgeom.stability.tube_linear.TubeLinearization` with one
+:class:`SpontaneousTube` is :class:`symgeom.problems.tube.linear.TubeLinearization` with one
 ingredient replaced: the bending normal force is not the review's -2 kappa (nabla^2 H + 2H^3 - 2HK)
 but the normal force of the spontaneous-curvature energy, computed by Guven's method on
 ``charts.perturbed_tube`` (:func:`symgeom.mechanics.membrane.normal_force`) and expanded to first
@@ -27,7 +27,7 @@ from functools import cached_property, lru_cache
 
 import sympy as sp
 
-from ...stability.tube_linear import TubeLinearization
+from ...problems.tube.linear import TubeLinearization
 
 __all__ = ["SpontaneousTube", "spontaneous_tube"]
 

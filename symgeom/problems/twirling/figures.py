@@ -1,6 +1,6 @@
 """The critical mode of the twirling filament at the onset of whirling (Sec. III F).
 
-:func:`symgeom.stability.twirling.eigenfunction` (clamped base, free tip, f(L) = 1), and the whirling
+:func:`symgeom.problems.twirling.linear.eigenfunction` (clamped base, free tip, f(L) = 1), and the whirling
 centreline it describes.
 """
 
@@ -19,7 +19,7 @@ COEFFICIENTS = 48
 def twirling_data(n: int = 48, points: int = 201) -> dict:
     """Onset of whirling (clamped base, free tip) and its eigenfunction on ``points`` values of
     u = s/L: ``{'onset', 'u', 'f'}`` with f complex, f(1) = 1."""
-    from ...stability.twirling import eigenfunction, onset
+    from ...problems.twirling.linear import eigenfunction, onset
     o = onset(n=n)
     u, f = eigenfunction(o, np.linspace(0.0, 1.0, points))
     return {"onset": o, "u": u, "f": f}

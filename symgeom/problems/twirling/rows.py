@@ -19,7 +19,7 @@ def _params(**overrides):
 
 def _onset(ctx):
     if "twirling" not in ctx:
-        from ...stability import twirling
+        from ...problems.twirling import linear as twirling
         derivation = twirling.derivation()
         checks = {"tension_second_order": derivation.tension_first_order == {
                       "z_equation": -derivation.Lambda1.shift(derivation.s),
@@ -44,7 +44,7 @@ def _chi(ctx):
 def _hinged(what):
     def compute(ctx):
         if "twirling.hinged" not in ctx:
-            from ...stability import twirling
+            from ...problems.twirling import linear as twirling
             ctx["twirling.hinged"] = twirling.onset(n=48, base="hinged")
         o = ctx["twirling.hinged"]
         return Computed(getattr(o, what), "hinged base (xi = xi'' = 0 at s = 0), free end; the exact neutral pivot "
@@ -74,7 +74,7 @@ def twirl_growth(frac: float, dt: float = 2e-3, T: float = 0.6, order: int = 3,
         xi = x + i y ~ e^{i sigma t}: growth = -Im sigma, precession = Re sigma.
     """
     from ...dynamics.filament import End, Filament, beam_mode, straight_state
-    from ...stability import twirling
+    from ...problems.twirling import linear as twirling
     onset = twirling.onset(n=48)
     rate = frac * onset.omega_c
     sigma = twirling.least_stable_mode(rate, 48, "clamped")
@@ -121,15 +121,15 @@ def _twist(ctx):
 
 
 ROWS = (
-    Row("twirling.omega_c", "omega_c zeta_r L^2/A (whirling onset)", 8.9, _omega_c, "symgeom.stability.twirling",
+    Row("twirling.omega_c", "omega_c zeta_r L^2/A (whirling onset)", 8.9, _omega_c, "symgeom.problems.twirling.linear",
         decimals=1),
-    Row("twirling.chi", "chi zeta_perp L^4/A (whirl rate at onset)", 22.9, _chi, "symgeom.stability.twirling",
+    Row("twirling.chi", "chi zeta_perp L^4/A (whirl rate at onset)", 22.9, _chi, "symgeom.problems.twirling.linear",
         decimals=1, differs_note="the converged value (error < 1e-12, ultraspherical, cross-checked by shooting in "
                                  "`symgeom bench stability`) is 22.8456, which rounds to 22.8, not 22.9."),
     Row("twirling.hinged.omega_c", "omega_c zeta_r L^2/A, hinged base", None, _hinged("omega_c"),
-        "symgeom.stability.twirling"),
+        "symgeom.problems.twirling.linear"),
     Row("twirling.hinged.chi", "chi zeta_perp L^4/A at onset, hinged base", None, _hinged("chi"),
-        "symgeom.stability.twirling"),
+        "symgeom.problems.twirling.linear"),
     Row("dynamics.twirl_growth.w0.95", "Re growth rate at 0.95 omega_c, units A/(zeta_perp L^4)", None,
         _growth(0.95), "symgeom.dynamics.filament"),
     Row("dynamics.twirl_growth.w1.05", "Re growth rate at 1.05 omega_c, units A/(zeta_perp L^4)", None,

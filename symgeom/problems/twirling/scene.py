@@ -36,11 +36,11 @@ def _check_twirling(plan):
 def run_twirling(plan, ctx) -> ModelOutput:
     """Linear stability of a twirled filament (Sec. III F): onset and the mode at omega0.
 
-    Scaling: Wr = zeta_r omega L^2/A, sigma = sigma~ A/(zeta_perp L^4) (:mod:`symgeom.stability.twirling`;
+    Scaling: Wr = zeta_r omega L^2/A, sigma = sigma~ A/(zeta_perp L^4) (:mod:`symgeom.problems.twirling.linear`;
     C and zeta_par cancel from the linear shape equation).  Returns omega_c (rad/s), chi (1/s), omega0/omega_c,
     the growth rate -Im sigma and precession Re sigma of the least-stable mode at omega0 (SI).
     """
-    from ...stability import twirling as tw
+    from ...problems.twirling import linear as tw
     u = filament_units(plan)
     zr, w0 = parameter(plan, "zeta_r"), parameter(plan, "omega0")
     base = boundary_value(plan, "base", "clamped")
@@ -105,7 +105,7 @@ def run_twirling_dynamics(plan, ctx) -> ModelOutput:
     growth rate and precession (SI, fitted over the second half) vs the linear eigenproblem.
     """
     from ...dynamics.filament import End
-    from ...stability import twirling as tw
+    from ...problems.twirling import linear as tw
     u, n, amp, r0, T, dt = _twirling_dynamics_setup(plan)
     w0 = parameter(plan, "omega0")
     zr = parameter(plan, "zeta_r")

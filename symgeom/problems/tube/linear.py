@@ -12,7 +12,7 @@ linearized in (h, w) with :class:`~symgeom.linearize.Perturbation`:
   :class:`symgeom.mechanics.viscous.ViscousMechanics` on the perturbed chart;
 * the base-state balance p + n . (f_bend + f_s) = 0, solved for the tension gamma (eq. gispk);
 * E(q) from the normal mode h = hhat e^{iqz}, the growth rate with the solvent's dynamical factor
-  (:mod:`symgeom.stability.stokes_tube`) and the thresholds.
+  (:mod:`symgeom.problems.tube.stokes`) and the thresholds.
 
 Examples
 --------
@@ -29,12 +29,12 @@ from functools import cached_property, lru_cache
 
 import sympy as sp
 
-from ..algebra import prove_zero
-from ..geometry import charts
-from ..jets import unknown
-from ..linearize import NormalMode, Perturbation
-from ..tensor import Tensor
-from ..parsing import to_sympy
+from ...algebra import prove_zero
+from ...geometry import charts
+from ...jets import unknown
+from ...linearize import NormalMode, Perturbation
+from ...tensor import Tensor
+from ...parsing import to_sympy
 
 __all__ = ["TubeLinearization", "scaling_degree", "shared_linearization"]
 
@@ -141,8 +141,8 @@ class TubeLinearization:
     def bending_normal_force_from_mechanics(self) -> tuple:
         """The same from :func:`symgeom.mechanics.membrane.normal_force` (Guven stress of the
         Helfrich energy) on the perturbed chart, linearized whole (slow: ~1-2 min)."""
-        from ..mechanics.energies import helfrich
-        from ..mechanics.membrane import normal_force
+        from ...mechanics.energies import helfrich
+        from ...mechanics.membrane import normal_force
         f = normal_force(self.chart, helfrich(kappabar=0)).subs(sp.Symbol("kappa"), self.kappa)
         return self._orders(f)
 
@@ -161,13 +161,13 @@ class TubeLinearization:
         ``charts.cylinder`` (exact; :meth:`viscous_normal_force_on_perturbed_chart` does the same on
         the perturbed chart and linearizes, ~5 s).
         """
-        from ..mechanics.viscous import ViscousMechanics
+        from ...mechanics.viscous import ViscousMechanics
         vm = ViscousMechanics(self.base_cylinder, V=(0, self.wdot), Vn=self.hdot, mu=self.mu)
         return sp.S.Zero, _trig_normal(vm.normal_force)
 
     def viscous_normal_force_on_perturbed_chart(self) -> tuple:
         """n . f_vis computed on the perturbed chart, then linearized (cross-check)."""
-        from ..mechanics.viscous import ViscousMechanics
+        from ...mechanics.viscous import ViscousMechanics
         vm = ViscousMechanics(self.chart, V=(0, self.wdot), Vn=self.hdot, mu=self.mu)
         return self._orders(vm.normal_force)
 
@@ -257,12 +257,12 @@ class TubeLinearization:
 
         with f_s = 2 gamma H n + (nabla_a gamma) g^ab t_b (tangential part d_z gamma_1), f_vis^z from
         :class:`symgeom.mechanics.viscous.ViscousMechanics` on the base cylinder and the solvent shear
-        from :class:`~symgeom.stability.stokes_tube.TubeStokes`.  For an incompressible membrane the
+        from :class:`~symgeom.problems.tube.stokes.TubeStokes`.  For an incompressible membrane the
         tension is the Lagrange multiplier of eq. VVn, so it must vary along the tube at first order.
         Returns gamma_1 / hdot_hat as a function of q (and a, mu, eta, Bessel functions of q a).
         """
-        from ..mechanics.viscous import ViscousMechanics
-        from .stokes_tube import TubeStokes
+        from ...mechanics.viscous import ViscousMechanics
+        from .stokes import TubeStokes
         vm = ViscousMechanics(self.base_cylinder, V=(0, self.wdot), Vn=self.hdot, mu=self.mu)
         fz = vm.force.tangential[1]
         Hd = sp.Symbol("hdot__hat")
@@ -284,7 +284,7 @@ class TubeLinearization:
         limit it is -E a^4/(4 kappa) -- twice the damping of eq. polygrowth, as the dissipation
         2 mu S_ab S^ab = 4 mu hdot^2/a^2 of the constrained mode requires.
         """
-        from .stokes_tube import TubeStokes
+        from .stokes import TubeStokes
         D = TubeStokes()
         Hd = sp.Symbol("hdot__hat")
         Lam = D.dynamical_factor.subs(D.x, self.q * self.a) * self.a
@@ -360,12 +360,12 @@ def fastest_growth(pbar, lsd_over_a, *, dps: int = 30) -> dict:
     For l_SD = infinity the growth rate -E a^4/(2 kappa) is a polynomial in x = q a: its maximum on
     x >= 0 is found exactly (sympy; the supremum at x -> 0+ when E is increasing, which is the case
     for pbar >= 0).  For finite l_SD the derived expression (Lambda/a from
-    :class:`~symgeom.stability.stokes_tube.TubeStokes`) is evaluated with mpmath at ``dps``
+    :class:`~symgeom.problems.tube.stokes.TubeStokes`) is evaluated with mpmath at ``dps``
     digits and d lambda/dx = 0 is solved by mpmath.findroot from the best point of a grid.
     """
     import mpmath as mp
 
-    from .stokes_tube import TubeStokes
+    from .stokes import TubeStokes
     T = shared_linearization()
     x = T.x
     La, l = sp.symbols("Lambda_a l", positive=True)
@@ -377,12 +377,12 @@ def fastest_growth(pbar, lsd_over_a, *, dps: int = 30) -> dict:
         best = max(cands, key=lambda c: float(c[0]))
         return {"qa": float(best[1]), "rate": float(best[0]), "qa_exact": best[1], "rate_exact": best[0]}
     # finite l_SD: maximise the NumPy implementation of the derived growth rate
-    # (symgeom.stability.tube, tested against the derived expression at 50 digits), then check the
+    # (symgeom.problems.tube.evaluation, tested against the derived expression at 50 digits), then check the
     # rate at the optimum against the derived expression evaluated with mpmath
     import numpy as np
     from scipy.optimize import brentq, minimize_scalar
 
-    from .tube import growth_rate
+    from .evaluation import growth_rate
     G = lambda v: growth_rate(v, float(pbar), float(lsd_over_a))
     grid = np.logspace(-4, 2, 241)
     k = int(np.argmax(G(grid)))

@@ -9,7 +9,7 @@ Bessel functions at x,
     N_I = x (I_0^2 - I_1^2) - 2 I_0 I_1,  N_K = x (K_0^2 - K_1^2) + 2 K_0 K_1,
     D   = I_1 K_1 + I_0 K_0 + x (I_1 K_0 - I_0 K_1)
 
-(derived in :mod:`symgeom.stability.stokes_tube`), and the growth rate (eq. polygrowth)
+(derived in :mod:`symgeom.problems.tube.stokes`), and the growth rate (eq. polygrowth)
 
     lambda mu a^2 / kappa = -(x^4 + pbar x^2 + 1 - pbar) / (2 + (a/Lambda)(a/l_SD)).
 
@@ -116,7 +116,7 @@ def _asym_series() -> np.ndarray:
 
 @lru_cache(maxsize=1)
 def _generated():
-    from ..codegen import load
+    from ...codegen import load
     return load("tube")
 
 

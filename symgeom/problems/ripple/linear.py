@@ -25,9 +25,9 @@ from functools import cached_property
 
 import sympy as sp
 
-from ..geometry import charts
-from ..geometry.surface import Surface
-from ..linearize import NormalMode, Perturbation
+from ...geometry import charts
+from ...geometry.surface import Surface
+from ...linearize import NormalMode, Perturbation
 
 __all__ = ["RippleDerivation", "flow"]
 

@@ -51,7 +51,7 @@ Re sigma_min jumps from ~108 to ~202 there.  The hinged curve has no such switch
 
 Examples
 --------
->>> from symgeom.stability.twirling import onset
+>>> from symgeom.problems.twirling.linear import onset
 >>> o = onset(n=32)
 >>> round(o.omega_c, 4), round(abs(o.chi), 3)
 (8.8651, 22.846)
@@ -67,10 +67,10 @@ import scipy.linalg as sla
 import sympy as sp
 from scipy.optimize import brentq
 
-from ..errors import SymgeomError
-from ..jets import JetSymbol, total_diff, unknown
-from ..linearize import LinearOperator, NormalMode, Perturbation
-from ..numerics.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
+from ...errors import SymgeomError
+from ...jets import JetSymbol, total_diff, unknown
+from ...linearize import LinearOperator, NormalMode, Perturbation
+from ...numerics.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
            "onset", "onset_by", "collocation_onset", "shooting_onset", "Onset", "OnsetError", "marginal_curve",
@@ -226,7 +226,7 @@ class TwirlingDerivation:
         :func:`symgeom.mechanics.rod_motion.rft_equations` (eq. reqn solved for d_t r with the
         tension ODE and |r'| = 1 relations derived there), evaluated on r' = (eps x', eps y', 1),
         Omega_3 = Omega_0(s), Lambda = 0 (second order, see ``tension_first_order``)."""
-        from ..mechanics.rod_motion import rft_equations
+        from ...mechanics.rod_motion import rft_equations
         eq = rft_equations()
         sr, e = eq.s, self.eps
         mine = {p.name: p for p in (self.A, self.C, self.zeta_perp, self.zeta_par, self.zeta_r)}

@@ -32,7 +32,7 @@ from functools import cached_property
 
 import sympy as sp
 
-from ..algebra import prove_zero
+from ...algebra import prove_zero
 
 __all__ = ["TubeStokes", "reduce_bessel", "review_dynamical_factor"]
 

@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
+from symgeom.problems.rft_filament.solver import End, Filament, FilamentParams, beam_mode, straight_state
 from symgeom.problems.twirling import linear as twirling
 
 

@@ -16,7 +16,7 @@
 # # 04 — Resistive force theory and the equations of motion of a filament (Sec. III D, E)
 #
 # What this notebook derives, proves and runs, with `symgeom.mechanics.rod_motion`, the generated
-# module `generated/filament_rft.py` and the nonlinear solver `symgeom.dynamics.filament`:
+# module `generated/filament_rft.py` and the nonlinear solver `symgeom.problems.rft_filament.solver`:
 #
 # * the local drag of resistive force theory, f_v = −ζ⊥ v⊥ − ζ∥ v∥ (eq. sbhf) and
 #   m_v = −ζ_r (d_3·ω) d_3 (eq. sbhm), with the slender-body coefficients (eqs. zperpasymp,
@@ -46,7 +46,7 @@ import sympy as sp
 
 from symgeom.algebra import prove_zero
 from symgeom.codegen import load
-from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
+from symgeom.problems.rft_filament.solver import End, Filament, FilamentParams, beam_mode, straight_state
 from symgeom.geometry.surface import cross, dot
 from symgeom.jets import unknown
 from symgeom.mechanics.rod import euler_frame, kirchhoff, kirchhoff_force, kirchhoff_moment, reduce_trig

@@ -41,7 +41,7 @@ import numpy as np
 import sympy as sp
 
 from symgeom.algebra import prove_zero
-from symgeom.dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
+from symgeom.problems.rft_filament.solver import End, Filament, FilamentParams, beam_mode, straight_state
 from symgeom.notebook import pyplot, show
 from symgeom.problems.twirling import linear as twirling
 

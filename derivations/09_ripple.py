@@ -24,7 +24,7 @@
 # * the linearized membrane force n . (f_bend + f_film) = -kappa nabla^4 h + gamma nabla^2 h from
 #   H ~ (h_xx + h_yy)/2 on the Monge chart, and normal force balance (eq. ftot):
 #   hdot = -(kappa q^3 + gamma q) h / (4 eta) (the review's result for gamma = 0);
-# * a comparison with symgeom's nonlinear periodic Monge solver (`symgeom.dynamics.monge`, driven by
+# * a comparison with symgeom's nonlinear periodic Monge solver (`symgeom.problems.flat_membrane.solver`, driven by
 #   the generated exact membrane force): small modes relax at the derived rate; large amplitudes
 #   relax more slowly.
 #
@@ -41,7 +41,7 @@
 import numpy as np
 import sympy as sp
 
-from symgeom.dynamics.monge import MongeMembrane, MongeParams
+from symgeom.problems.flat_membrane.solver import MongeMembrane, MongeParams
 from symgeom.notebook import pyplot, show
 from symgeom.problems.ripple.linear import RippleDerivation, flow
 

@@ -50,7 +50,7 @@ from symgeom.algebra import clear_inverses, prove_zero
 from symgeom.codegen import load
 from symgeom.codegen.render import render_module, write_atomic
 from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
-from symgeom.dynamics.monge import MongeMembrane, MongeParams
+from symgeom.problems.flat_membrane.solver import MongeMembrane, MongeParams
 from symgeom.geometry import charts, dot
 from symgeom.jets import RootSymbol
 from symgeom.linearize import NormalMode, Perturbation
@@ -209,7 +209,7 @@ rate_f = sp.lambdify((q, kappa, c0, gamma, eta), rate, "numpy")
 #
 # A doubly periodic patch (box 2 pi, 32^2 points). Spectral derivatives of h come from
 # `MongeMembrane.jets`; the solvent is the flat-membrane Stokes mobility 1/(4 eta |q|) of the
-# ripple (as in `symgeom.dynamics.monge`), and the stiff linear part of the *derived* rate is
+# ripple (as in `symgeom.problems.flat_membrane.solver`), and the stiff linear part of the *derived* rate is
 # integrated exactly (ETDRK2, Cox & Matthews 2002), the nonlinear rest explicitly.
 
 # %%

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from symgeom.dynamics.driven import linear_force, linear_solution, nonlinear_force
+from symgeom.problems.driven_filament.linear import linear_force, linear_solution, nonlinear_force
 
 
 def test_linear_solution_satisfies_its_problem():

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from symgeom.dynamics.filament import End, Filament, FilamentParams
-from symgeom.dynamics.rodgrid import beam_eigenvalue, beam_mode, graph_state, linear_beam_mode
+from symgeom.problems.rft_filament.solver import End, Filament, FilamentParams
+from symgeom.problems.rft_filament.rodgrid import beam_eigenvalue, beam_mode, graph_state, linear_beam_mode
 from symgeom.errors import SymgeomError
 
 # characteristic equations f(beta L) = 0 of h'''' = beta^4 h, (base, tip) (the mirrored pairs share them)
@@ -190,8 +190,8 @@ def test_initial_state_off_its_end_conditions_is_moved_onto_them():
     """The driven filament's linear periodic state at Sp = 6 on n = 16 points misses the free-tip rows by
     its interpolation error (r''(L) ~ 6e-3); the homogeneous projection stalls at |r'|^2 - 1 ~ 1e-7
     (the run used to stop there), so solve() projects onto the end conditions as well and runs."""
-    from symgeom.dynamics.driven import linear_solution
-    from symgeom.dynamics.filament import planar_from_angle
+    from symgeom.problems.driven_filament.linear import linear_solution
+    from symgeom.problems.rft_filament.solver import planar_from_angle
     Sp, eps = 6.0, 0.05
     P = FilamentParams(A=1.0, C=0.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=16)
     w = Sp**4

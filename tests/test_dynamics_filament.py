@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from symgeom.dynamics.filament import (End, Filament, FilamentParams, beam_mode, planar_from_angle,
+from symgeom.problems.rft_filament.solver import (End, Filament, FilamentParams, beam_mode, planar_from_angle,
                                        straight_state)
-from symgeom.dynamics.monge import DynamicsError
+from symgeom.problems.flat_membrane.solver import DynamicsError
 from symgeom.errors import SymgeomError
 
 P = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=24)
@@ -189,7 +189,7 @@ def _rod_along(d, center, n=16):
 def test_rod_in_rotational_flow_rotates_rigidly_with_the_fluid():
     """u = w x x (G antisymmetric): a straight rod (off the axis, tilted) moves with the fluid,
     r(t) = R(w t) r(0); the tension stays zero and no twist is generated."""
-    from symgeom.dynamics.flows import LinearFlow
+    from symgeom.problems.rft_filament.flows import LinearFlow
     W = 1.3
     flow = LinearFlow(G=((0, -W, 0), (W, 0, 0), (0, 0, 0)), U=(0, 0, 0))
     assert np.allclose(flow.angular_velocity, [0, 0, W])
@@ -209,7 +209,7 @@ def test_rod_in_straining_flow_keeps_its_length_and_carries_the_rft_tension():
     """u = eps (-x/2, -y/2, z): a rod on the stretching axis cannot stretch; the tension balances the
     flow, Lambda(s) = zeta_par eps (L^2/4 - (s - L/2)^2)/2, and the rod's centre moves with the fluid
     there, z_c(t) = z_c(0) e^{eps t}, keeping its length."""
-    from symgeom.dynamics.flows import LinearFlow
+    from symgeom.problems.rft_filament.flows import LinearFlow
     eps = 0.7
     flow = LinearFlow(G=((-eps / 2, 0, 0), (0, -eps / 2, 0), (0, 0, eps)))
     p, r0 = _rod_along((0.0, 0.0, 1.0), (0.0, 0.0, 0.3))
@@ -250,7 +250,7 @@ def test_blow_up_and_inconsistent_ends_raise_and_keep_the_last_good_state(tmp_pa
 def test_fun_gives_the_closed_form_rates_in_a_straining_flow():
     """fun(t, y) (scipy interface): a straight rod on the stretching axis of u = eps (-x/2, -y/2, z)
     moves rigidly with the fluid at its centre, d_t r = (0, 0, eps z_c), and its twist stays put."""
-    from symgeom.dynamics.flows import LinearFlow
+    from symgeom.problems.rft_filament.flows import LinearFlow
     eps = 0.7
     p, r0 = _rod_along((0.0, 0.0, 1.0), (0.0, 0.0, 0.3))
     rod = Filament(p, base=End("free"), tip=End("free"),

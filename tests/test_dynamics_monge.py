@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from symgeom.dynamics.monge import DynamicsError, MongeMembrane, MongeParams
+from symgeom.problems.flat_membrane.solver import DynamicsError, MongeMembrane, MongeParams
 from symgeom.errors import SymgeomError
 
 

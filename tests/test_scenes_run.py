@@ -251,7 +251,7 @@ def test_driven_filament_force_vs_linear_theory(cache_dir):
     s = res.summary
     assert s["rel_diff"] < 1e-3 and s["mean_force"] > 0
     p = res.plan.scene.parameters
-    from symgeom.dynamics.driven import nonlinear_force       # the same run in the solver's own units
+    from symgeom.problems.driven_filament.linear import nonlinear_force       # the same run in the solver's own units
     g = nonlinear_force(s["sperm_number"], eps=p["amplitude"] / p["L"], zeta_ratio=p["zeta_par"] / p["zeta_perp"],
                         n=s["n"], steps_per_period=s["steps_per_period"], periods=s["periods"])
     assert abs(s["g"] / g - 1) < 1e-6

@@ -135,7 +135,7 @@ class Recipe:
         return spec
 
 
-_SOURCE_PARTS = ("codegen", "mechanics", "geometry", "linearize", "numerics", "problems", "dynamics",
+_SOURCE_PARTS = ("codegen", "mechanics", "geometry", "linearize", "numerics", "problems",
                  "jets.py", "algebra.py", "tensor.py", "parsing.py", "_version.py", "errors.py")
 
 

@@ -2,7 +2,7 @@
 
 The elastohydrodynamics of a driven elastic filament (Wiggins & Goldstein, Phys. Rev. Lett. 80,
 3879 (1998)): the time-averaged force along the axis as a function of the sperm number
-Sp = L (zeta_perp omega/A)^{1/4}, linear theory (:func:`symgeom.dynamics.driven.linear_force`)
+Sp = L (zeta_perp omega/A)^{1/4}, linear theory (:func:`symgeom.problems.driven_filament.linear.linear_force`)
 against the nonlinear RFT solver.
 """
 

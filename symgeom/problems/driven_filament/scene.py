@@ -49,10 +49,10 @@ def run_driven(plan, ctx) -> ModelOutput:
 
     Scaling: L = A = zeta_perp = 1, omega tau_b = Sp^4 (Sp = L (zeta_perp omega/A)^(1/4)), base amplitude
     eps = amplitude/L.  The mean force along z over the last period g = <F_z> L^4/(A eps^2) is compared with
-    :func:`symgeom.dynamics.driven.linear_force`; SI force <F_z> = g A amplitude^2/L^4.
+    :func:`symgeom.problems.driven_filament.linear.linear_force`; SI force <F_z> = g A amplitude^2/L^4.
     """
-    from ...dynamics.driven import linear_force, linear_solution
-    from ...dynamics.filament import End, planar_from_angle
+    from ...problems.driven_filament.linear import linear_force, linear_solution
+    from ...problems.rft_filament.solver import End, planar_from_angle
     u = filament_units(plan)
     omega, amp = parameter(plan, "omega"), parameter(plan, "amplitude")
     eps = amp / u.L
@@ -69,7 +69,7 @@ def run_driven(plan, ctx) -> ModelOutput:
     r0[0] += eps * np.real(H(np.array([0.0])))[0]
     period = 2 * np.pi / w
     dt = period / spp
-    # as symgeom.dynamics.driven.nonlinear_force: one step past the last period, and the run's own
+    # as symgeom.problems.driven_filament.linear.nonlinear_force: one step past the last period, and the run's own
     # velocity (central differences of the saved states) in the drag of the last period
     res = solve_filament(rod, r0, None, periods * period + dt, dt, ctx, save_every=1)
     wq = rod.weights

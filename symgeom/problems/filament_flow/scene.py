@@ -1,7 +1,7 @@
 """The ``filament.flow`` model: a free straight filament in a linear background flow.
 
-Not one of the review's problems, but the RFT solver (:mod:`symgeom.dynamics.filament`) carries a
-linear background flow u = U + G.x (:mod:`symgeom.dynamics.flows`): the drag acts on the velocity
+Not one of the review's problems, but the RFT solver (:mod:`symgeom.problems.rft_filament.solver`) carries a
+linear background flow u = U + G.x (:mod:`symgeom.problems.rft_filament.flows`): the drag acts on the velocity
 relative to the fluid.  Two flows are offered to scenes, each with its closed form:
 
 * simple shear u = shear_rate z e_x: a straight rod turns rigidly as Jeffery's orbit of an
@@ -49,7 +49,7 @@ __all__ = ["run_flow", "MODELS"]
 
 
 def run_flow(plan, ctx) -> ModelOutput:
-    """A free straight filament in a linear background flow (RFT with u(x), :mod:`symgeom.dynamics.flows`).
+    """A free straight filament in a linear background flow (RFT with u(x), :mod:`symgeom.problems.rft_filament.flows`).
 
     Scaling: L = A = zeta_perp = 1, time tau_b = zeta_perp L^4/A, flow rate x tau_b = mu_bar (the
     elasto-viscous number).  The rod starts along z with its centre at the flow's stagnation point.
@@ -61,8 +61,8 @@ def run_flow(plan, ctx) -> ModelOutput:
       Lambda(s) = zeta_par strain_rate (L^2/4 - (s - L/2)^2)/2, maximal zeta_par strain_rate L^2/8 at the
       centre; returns the solved tension profile vs this, and the drift of a run.
     """
-    from ...dynamics.filament import End, straight_state
-    from ...dynamics.flows import LinearFlow
+    from ...problems.rft_filament.solver import End, straight_state
+    from ...problems.rft_filament.flows import LinearFlow
     u = filament_units(plan)
     kind = str(option(plan, "flow", "shear"))
     key = "shear_rate" if kind == "shear" else "strain_rate"

@@ -2,7 +2,7 @@
 
 A filament released from its n-th bending mode relaxes at (beta_n L)^4 A/(zeta_perp L^4), beta_n
 from the characteristic equation of its end pair; the nonlinear RFT solver
-(:mod:`symgeom.dynamics.filament`) is checked against it.
+(:mod:`symgeom.problems.rft_filament.solver`) is checked against it.
 """
 
 from ...registry import Problem

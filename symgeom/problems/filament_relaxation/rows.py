@@ -26,7 +26,7 @@ def filament_decay(kind: str, steps: int = 100, order: int = 3) -> tuple[float, 
     -------
     tuple of float
     """
-    from ...dynamics.filament import End, Filament, FilamentParams, beam_mode, straight_state
+    from ...problems.rft_filament.solver import End, Filament, FilamentParams, beam_mode, straight_state
     p = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=24)
     rod = Filament(p, base=End("clamped" if kind == "clamped-free" else "free"), tip=End("free"))
     phi, beta = beam_mode(kind, rod.s, p.L)
@@ -49,7 +49,7 @@ def _decay(kind):
 
 ROWS = (
     Row("dynamics.free_free_decay", "free-free lowest-mode decay rate, units A/(zeta_perp L^4)", None,
-        _decay("free-free"), "symgeom.dynamics.filament"),
+        _decay("free-free"), "symgeom.problems.rft_filament.solver"),
     Row("dynamics.clamped_free_decay", "clamped-free lowest-mode decay rate, units A/(zeta_perp L^4)", None,
-        _decay("clamped-free"), "symgeom.dynamics.filament"),
+        _decay("clamped-free"), "symgeom.problems.rft_filament.solver"),
 )

@@ -30,8 +30,8 @@ SHAPE_MODES = 4
 def _shape_setup(plan, u, ends, n):
     """(s, h, r0) of a relaxation from ``question.shape`` (an expression of s, m): h on the grid in units
     of L, checked against the end conditions it must meet (held ends: h = 0; clamped: h' = 0 too)."""
-    from ...dynamics.filament import FilamentParams
-    from ...dynamics.rodgrid import chebyshev_grid, graph_state
+    from ...problems.rft_filament.solver import FilamentParams
+    from ...problems.rft_filament.rodgrid import chebyshev_grid, graph_state
     if "mode" in plan.scene.options:
         raise SceneError("question.mode: give a mode or a shape, not both (a shape is projected on every mode)")
     s, _ = chebyshev_grid(n, 1.0)
@@ -70,7 +70,7 @@ def _relaxation_setup(plan):
             raise SceneError(f"question.n: a shape is followed on {SHAPE_MODES} modes and needs n >= {need} Chebyshev "
                              f"points, got {n}")
         s, h, r0 = _shape_setup(plan, u, ends, n)
-        from ...dynamics.rodgrid import linear_beam_mode
+        from ...problems.rft_filament.rodgrid import linear_beam_mode
         beta = linear_beam_mode(ends, s, 1.0, 1)[1]
         T, dt = solve_times(plan, u, u.tau / beta**4, 200)
         if beta**4 * dt > MAX_RATE_STEP:
@@ -111,7 +111,7 @@ def run_relaxation(plan, ctx) -> ModelOutput:
     only when the plan keeps it -- otherwise the kernel is the bend-only one and Omega_3 is not
     evolved.  Returns the measured decay rate (SI) vs the linear one, and E(t).
     """
-    from ...dynamics.filament import End
+    from ...problems.rft_filament.solver import End
     u, ends, mode, n, amp, phi, beta, r0, T, dt = _relaxation_setup(plan)
     if mode is None:
         return _run_shape(plan, ctx, u, ends, n, amp, phi, r0, T, dt)
@@ -143,8 +143,8 @@ def run_relaxation(plan, ctx) -> ModelOutput:
 def _run_shape(plan, ctx, u, ends, n, amp, h, r0, T, dt) -> ModelOutput:
     """A relaxation from a given shape: its projections on the first bending modes, each decaying at its
     own linear rate (beta_k L)^4 A/(zeta_perp L^4) at small amplitude."""
-    from ...dynamics.filament import End
-    from ...dynamics.rodgrid import linear_beam_mode
+    from ...problems.rft_filament.solver import End
+    from ...problems.rft_filament.rodgrid import linear_beam_mode
     twist = twist_kept(plan)
     slides = tip_slides(*ends)
     rod, p, kern = build_filament(plan, ctx, twist=twist, base=End(ends[0]),

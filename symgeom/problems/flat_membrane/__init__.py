@@ -1,7 +1,7 @@
 """A nearly flat, periodic fluid membrane (Monge patch) relaxing in a viscous fluid (Sec. IV D).
 
 The Helfrich force on the Monge patch z = h(x, y) (eqs. fmembrane, fsoap) is generated into the
-kernel ``membrane_monge``; the pseudo-spectral solver :mod:`symgeom.dynamics.monge` moves the
+kernel ``membrane_monge``; the pseudo-spectral solver :mod:`symgeom.problems.flat_membrane.solver` moves the
 membrane with the Oseen mobility 1/(4 eta q) per Fourier mode.
 """
 

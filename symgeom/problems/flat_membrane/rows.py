@@ -17,7 +17,7 @@ def membrane_mode_rate() -> float:
     float
         -1/4 in the linear theory (eq. ripple rate).
     """
-    from ...dynamics.monge import MongeMembrane, MongeParams
+    from ...problems.flat_membrane.solver import MongeMembrane, MongeParams
     m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=0.0, nx=16, ny=16))
     measured, _ = m.mode_rate(2, 1, amplitude=1e-7)
     q = np.hypot(2.0, 1.0)
@@ -30,5 +30,5 @@ def _membrane(ctx):
 
 ROWS = (
     Row("dynamics.membrane_mode_rate", "measured hdot/h in units of kappa q^3/eta (nonlinear solver)", -0.25,
-        _membrane, "symgeom.dynamics.monge", rtol=1e-6),
+        _membrane, "symgeom.problems.flat_membrane.solver", rtol=1e-6),
 )

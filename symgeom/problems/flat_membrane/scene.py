@@ -56,13 +56,13 @@ def _check_flat_dynamics(plan):
 
 
 def run_flat_dynamics(plan, ctx) -> ModelOutput:
-    """Nonlinear relaxation of a periodic Monge membrane (:mod:`symgeom.dynamics.monge`).
+    """Nonlinear relaxation of a periodic Monge membrane (:mod:`symgeom.problems.flat_membrane.solver`).
 
     Scaling: length ell = L/(2 pi) (box 2 pi), kappa = eta = 1, time eta ell^3/kappa, tension gamma ell^2/kappa
     (the kernel without the film force when the plan drops the tension).  Returns the measured rates of
     the listed modes (SI) vs -(kappa q^3 + gamma q)/(4 eta), and E(t) of a run from their sum.
     """
-    from ...dynamics.monge import MongeMembrane, MongeParams
+    from ...problems.flat_membrane.solver import MongeMembrane, MongeParams
     from .kernels import monge_recipe
     kappa, eta, Lb = parameter(plan, "kappa"), parameter(plan, "eta"), membrane_box(plan)
     tension = tension_kept(plan)

@@ -3,7 +3,7 @@
 :func:`symgeom.mechanics.rod_motion.rft_equations` derives the elastic force density, the
 velocity, the tension equation and the twist rate of an inextensible rod with the energy
 A/2 (Omega_1^2 + Omega_2^2) + C/2 Omega_3^2 (eq. st_rodE); they are generated into the kernel
-``filament_rft`` that the RFT filament solver (:mod:`symgeom.dynamics.filament`) and every
+``filament_rft`` that the RFT filament solver (:mod:`symgeom.problems.rft_filament.solver`) and every
 filament problem (twirling, relaxation, driven, in a flow) run on.
 """
 

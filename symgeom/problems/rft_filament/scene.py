@@ -40,7 +40,7 @@ def filament_units(plan):
 
 def build_filament(plan, ctx, *, twist: bool, base, tip, n: int, flow=None):
     """(Filament, FilamentParams, cached-kernel record) in the solver's units (L = A = zeta_perp = 1)."""
-    from ...dynamics.filament import Filament, FilamentParams
+    from ...problems.rft_filament.solver import Filament, FilamentParams
     from .kernels import filament_recipe
     u = filament_units(plan)
     zpar = parameter(plan, "zeta_par", 0.5 * u.zeta_perp) / u.zeta_perp
@@ -145,9 +145,9 @@ def grid_points(plan, default):
 
 def initial_deflection(plan, ends, mode, n, amp):
     """(s, mode shape h with max |h| = 1, beta L, r0) on the solver grid (L = 1): the rod displaced by
-    amp * h across the axis, unit speed (:func:`symgeom.dynamics.rodgrid.graph_state`)."""
-    from ...dynamics.filament import FilamentParams
-    from ...dynamics.rodgrid import chebyshev_grid, graph_state, linear_beam_mode
+    amp * h across the axis, unit speed (:func:`symgeom.problems.rft_filament.rodgrid.graph_state`)."""
+    from ...problems.rft_filament.solver import FilamentParams
+    from ...problems.rft_filament.rodgrid import chebyshev_grid, graph_state, linear_beam_mode
     s, _ = chebyshev_grid(n, 1.0)
     h, beta = linear_beam_mode(ends, s, 1.0, mode)
     grid = FilamentParams(A=1.0, C=0.0, zeta_perp=1.0, zeta_par=1.0, zeta_r=1.0, L=1.0, n=n)

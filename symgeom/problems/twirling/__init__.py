@@ -3,7 +3,7 @@
 A filament spun at its base by a motor at rate omega_0 twists and, above omega_c, whirls.  The
 linear theory (eqs. reqn, LambdaEqn, twisteqn) is derived and solved in
 :mod:`symgeom.problems.twirling.linear`; the nonlinear runs use the RFT filament solver
-(:mod:`symgeom.dynamics.filament`, kernel of :mod:`symgeom.problems.rft_filament`).
+(:mod:`symgeom.problems.rft_filament.solver`, kernel of :mod:`symgeom.problems.rft_filament`).
 """
 
 from ...registry import Problem

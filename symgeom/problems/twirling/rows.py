@@ -11,7 +11,7 @@ __all__ = ["ROWS", "twirl_growth", "twist_profile_error"]
 
 
 def _params(**overrides):
-    from ...dynamics.filament import FilamentParams
+    from ...problems.rft_filament.solver import FilamentParams
     base = dict(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=24)
     base.update(overrides)
     return FilamentParams(**base)
@@ -73,7 +73,7 @@ def twirl_growth(frac: float, dt: float = 2e-3, T: float = 0.6, order: int = 3,
         (growth, precession, linear growth, linear precession) in units A/(zeta_perp L^4), with
         xi = x + i y ~ e^{i sigma t}: growth = -Im sigma, precession = Re sigma.
     """
-    from ...dynamics.filament import End, Filament, beam_mode, straight_state
+    from ...problems.rft_filament.solver import End, Filament, beam_mode, straight_state
     from ...problems.twirling import linear as twirling
     onset = twirling.onset(n=48)
     rate = frac * onset.omega_c
@@ -99,7 +99,7 @@ def twist_profile_error() -> float:
     -------
     float
     """
-    from ...dynamics.filament import End, Filament, straight_state
+    from ...problems.rft_filament.solver import End, Filament, straight_state
     p = _params(C=2.0, zeta_r=0.5, n=20)
     rod = Filament(p, base=End("clamped", omega=3.0), tip=End("free"))
     res = rod.solve(straight_state(p), None, 2.0, 0.005)
@@ -131,9 +131,9 @@ ROWS = (
     Row("twirling.hinged.chi", "chi zeta_perp L^4/A at onset, hinged base", None, _hinged("chi"),
         "symgeom.problems.twirling.linear"),
     Row("dynamics.twirl_growth.w0.95", "Re growth rate at 0.95 omega_c, units A/(zeta_perp L^4)", None,
-        _growth(0.95), "symgeom.dynamics.filament"),
+        _growth(0.95), "symgeom.problems.rft_filament.solver"),
     Row("dynamics.twirl_growth.w1.05", "Re growth rate at 1.05 omega_c, units A/(zeta_perp L^4)", None,
-        _growth(1.05), "symgeom.dynamics.filament"),
+        _growth(1.05), "symgeom.problems.rft_filament.solver"),
     Row("dynamics.twist_profile_error", "max rel. deviation from eq. ExTwistProfile at steady state", None,
-        _twist, "symgeom.dynamics.filament"),
+        _twist, "symgeom.problems.rft_filament.solver"),
 )

@@ -104,7 +104,7 @@ def run_twirling_dynamics(plan, ctx) -> ModelOutput:
     profile started at its steady state zeta_r omega0 (s - L)/C (eq. ExTwistProfile).  Returns the tip
     growth rate and precession (SI, fitted over the second half) vs the linear eigenproblem.
     """
-    from ...dynamics.filament import End
+    from ...problems.rft_filament.solver import End
     from ...problems.twirling import linear as tw
     u, n, amp, r0, T, dt = _twirling_dynamics_setup(plan)
     w0 = parameter(plan, "omega0")

@@ -1,5 +1,5 @@
 """Chebyshev grid, quadrature, spectral integration and standard initial states of the filament
-solver (:mod:`symgeom.dynamics.filament`).
+solver (:mod:`symgeom.problems.rft_filament.solver`).
 
 Examples
 --------
@@ -14,11 +14,11 @@ from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from ..errors import SymgeomError
-from ..numerics.spectral import chebyshev_differentiation, chebyshev_points
+from ...errors import SymgeomError
+from ...numerics.spectral import chebyshev_differentiation, chebyshev_points
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .filament import FilamentParams
+    from .solver import FilamentParams
 
 __all__ = ["chebyshev_grid", "integration_matrix", "clenshaw_curtis", "straight_state", "beam_mode",
            "linear_beam_mode", "beam_eigenvalue", "graph_state", "planar_from_angle", "END_KINDS",

@@ -38,8 +38,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import DynamicsError, SymgeomError
-from ..numerics.timestepping import (CheckpointOptions, StepperOptions, TextProgress, diagonal_phi_functions,
+from ...errors import DynamicsError, SymgeomError
+from ...numerics.timestepping import (CheckpointOptions, StepperOptions, TextProgress, diagonal_phi_functions,
                                      make_integrator, uniform_steps)
 
 __all__ = ["MongeParams", "MongeMembrane", "MongeResult", "DynamicsError"]
@@ -87,7 +87,7 @@ class MongeResult:
 
 
 def _kernel():
-    from ..codegen import load
+    from ...codegen import load
     return load("membrane_monge")
 
 

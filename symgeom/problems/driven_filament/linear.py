@@ -48,7 +48,7 @@ def linear_force(Sp: float, zeta_ratio: float = 0.5, L: float = 1.0, A: float = 
 def nonlinear_force(Sp: float, eps: float = 1e-3, zeta_ratio: float = 0.5, n: int = 20,
                     steps_per_period: int = 200, periods: int = 2) -> float:
     """g(Sp) measured with the nonlinear RFT solver, started on the linear periodic state."""
-    from .filament import End, Filament, FilamentParams, planar_from_angle
+    from ..rft_filament.solver import End, Filament, FilamentParams, planar_from_angle
     p = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=zeta_ratio, zeta_r=1.0, L=1.0, n=n)
     omega = Sp**4
     H = linear_solution(Sp, p.L)

@@ -1,17 +1,18 @@
 """The centerline of a rod on Chebyshev points in the integral representation, with its end
-conditions and the projection onto unit speed (the geometry of :mod:`symgeom.dynamics.filament`).
+conditions and the projection onto unit speed (the geometry of :mod:`symgeom.problems.rft_filament.solver`).
 
 Each component is r = c0 + c1 s + c2 s^2/2 + c3 s^3/6 + Q^4 u with u = r'''' and Q the spectral
 integration matrix on [0, L], so every derivative up to r'''' is a bounded map of the unknowns
 (c, u) (``jet_maps``); collocating r'''' directly loses ~1e-5 per step to round-off at n = 24.
 A state given by its values is represented by fitting the interpolant's r', r'', r''' as well, so
-unit-speed values stay unit speed.  The end conditions (:mod:`symgeom.dynamics.rodends`) are
+unit-speed values stay unit speed.  The end conditions (:mod:`symgeom.problems.rft_filament.rodends`) are
 boundary rows on (c, u); :meth:`ChebyshevRod.project` restores |r'| = 1 keeping them exactly.
 
 Examples
 --------
 >>> import numpy as np
->>> from symgeom.dynamics.filament import FilamentParams
+>>> from symgeom.problems.rft_filament.solver import FilamentParams
+>>> from symgeom.problems.rft_filament.rodgrid import straight_state
 >>> rod = ChebyshevRod(FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, n=12))
 >>> r = straight_state(rod.params)
 >>> bool(np.allclose(rod.values(rod.represent(r)), r)), round(rod.length(r), 12)
@@ -26,12 +27,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import DynamicsError
+from ...errors import DynamicsError
 from .rodends import End, boundary_rows, resolve_end
-from .rodgrid import chebyshev_grid, clenshaw_curtis, integration_matrix, straight_state
+from .rodgrid import chebyshev_grid, clenshaw_curtis, integration_matrix
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .filament import FilamentParams
+    from .solver import FilamentParams
 
 __all__ = ["ChebyshevRod", "jet_vector"]
 
@@ -149,7 +150,7 @@ class ChebyshevRod:
 
     # ------------------------------------------------------------------ end conditions
     def _set_boundary_rows(self, tangent=None):
-        """The boundary rows of the current ends (:func:`~symgeom.dynamics.rodends.boundary_rows`)."""
+        """The boundary rows of the current ends (:func:`~symgeom.problems.rft_filament.rodends.boundary_rows`)."""
         self._boundary_matrix, self._boundary_values = boundary_rows((self.base, self.tip), self._jet_maps, tangent)
 
     def project(self, rep, tol: float = 1e-10, maxit: int = 10, strict: bool = True, t: float | None = None):
@@ -163,7 +164,7 @@ class ChebyshevRod:
         onto its end conditions, which a shape given by its values meets only to its interpolation
         error (r''(L) ~ 6e-3 for a driven filament's linear shape at Sp = 6, n = 16, where the
         homogeneous projection stalls at |r'|^2 - 1 ~ 1e-7);
-        :meth:`~symgeom.dynamics.filament.Filament.solve` falls back to it when the homogeneous
+        :meth:`~symgeom.problems.rft_filament.solver.Filament.solve` falls back to it when the homogeneous
         projection of the initial state does not converge.  Needs the ends resolved
         (:meth:`resolve_ends`).
 

@@ -1,4 +1,4 @@
-"""End conditions of the filament solver (:mod:`symgeom.dynamics.filament`): the :class:`End`
+"""End conditions of the filament solver (:mod:`symgeom.problems.rft_filament.solver`): the :class:`End`
 description, its data resolved from an initial state, and the boundary rows of the implicit solve.
 
 Six rows per end act on the stacked representation (c, u) of the three components (each
@@ -23,7 +23,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import DynamicsError, SymgeomError
+from ...errors import DynamicsError, SymgeomError
 from .rodgrid import END_DERIVATIVE_ORDERS
 
 __all__ = ["End", "axes_across", "resolve_end", "boundary_rows"]

@@ -33,7 +33,7 @@ the twist equation (Omega_3 frozen at its initial profile); that is exact to lin
 straight rod carrying the steady motor profile of eq. ExTwistProfile, because the feedback
 r' x r'' . (d_t r)' is quadratic in the deflection.
 
-Boundary conditions (:class:`~symgeom.dynamics.rodends.End`): ``free`` (r'' = r''' = 0,
+Boundary conditions (:class:`~symgeom.problems.rft_filament.rodends.End`): ``free`` (r'' = r''' = 0,
 Lambda = 0, Omega_3 = 0), ``clamped`` (r and r' prescribed, r'.v = r'.(prescribed velocity) for the
 tension, Omega_3' = zeta_r omega/C with ``omega`` the motor rate), ``hinged`` (r prescribed,
 r'' = 0, Omega_3 = 0).
@@ -46,7 +46,7 @@ straight one (the bent shape is shorter end to end than L): it stays in the Eule
 equilibrium, tension -A (pi/L)^2 for hinged ends, and for a nearly straight rod the tension is
 nearly undetermined (exactly so for the straight rod, where a constant Lambda moves nothing).
 A prescribed end motion ``position(t)`` drives the end (the driven-filament problem).  A
-background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.dynamics.flows.LinearFlow`, u = U + G.x)
+background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.problems.rft_filament.flows.LinearFlow`, u = U + G.x)
 enters through the velocity relative to the fluid, the tension equation (r'.(d_t r)' = 0 for the
 total velocity) and the rotational drag (omega_3 relative to the fluid spin (curl u).r'/2).
 
@@ -67,8 +67,8 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 
-from ..errors import DynamicsError, SymgeomError
-from ..numerics.timestepping import (CheckpointOptions, ImexStage, StepperOptions, TextProgress, make_integrator,
+from ...errors import DynamicsError, SymgeomError
+from ...numerics.timestepping import (CheckpointOptions, ImexStage, StepperOptions, TextProgress, make_integrator,
                                      uniform_steps)
 from .chebyshev_rod import ChebyshevRod, jet_vector
 from .flows import LinearFlow, flow_at, flow_gradient_at
@@ -143,8 +143,8 @@ class FilamentResult:
 
     def save(self, path: str) -> tuple[str, str]:
         """Write ``path.npz`` (arrays) and ``path.json`` (parameters, provenance) atomically."""
-        from .._version import __version__
-        from ..atomic import write_bytes, write_json
+        from ..._version import __version__
+        from ...atomic import write_bytes, write_json
         base = os.fspath(path)
         buf = io.BytesIO()
         extra = {} if self.length_change is None else {"length_change": self.length_change}
@@ -203,13 +203,13 @@ class FlowTerms(NamedTuple):
 
 
 def _kernel():
-    from ..codegen import load
+    from ...codegen import load
     return load("filament_rft")
 
 
 class Filament(ChebyshevRod):
     """An RFT filament on Chebyshev points (see the module docstring); the centerline, its jets,
-    end conditions and unit-speed projection are those of :class:`~symgeom.dynamics.chebyshev_rod.ChebyshevRod`.
+    end conditions and unit-speed projection are those of :class:`~symgeom.problems.rft_filament.chebyshev_rod.ChebyshevRod`.
 
     Parameters
     ----------
@@ -217,7 +217,7 @@ class Filament(ChebyshevRod):
     base, tip : End
         Boundary conditions at s = 0 and s = L.
     flow : callable, optional
-        Background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.dynamics.flows.LinearFlow`).
+        Background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.problems.rft_filament.flows.LinearFlow`).
     twist : bool
         True (default): evolve Omega_3 by eq. twisteqn.  False: skip the twist equation and keep
         Omega_3 at its initial profile (zero when ``Omega0`` is None) -- exact whenever the twist

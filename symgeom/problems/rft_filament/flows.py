@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import SymgeomError
+from ...errors import SymgeomError
 
 __all__ = ["LinearFlow", "flow_at", "flow_gradient_at"]
 

@@ -1,1 +1,0 @@
-"""Nonlinear dynamics: generated solvers for membranes (and filaments), checked against linear theory."""

@@ -14,14 +14,14 @@ Modules
 -------
 runtime
     The shared runtime of the generated modules, ``symgeom.generated.runtime``.
-membrane_monge
-    Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
-membrane_axisymmetric
-    Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 filament_rft
     Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
+membrane_axisymmetric
+    Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
+membrane_monge
+    Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 tube
     Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 """
 
-__all__ = ["runtime", "membrane_monge", "membrane_axisymmetric", "filament_rft", "tube", ]
+__all__ = ["runtime", "filament_rft", "membrane_axisymmetric", "membrane_monge", "tube", ]

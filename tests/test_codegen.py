@@ -11,7 +11,8 @@ import pytest
 import sympy as sp
 
 from symgeom.codegen import load
-from symgeom.codegen.catalog import azimuth_free, entries, membrane_monge
+from symgeom.codegen.catalog import entries
+from symgeom.problems.flat_membrane.kernels import azimuth_free, membrane_monge
 from symgeom.codegen.printer import NumPyCodePrinter, count_flops, cse
 from symgeom.codegen.render import WriteError, generate, render_module, write_atomic
 from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs, jet_symbols, jet_units
@@ -337,7 +338,7 @@ def test_write_os_error_becomes_write_error(tmp_path, monkeypatch):
 def test_single_sqrt_and_no_division_by_sqrtg():
     """Every square root in the generated membrane modules is the single sqrtg = np.sqrt(g) line,
     and no line divides by sqrtg or multiplies sqrtg by itself (half-integer powers of g)."""
-    from symgeom.codegen.catalog import membrane_axisymmetric
+    from symgeom.problems.tether.kernels import membrane_axisymmetric
     for m in (membrane_monge(), membrane_axisymmetric()):
         lines = render_module(m).splitlines()
         roots = [ln.strip() for ln in lines if "np.sqrt(" in ln]

@@ -161,7 +161,7 @@ def test_require_and_real_arrays():
 
 # ------------------------------------------------------------------ modules outside symgeom.generated
 def test_module_in_another_directory_uses_the_shipped_runtime(tmp_path):
-    from symgeom.codegen.catalog import membrane_monge
+    from symgeom.problems.flat_membrane.kernels import membrane_monge
     from symgeom.codegen.render import write_atomic, render_module
     write_atomic(tmp_path, "membrane_monge.py", render_module(membrane_monge()))
     m = load("membrane_monge", tmp_path)

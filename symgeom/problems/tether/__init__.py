@@ -7,12 +7,8 @@ of revolution rho(z), the tether's chart (kernel ``membrane_axisymmetric``).
 """
 
 from ...registry import Kernel, Problem
+from .kernels import membrane_axisymmetric
 from .rows import ROWS
-
-
-def _axisymmetric_spec():
-    from ...codegen.catalog import membrane_axisymmetric
-    return membrane_axisymmetric()
 
 
 
@@ -28,5 +24,5 @@ def _audit_checks():
 
 PROBLEM = Problem(id="tether", title="radius and holding force of a membrane tether", order=70, reference="Sec. IV B 2",
                   rows=ROWS, models=_scene_models,
-                  kernels=(Kernel("membrane_axisymmetric", _axisymmetric_spec, shipped=True),),
+                  kernels=(Kernel("membrane_axisymmetric", membrane_axisymmetric, shipped=True),),
                   checks=_audit_checks)

@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 64f0c305e91ffa34b54abe96ef4cef58903645a65287fb71e853f52eaed35b53
-# content signature: 3c14eb950474e48124b2fd4fe60aab6cb539f1e9bf7ce4b0bcdadaed08b15cb3
+# spec signature: 0cb81173e245aeb8901d91b4a8cb02c9b91572af0978955581f4da980847998e
+# content signature: 54beef5868c7890f70315ec82bb40f36ebef0830824d818f1cbf703e0364400e
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -19,6 +19,12 @@ dynamical_factor_parts
 growth_rate_kernel
     Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived by
     symgeom.problems.tube.linear. Eq. (polygrowth).
+elastic_factor
+    E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as derived by
+    symgeom.problems.tube.linear. Eq. (polygrowth).
+growth_rate_si
+    Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied out so
+    that either viscosity may be zero. Eq. (polygrowth).
 dynamical_factor
     Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14. Eq. ((unlabelled,
     after gispk)).
@@ -48,9 +54,9 @@ from scipy import special
 
 from symgeom.generated import runtime as _rt
 
-__all__ = ["dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", "dynamical_factor", "growth_rate", ]
+__all__ = ["dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", "elastic_factor", "growth_rate_si", "dynamical_factor", "growth_rate", ]
 
-SIGNATURE = "64f0c305e91ffa34b54abe96ef4cef58903645a65287fb71e853f52eaed35b53"
+SIGNATURE = "0cb81173e245aeb8901d91b4a8cb02c9b91572af0978955581f4da980847998e"
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 26075b59f23af7615f01451581d0b2759b114e880c67c5869ec478e4774d9650
@@ -192,6 +198,109 @@ def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
     (x, pbar, Lambda_a, inv_l, ), _shape, _dtype = _rt.prepare(
         "growth_rate_kernel", _ARGS_growth_rate_kernel, (x, pbar, Lambda_a, inv_l, ), check_finite)
     return _rt.finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
+
+# ---------------------------------------------------------------------------------------------
+# elastic_factor: pointwise, eq. polygrowth; signature 5d4407949cd86079b6fc00a70d715374a1a66ed0250f6071ad731885bba2f5b6
+# flops per point: add 4, mul 5, div 0, sqrt 0, call 0; total 9; 0 common subexpressions
+
+_ARGS_elastic_factor = ("x", "pbar", )
+
+
+def elastic_factor(*, x, pbar, check_finite=False):
+    """E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as derived by
+    symgeom.problems.tube.linear.
+
+    Review eq. (polygrowth).
+
+    Parameters
+    ----------
+    x : array_like
+        x = q a [1] (field).
+    pbar : array_like
+        p a^3/kappa [1] (parameter).
+    check_finite : bool, default False
+        Raise ValueError naming the arguments that contain nan or inf.  Otherwise non-finite
+        values propagate elementwise (IEEE arithmetic) and give nan/inf at those points.
+
+    Returns
+    -------
+    E : ndarray
+        E(q) a^4/kappa [1]; broadcast shape of the inputs,
+        float64 (complex128 if any input is complex).
+
+    Raises
+    ------
+    TypeError
+        A missing or unknown keyword, or a non-numeric argument.
+    ValueError
+        Arguments whose shapes do not broadcast (named in the message); non-finite values with
+        ``check_finite=True``.
+
+    Examples
+    --------
+    >>> round(float(elastic_factor(x=0.1, pbar=2.0)), 10)
+    -0.9799
+    """
+    (x, pbar, ), _shape, _dtype = _rt.prepare(
+        "elastic_factor", _ARGS_elastic_factor, (x, pbar, ), check_finite)
+    return _rt.finish(pbar*(x - 1)*(x + 1) + x*x*x*x + 1, _shape, _dtype, False)
+
+# ---------------------------------------------------------------------------------------------
+# growth_rate_si: pointwise, eq. polygrowth; signature 32ed7cf7afd26df2c6f9c75f5e4d7b403d0c4dfcd345425c9ee20596d16d6ebd
+# flops per point: add 4, mul 12, div 1, sqrt 0, call 0; total 17; 0 common subexpressions
+
+_ARGS_growth_rate_si = ("x", "pbar", "Lambda_a", "kappa", "a", "eta", "mu", )
+
+
+def growth_rate_si(*, x, pbar, Lambda_a, kappa, a, eta, mu, check_finite=False):
+    """Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied out so
+    that either viscosity may be zero.
+
+    Review eq. (polygrowth).
+
+    Parameters
+    ----------
+    x : array_like
+        x = q a [1] (field).
+    pbar : array_like
+        p a^3/kappa [1] (parameter).
+    Lambda_a : array_like
+        dynamical factor Lambda/a [1] (field).
+    kappa : array_like
+        bending modulus [energy] (parameter).
+    a : array_like
+        tube radius [length] (parameter).
+    eta : array_like
+        solvent viscosity (0: dropped) [pressure*time] (parameter).
+    mu : array_like
+        membrane surface viscosity (0: dropped) [pressure*time*length] (parameter).
+    check_finite : bool, default False
+        Raise ValueError naming the arguments that contain nan or inf.  Otherwise non-finite
+        values propagate elementwise (IEEE arithmetic) and give nan/inf at those points.
+
+    Returns
+    -------
+    growth_rate : ndarray
+        lambda (1/s) [1/time]; broadcast shape of the inputs,
+        float64 (complex128 if any input is complex).
+
+    Raises
+    ------
+    TypeError
+        A missing or unknown keyword, or a non-numeric argument.
+    ValueError
+        Arguments whose shapes do not broadcast (named in the message); non-finite values with
+        ``check_finite=True``.
+
+    Examples
+    --------
+    >>> round(float(growth_rate_si(x=0.1, pbar=2.0, Lambda_a=0.3, kappa=1.5, a=2.0, eta=2.5,
+    ...     mu=1.5)), 10)
+    0.0186845339
+    """
+    (x, pbar, Lambda_a, kappa, a, eta, mu, ), _shape, _dtype = _rt.prepare(
+        "growth_rate_si", _ARGS_growth_rate_si, (x, pbar, Lambda_a, kappa, a, eta, mu, ), check_finite)
+    return _rt.finish(-Lambda_a*kappa*(pbar*x*x - pbar + x*x*x*x + 1)/(a*a*(2*Lambda_a*mu + a*eta)), _shape, _dtype, False)
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor: piecewise, eq. (unlabelled, after gispk); signature 32ea907fe4d920f5af39db18b91da356f670fc78de2fc29c41725f9c6afdc165

@@ -292,14 +292,15 @@ def test_bad_question_options_name_the_key(cache_dir):
             run_scene(dataclasses.replace(sc, options=opts), cache_dir=cache_dir, progress=False)
 
 
-def test_tube_without_solvent_needs_no_module_and_is_the_lsd_infinite_limit(tmp_path):
+def test_tube_without_solvent_is_the_lsd_infinite_limit(tmp_path):
     import dataclasses
 
     from symgeom.problems.tube.evaluation import growth_rate
     p = plan(load("tube-pearling"))
     terms = tuple(dataclasses.replace(t, status="dropped") if t.name == "solvent-viscosity" else t for t in p.terms)
     res = run_scene(dataclasses.replace(p, terms=terms), cache_dir=str(tmp_path), progress=False)
-    assert res.cache == [] and not list(tmp_path.iterdir())        # nothing derived, nothing generated
+    # E(q) and the SI rate come from the derived kernel even without the solvent (no formula typed twice)
+    assert [c["module"] for c in res.cache] == ["tube"]
     s = p.scene.parameters
     ref = growth_rate(res.arrays["qa"], s["pbar"], np.inf) * s["kappa"] / (s["eta_s"] * s["a"] ** 2)
     assert np.allclose(res.arrays["rate"], ref, rtol=1e-13, atol=0)

@@ -81,3 +81,34 @@ def test_imports_no_sympy():
             "print('sympy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_elastic_factor_and_si_growth_rate_are_the_derived_expressions():
+    """The generated E(q) and SI growth rate against the derivation's expressions at random points (mpmath)."""
+    import mpmath as mp
+    import sympy as sp
+
+    from symgeom.generated import tube as generated
+    from symgeom.problems.tube.linear import shared_linearization
+    T = shared_linearization()
+    x, pbar = T.x, T.pbar
+    E = sp.lambdify((x, pbar), T.E_dimensionless, "mpmath")
+    La, l = sp.symbols("Lambda_a l", positive=True)
+    g = sp.lambdify((x, pbar, La, l), T.growth_rate, "mpmath")
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        xv, pv = float(rng.uniform(0.05, 4.0)), float(rng.uniform(-7.0, 5.0))
+        lav, kappa, a = float(rng.uniform(0.01, 0.5)), float(rng.uniform(0.5, 2.0)), float(rng.uniform(0.5, 2.0))
+        eta, mu = float(rng.uniform(0.1, 3.0)), float(rng.uniform(0.1, 3.0))
+        with mp.workdps(30):
+            e_ref = float(E(mp.mpf(xv), mp.mpf(pv)))
+            rate_ref = float(g(mp.mpf(xv), mp.mpf(pv), mp.mpf(lav), mp.mpf(mu) / (mp.mpf(eta) * a)) * kappa / (mu * a * a))
+        assert float(generated.elastic_factor(x=xv, pbar=pv)) == pytest.approx(e_ref, rel=1e-12, abs=1e-12)
+        got = float(generated.growth_rate_si(x=xv, pbar=pv, Lambda_a=lav, kappa=kappa, a=a, eta=eta, mu=mu))
+        assert got == pytest.approx(rate_ref, rel=1e-11)
+    # either viscosity zero: the limits of the derived rate
+    e = float(generated.elastic_factor(x=0.7, pbar=2.0))
+    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=0.0, mu=1.0)) \
+        == pytest.approx(-e / 2, rel=1e-14)
+    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=1.0, mu=0.0)) \
+        == pytest.approx(-e * 0.2, rel=1e-14)

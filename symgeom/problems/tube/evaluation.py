@@ -133,26 +133,23 @@ def dynamical_factor(qa):
 
 
 def elastic_factor(qa, pbar):
-    """E(q) a^4/kappa = x^4 + pbar (x^2 - 1) + 1 with x^2 - 1 formed as (x - 1)(x + 1)."""
-    x = np.asarray(qa, dtype=float)
-    return x**4 + np.asarray(pbar, dtype=float) * ((x - 1) * (x + 1)) + 1
+    """E(q) a^4/kappa = x^4 + pbar (x - 1)(x + 1) + 1, evaluated by ``generated/tube.py`` (the derived E of
+    :class:`symgeom.problems.tube.linear.TubeLinearization`, its pbar coefficient factored: no
+    cancellation near qa = 1).
+
+    >>> float(elastic_factor(0.5, 3.0))
+    -1.1875
+    """
+    return _generated().elastic_factor(x=np.asarray(qa, dtype=float), pbar=np.asarray(pbar, dtype=float))
 
 
 def growth_rate(qa, pbar, lsd_over_a):
     """lambda mu a^2/kappa (eq. polygrowth), vectorized; ``lsd_over_a = numpy.inf`` allowed.
 
-    E(q) is formed by :func:`elastic_factor` (no cancellation near qa = 1), Lambda/a by
-    :func:`dynamical_factor`.
+    The generated branched function of ``generated/tube.py``: the derived growth rate with E(q) and the
+    dynamical factor Lambda/a (:func:`dynamical_factor`); ValueError unless lsd_over_a > 0.
 
     >>> float(growth_rate(0.5, 3.0, np.inf))
     0.59375
     """
-    x = np.asarray(qa, dtype=float)
-    lsd = np.asarray(lsd_over_a, dtype=float)
-    if np.any(~(lsd > 0)):
-        raise ValueError("growth_rate: lsd_over_a must be positive (numpy.inf allowed)")
-    La = dynamical_factor(x)
-    with np.errstate(divide="ignore"):
-        solvent = 1.0 / (lsd * La)
-    out = -elastic_factor(x, pbar) / (2.0 + solvent)
-    return out if np.ndim(out) else float(out)
+    return _generated().growth_rate(qa, pbar, lsd_over_a)

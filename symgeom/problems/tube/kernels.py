@@ -83,6 +83,33 @@ def tube() -> ModuleSpec:
         (Output("growth_rate", g, "1", "lambda mu a^2/kappa"),),
         kind="pointwise", summary="Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived "
         "by symgeom.problems.tube.linear.", equation="polygrowth")
+    # E(q) a^4/kappa, with the pbar coefficient x^2 - 1 factored (no cancellation near x = 1)
+    E = T.E_dimensionless.xreplace({T.x: gx})
+    E_pbar = sp.factor(E.coeff(T.pbar))
+    E_form = sp.Add(E.subs(T.pbar, 0), sp.Mul(T.pbar, E_pbar, evaluate=False), evaluate=False)
+    if sp.expand(E_form - E) != 0:
+        raise SpecError("tube: E(q) is not affine in pbar")
+    elastic = FunctionSpec(
+        "elastic_factor",
+        (Input("x", gx, "field", "1", "x = q a"), Input("pbar", T.pbar, "parameter", "1", "p a^3/kappa")),
+        (Output("E", E_form, "1", "E(q) a^4/kappa"),),
+        kind="pointwise", summary="E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as "
+        "derived by symgeom.problems.tube.linear.", equation="polygrowth")
+    # the growth rate in SI, finite when either viscosity is dropped (mu = 0 or eta = 0)
+    kappa, a, eta, mu = T.kappa, T.a, T.eta, T.mu
+    g_si = sp.factor(sp.cancel(T.growth_rate.xreplace({syms["x"]: gx}).subs(syms["l"], mu / (eta * a))
+                               * kappa / (mu * a**2)))
+    growth_si = FunctionSpec(
+        "growth_rate_si",
+        (Input("x", gx, "field", "1", "x = q a"), Input("pbar", T.pbar, "parameter", "1", "p a^3/kappa"),
+         Input("Lambda_a", syms["Lambda_a"], "field", "1", "dynamical factor Lambda/a"),
+         Input("kappa", kappa, "parameter", "energy", "bending modulus"),
+         Input("a", a, "parameter", "length", "tube radius"),
+         Input("eta", eta, "parameter", "pressure*time", "solvent viscosity (0: dropped)"),
+         Input("mu", mu, "parameter", "pressure*time*length", "membrane surface viscosity (0: dropped)")),
+        (Output("growth_rate", g_si, "1/time", "lambda (1/s)"),),
+        kind="pointwise", summary="Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied "
+        "out so that either viscosity may be zero.", equation="polygrowth")
     # the robust evaluation as branched functions: N_I from its exact series for qa <= 2, scaled
     # Bessel functions (every exponential cancels) below 30, the asymptotic series from 30 on
     qa, pbar, lsd = sp.symbols("qa pbar lsd_over_a", real=True)
@@ -117,7 +144,7 @@ def tube() -> ModuleSpec:
         summary="Growth rate lambda mu a^2/kappa of the tube, with lsd_over_a = numpy.inf allowed.",
         equation="polygrowth")
     return ModuleSpec("tube", "Pearling and buckling of a tubular polymersome: dynamical factor and growth rate "
-                      "(generated from symgeom's Stokes solution and linearization).", (parts, growth, factor, rate),
+                      "(generated from symgeom's Stokes solution and linearization).", (parts, growth, elastic, growth_si, factor, rate),
                       section="Sec. IV E, eq. (polygrowth)", fast=False,
                       description="dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = "
                                   "lambda mu a^2/kappa, vectorized, with lsd_over_a = numpy.inf allowed. The "

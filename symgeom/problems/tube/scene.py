@@ -52,9 +52,9 @@ def _check_tube(plan):
 def run_tube(plan, ctx) -> ModelOutput:
     """Pearling (pbar > 0) or buckling (pbar < 0) of a membrane tube (Sec. IV E, eq. polygrowth).
 
-    Uses the cached generated tube module (dynamical factor Lambda/a and E(q) a^4/kappa).  In SI,
-    lambda = -kappa E~/(2 mu a^2 + eta a^3/(Lambda/a)) with E~ = x^4 + pbar (x^2 - 1) + 1, x = q a, mu = eta_s
-    (dropped terms enter as 0).  Returns the curve, the fastest mode q* a and its rate, the unstable band.
+    Uses the cached generated tube module: E(q) a^4/kappa, the dynamical factor Lambda/a and the growth
+    rate in SI (``growth_rate_si``, the derived eq. polygrowth multiplied out: lambda = -kappa E Lambda/
+    (a^2 (2 mu Lambda + eta a)) with mu = eta_s; dropped terms enter as 0).  Returns the curve, the fastest mode q* a and its rate, the unstable band.
     """
     from .kernels import tube_recipe
     kappa, a = parameter(plan, "kappa"), parameter(plan, "a")
@@ -70,14 +70,12 @@ def run_tube(plan, ctx) -> ModelOutput:
         raise SceneError(f"model {plan.model}: no dissipation left (eta and eta_s both zero or dropped)")
     pbar = _pbar(plan)
     x = _tube_qa(plan)
-    E = x**4 + pbar * (x - 1) * (x + 1) + 1
-    if eta > 0:                   # the solvent's dynamical factor: the generated tube module
-        kern = ctx.cache.get(tube_recipe()).module
-        La = np.asarray(kern.dynamical_factor(x))
-        lam = -kappa * E / (2 * mu * a**2 + eta * a**3 / La)
-    else:                         # solvent dropped: no module needed
-        La = np.full_like(x, np.inf)
-        lam = -kappa * E / (2 * mu * a**2)
+    kern = ctx.cache.get(tube_recipe()).module         # E(q), Lambda/a and the SI rate, all derived
+    E = np.asarray(kern.elastic_factor(x=x, pbar=pbar))
+    # the solvent's dynamical factor (with the solvent dropped the rate does not depend on it)
+    La = np.asarray(kern.dynamical_factor(x)) if eta > 0 else np.full_like(x, np.inf)
+    lam = np.asarray(kern.growth_rate_si(x=x, pbar=pbar, Lambda_a=La if eta > 0 else np.ones_like(x), kappa=kappa,
+                                         a=a, eta=eta, mu=mu))
     k = int(np.argmax(lam))
     unstable = x[lam > 0]
     lsd = mu / eta if eta > 0 else float("inf")
@@ -109,11 +107,9 @@ def run_tube(plan, ctx) -> ModelOutput:
 
 
 def tube_modules(plan):
+    """The tube kernel: E(q), the dynamical factor and the SI growth rate, whichever viscosity is kept."""
     from .kernels import tube_recipe
-    names = {t.name for t in plan.terms}
-    dropped = plan.options.get("solvent_viscosity") is False or (
-        "solvent-viscosity" in names and "solvent-viscosity" not in plan.kept())
-    return () if dropped else (tube_recipe(),)
+    return (tube_recipe(),)
 
 
 MODELS = (

@@ -16,3 +16,10 @@ def test_spontaneous_tube_reduces_to_the_review_and_shifts_the_q2_term():
     assert sp.expand(T.tension_base - (p * a + kappa / (2 * a**2) - kappa * c0**2 / 2)) == 0
     assert sp.expand(T.E_dimensionless - (x**4 + (pbar + 2 * c0 * a) * x**2 + 1 - pbar)) == 0
     assert T.pearling_threshold == 1
+
+
+def test_the_scenes_laplace_balance_is_the_derived_one():
+    from symgeom.problems.tube.scene_object import laplace_pressure, laplace_tension
+    R = shared_linearization()
+    assert sp.expand(laplace_tension(R.p, R.a, R.kappa) - R.tension_base) == 0
+    assert sp.simplify(laplace_pressure(laplace_tension(R.p, R.a, R.kappa), R.a, R.kappa) - R.p) == 0

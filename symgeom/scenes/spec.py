@@ -107,7 +107,7 @@ def _groups(obj: str, names) -> tuple:
     """Groups of mutually derived parameters; p, pbar, gamma are related only through the radius a
     (a tether's radius is its result, and its pressure is independent)."""
     return tuple(g for g in _EXCLUSIVE.get(obj, ()) if "pbar" not in g or "a" in names)
-# the tube's gamma is derived from p; given gamma (tether), p = gamma - kappa/(2 a^3) is completed in _resolve
+# the tube object derives gamma from p; given gamma (tether), its complete() rule gives p (laplace_pressure)
 
 ENERGY_ALLOWED = _PerObject("energy_terms")
 BOUNDARY = _PerObject("boundary")

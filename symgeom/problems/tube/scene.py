@@ -1,8 +1,8 @@
 """Scene models ``tube.pearling`` and ``tube.buckling``: growth-rate curves of a membrane tube.
 
-Scaling: q a, pbar = p a^3/kappa, l_SD/a = eta_s/(eta a); rates in kappa/(mu a^2) are converted with
-lambda = -kappa E/(2 mu a^2 + eta a^3/(Lambda/a)) (eq. polygrowth multiplied out, so that either
-viscosity may be dropped by the plan).
+Scaling: q a, pbar = p a^3/kappa, l_SD/a = eta_s/(eta a); the rate in SI is the generated
+``growth_rate_si`` (the derived eq. polygrowth multiplied out, so that either viscosity may be
+dropped by the plan).
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ def _pbar(plan):
     if "p" in p:
         return float(p["p"]) * a**3 / kappa
     if "gamma" in p:
-        # Laplace balance of the cylinder p a = gamma - kappa/(2 a^2) (eq. gispk, dimensions restored)
-        return float(p["gamma"]) * a**2 / kappa - 0.5
+        from .scene_object import laplace_pressure       # the cylinder's base balance (eq. gispk)
+        return laplace_pressure(float(p["gamma"]), a, kappa) * a**3 / kappa
     raise SceneError(f"model {plan.model}: one of the parameters pbar, p or gamma is needed")
 
 

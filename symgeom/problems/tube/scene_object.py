@@ -45,7 +45,7 @@ def analyse_tube(c: PlanContext) -> str:
     c.require(model)
     a, kappa, eta, mu = p["a"], p["kappa"], p["eta"], p["eta_s"]
     c.scale("dimensionless pressure", "pbar", pbar, "", "p a^3/kappa")
-    c.scale("tension", "gamma", p.get("gamma", pbar * kappa / a**2 + kappa / (2 * a**2)), "N/m",
+    c.scale("tension", "gamma", p.get("gamma", laplace_tension(pbar * kappa / a**3, a, kappa)), "N/m",
             "p a + kappa/(2 a^2) (eq. gispk, dimensions restored)")
     crit = 1.0 if pbar >= 0 else -2 * (1 + math.sqrt(2))
     c.scale("pressure over threshold", "pbar/pbar_c", pbar / crit, "",
@@ -90,11 +90,23 @@ def analyse_tube(c: PlanContext) -> str:
     return model
 
 
+def laplace_tension(p, a, kappa):
+    """The tension of the straight tube's base balance, gamma = p a + kappa/(2 a^2) (eq. gispk with its
+    dimensions restored; the derived :attr:`TubeLinearization.tension_base`, checked in the tests).
+    Works on numbers and on SymPy symbols."""
+    return p * a + kappa / (2 * a**2)
+
+
+def laplace_pressure(gamma, a, kappa):
+    """The inverse of :func:`laplace_tension`: p = (gamma - kappa/(2 a^2))/a."""
+    return (gamma - kappa / (2 * a**2)) / a
+
+
 def complete_tube(values) -> dict:
     """A tube given its tension gamma (a tether, or a tube under tension) without p: the Laplace balance
     p = gamma/a - kappa/(2 a^3) (eq. gispk, dimensions restored) and pbar = p a^3/kappa."""
     if "gamma" in values and "p" not in values and "a" in values and "kappa" in values:
-        p = values["gamma"] / values["a"] - values["kappa"] / (2 * values["a"] ** 3)
+        p = laplace_pressure(values["gamma"], values["a"], values["kappa"])
         return {"p": (p, "gamma/a - kappa/(2*a**3)  (eq. gispk, dimensions restored)"),
                 "pbar": (p * values["a"] ** 3 / values["kappa"], "p*a**3/kappa")}
     return {}
@@ -125,7 +137,7 @@ TUBE = SceneObject(
         "pbar": (("p", "a", "kappa"), "p*a**3/kappa", lambda p: p["p"] * p["a"] ** 3 / p["kappa"]),
         "p": (("pbar", "a", "kappa"), "pbar*kappa/a**3", lambda p: p["pbar"] * p["kappa"] / p["a"] ** 3),
         "gamma": (("p", "a", "kappa"), "p*a + kappa/(2*a**2)  (eq. gispk, dimensions restored)",
-                  lambda p: p["p"] * p["a"] + p["kappa"] / (2 * p["a"] ** 2)),
+                  lambda p: laplace_tension(p["p"], p["a"], p["kappa"])),
         "eta_s": (("l_SD", "eta"), "l_SD*eta", lambda p: p["l_SD"] * p["eta"]),
         "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
     },

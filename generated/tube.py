@@ -1,7 +1,7 @@
 # generated — regenerate with `symgeom generate`; do not edit by hand.
 # provenance: symgeom 0.1.0, SymPy 1.14.0, template numpy_module.j2
-# spec signature: 0cb81173e245aeb8901d91b4a8cb02c9b91572af0978955581f4da980847998e
-# content signature: 54beef5868c7890f70315ec82bb40f36ebef0830824d818f1cbf703e0364400e
+# spec signature: 064f1535501cff50365734aa099228ed73fd9c037ac6c24a90a9720e4fe3566b
+# content signature: 59153aac028458d864664cfd8fff6ac05c8a9410eeb7ca59423dca6c357f3b5a
 """Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
 
 dynamical_factor(qa) = Lambda/a and growth_rate(qa, pbar, lsd_over_a) = lambda mu a^2/kappa,
@@ -20,11 +20,11 @@ growth_rate_kernel
     Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived by
     symgeom.problems.tube.linear. Eq. (polygrowth).
 elastic_factor
-    E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as derived by
-    symgeom.problems.tube.linear. Eq. (polygrowth).
+    E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), with spontaneous
+    curvature c0 a, as derived by symgeom.problems.tube.spontaneous. Eq. (polygrowth).
 growth_rate_si
-    Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied out so
-    that either viscosity may be zero. Eq. (polygrowth).
+    Growth rate lambda of the tube in SI units, the derived eq. polygrowth (with spontaneous
+    curvature c0 a) multiplied out so that either viscosity may be zero. Eq. (polygrowth).
 dynamical_factor
     Lambda/a of the tube as a function of x = q a > 0, accurate to ~1e-14. Eq. ((unlabelled,
     after gispk)).
@@ -56,7 +56,7 @@ from symgeom.generated import runtime as _rt
 
 __all__ = ["dynamical_factor_parts", "DynamicalFactorParts", "growth_rate_kernel", "elastic_factor", "growth_rate_si", "dynamical_factor", "growth_rate", ]
 
-SIGNATURE = "0cb81173e245aeb8901d91b4a8cb02c9b91572af0978955581f4da980847998e"
+SIGNATURE = "064f1535501cff50365734aa099228ed73fd9c037ac6c24a90a9720e4fe3566b"
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor_parts: pointwise, eq. (unlabelled, after gispk); signature 26075b59f23af7615f01451581d0b2759b114e880c67c5869ec478e4774d9650
@@ -200,15 +200,15 @@ def growth_rate_kernel(*, x, pbar, Lambda_a, inv_l, check_finite=False):
     return _rt.finish(-Lambda_a*(pbar*x*x - pbar + x*x*x*x + 1)/(2*Lambda_a + inv_l), _shape, _dtype, False)
 
 # ---------------------------------------------------------------------------------------------
-# elastic_factor: pointwise, eq. polygrowth; signature 5d4407949cd86079b6fc00a70d715374a1a66ed0250f6071ad731885bba2f5b6
-# flops per point: add 4, mul 5, div 0, sqrt 0, call 0; total 9; 0 common subexpressions
+# elastic_factor: pointwise, eq. polygrowth; signature b16d1cc110a699efb404dca59f0cb608508d065d2ecc21e7680ff190f27c3726
+# flops per point: add 5, mul 8, div 0, sqrt 0, call 0; total 13; 0 common subexpressions
 
-_ARGS_elastic_factor = ("x", "pbar", )
+_ARGS_elastic_factor = ("x", "pbar", "c0a", )
 
 
-def elastic_factor(*, x, pbar, check_finite=False):
-    """E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as derived by
-    symgeom.problems.tube.linear.
+def elastic_factor(*, x, pbar, c0a, check_finite=False):
+    """E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), with spontaneous
+    curvature c0 a, as derived by symgeom.problems.tube.spontaneous.
 
     Review eq. (polygrowth).
 
@@ -218,6 +218,8 @@ def elastic_factor(*, x, pbar, check_finite=False):
         x = q a [1] (field).
     pbar : array_like
         p a^3/kappa [1] (parameter).
+    c0a : array_like
+        spontaneous curvature c0 a (0: none) [1] (parameter).
     check_finite : bool, default False
         Raise ValueError naming the arguments that contain nan or inf.  Otherwise non-finite
         values propagate elementwise (IEEE arithmetic) and give nan/inf at those points.
@@ -238,23 +240,23 @@ def elastic_factor(*, x, pbar, check_finite=False):
 
     Examples
     --------
-    >>> round(float(elastic_factor(x=0.1, pbar=2.0)), 10)
-    -0.9799
+    >>> round(float(elastic_factor(x=0.1, pbar=2.0, c0a=2.5)), 10)
+    -0.9299
     """
-    (x, pbar, ), _shape, _dtype = _rt.prepare(
-        "elastic_factor", _ARGS_elastic_factor, (x, pbar, ), check_finite)
-    return _rt.finish(pbar*(x - 1)*(x + 1) + x*x*x*x + 1, _shape, _dtype, False)
+    (x, pbar, c0a, ), _shape, _dtype = _rt.prepare(
+        "elastic_factor", _ARGS_elastic_factor, (x, pbar, c0a, ), check_finite)
+    return _rt.finish(2*c0a*x*x + pbar*(x - 1)*(x + 1) + x*x*x*x + 1, _shape, _dtype, False)
 
 # ---------------------------------------------------------------------------------------------
-# growth_rate_si: pointwise, eq. polygrowth; signature 32ed7cf7afd26df2c6f9c75f5e4d7b403d0c4dfcd345425c9ee20596d16d6ebd
-# flops per point: add 4, mul 12, div 1, sqrt 0, call 0; total 17; 0 common subexpressions
+# growth_rate_si: pointwise, eq. polygrowth; signature 822a7802463082d774216fa57113c5fd5a5617c4ad0ea18381ac352a43e66d15
+# flops per point: add 5, mul 14, div 1, sqrt 0, call 0; total 20; 1 common subexpressions
 
-_ARGS_growth_rate_si = ("x", "pbar", "Lambda_a", "kappa", "a", "eta", "mu", )
+_ARGS_growth_rate_si = ("x", "pbar", "Lambda_a", "kappa", "a", "eta", "mu", "c0a", )
 
 
-def growth_rate_si(*, x, pbar, Lambda_a, kappa, a, eta, mu, check_finite=False):
-    """Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied out so
-    that either viscosity may be zero.
+def growth_rate_si(*, x, pbar, Lambda_a, kappa, a, eta, mu, c0a, check_finite=False):
+    """Growth rate lambda of the tube in SI units, the derived eq. polygrowth (with spontaneous
+    curvature c0 a) multiplied out so that either viscosity may be zero.
 
     Review eq. (polygrowth).
 
@@ -274,6 +276,8 @@ def growth_rate_si(*, x, pbar, Lambda_a, kappa, a, eta, mu, check_finite=False):
         solvent viscosity (0: dropped) [pressure*time] (parameter).
     mu : array_like
         membrane surface viscosity (0: dropped) [pressure*time*length] (parameter).
+    c0a : array_like
+        spontaneous curvature c0 a (0: none) [1] (parameter).
     check_finite : bool, default False
         Raise ValueError naming the arguments that contain nan or inf.  Otherwise non-finite
         values propagate elementwise (IEEE arithmetic) and give nan/inf at those points.
@@ -295,12 +299,13 @@ def growth_rate_si(*, x, pbar, Lambda_a, kappa, a, eta, mu, check_finite=False):
     Examples
     --------
     >>> round(float(growth_rate_si(x=0.1, pbar=2.0, Lambda_a=0.3, kappa=1.5, a=2.0, eta=2.5,
-    ...     mu=1.5)), 10)
-    0.0186845339
+    ...     mu=1.5, c0a=2.0)), 10)
+    0.017921822
     """
-    (x, pbar, Lambda_a, kappa, a, eta, mu, ), _shape, _dtype = _rt.prepare(
-        "growth_rate_si", _ARGS_growth_rate_si, (x, pbar, Lambda_a, kappa, a, eta, mu, ), check_finite)
-    return _rt.finish(-Lambda_a*kappa*(pbar*x*x - pbar + x*x*x*x + 1)/(a*a*(2*Lambda_a*mu + a*eta)), _shape, _dtype, False)
+    (x, pbar, Lambda_a, kappa, a, eta, mu, c0a, ), _shape, _dtype = _rt.prepare(
+        "growth_rate_si", _ARGS_growth_rate_si, (x, pbar, Lambda_a, kappa, a, eta, mu, c0a, ), check_finite)
+    _c0 = x*x
+    return _rt.finish(-Lambda_a*kappa*(2*_c0*c0a + _c0*pbar - pbar + x*x*x*x + 1)/(a*a*(2*Lambda_a*mu + a*eta)), _shape, _dtype, False)
 
 # ---------------------------------------------------------------------------------------------
 # dynamical_factor: piecewise, eq. (unlabelled, after gispk); signature 32ea907fe4d920f5af39db18b91da356f670fc78de2fc29c41725f9c6afdc165

@@ -257,8 +257,8 @@ class SceneObject:
     exclusive : tuple of tuple
         Groups of mutually derived parameters, of which a scene may give one.
     complete : callable, optional
-        ``complete(values) -> {name: (value, formula)}``: parameters that only a combination of
-        the resolved values fixes (added when not given).
+        ``complete(values, energy_terms) -> {name: (value, formula)}``: parameters that only a
+        combination of the resolved values fixes (added when not given).
     description : str
     """
 

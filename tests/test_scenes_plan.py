@@ -208,8 +208,12 @@ def test_spontaneous_curvature(scenes):
     small = parse(src.replace("pbar = 3.0", 'pbar = 3.0\nc0 = "0.05/a"'))
     t = plan(small).term("spontaneous")
     assert t.status == "dropped" and t.flagged and t.ratio == pytest.approx(0.05)
-    with pytest.raises(SceneError, match="spontaneous curvature matters"):
-        plan(parse(src.replace("pbar = 3.0", 'pbar = 3.0\nc0 = "0.5/a"')))
+    large = plan(parse(src.replace("pbar = 3.0", 'pbar = 3.0\nc0 = "0.5/a"')))   # carried by the tube model
+    assert large.term("spontaneous").status == "kept" and large.options["spontaneous"] is True
+    with pytest.raises(SceneError, match="spontaneous curvature matters"):          # a tether does not carry it
+        plan(parse(scenes["tether"].source.replace('terms = ["bend", "tension"]',
+                                                   'terms = ["bend", "tension", "spontaneous"]')
+                   .replace('gamma = ', 'c0 = "10 1/um"\ngamma = ')))
     with pytest.raises(SceneError, match="'spontaneous' needs parameter 'c0'"):
         parse(src)
 

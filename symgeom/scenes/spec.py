@@ -189,7 +189,7 @@ def _check_sign(obj, key, value, where=""):
         raise SceneError(f"{where}{key}: unphysical value {value:g} (negative {desc}; must be >= 0)")
 
 
-def _resolve(obj: str, exprs: Mapping, fixed: Mapping, where: Mapping) -> tuple:
+def _resolve(obj: str, exprs: Mapping, fixed: Mapping, where: Mapping, terms=()) -> tuple:
     """Evaluate ``exprs`` {key: Expression} with ``fixed`` {key: SI float}; complete derived values.
 
     Returns (parameters {key: float}, derived {key: formula}).
@@ -242,7 +242,7 @@ def _resolve(obj: str, exprs: Mapping, fixed: Mapping, where: Mapping) -> tuple:
     # values only a combination of others fixes (e.g. the tube's p from a given gamma): the object's rule
     complete = object_table()[obj].complete
     if complete is not None:
-        for name, (value, formula) in complete({k: v for k, (v, _) in env.items()}).items():
+        for name, (value, formula) in complete({k: v for k, (v, _) in env.items()}, tuple(terms)).items():
             if name not in env:
                 env[name] = (float(value), PARAMETERS[obj][name][0])
                 derived[name] = formula
@@ -269,7 +269,7 @@ def resolve_parameters(scene: Scene, overrides: Mapping) -> dict:
     fixed = {k: v for k, v in scene.parameters.items()
              if k in PARAMETERS[obj] and k not in scene.given and k not in scene.derived and k not in dropped}
     fixed.update(overrides)
-    params, _ = _resolve(obj, exprs, fixed, {})
+    params, _ = _resolve(obj, exprs, fixed, {}, scene.energy)
     order = [k for k in scene.parameters if k in params] + [k for k in params if k not in scene.parameters]
     return {k: params[k] for k in order}
 
@@ -440,9 +440,7 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
         if len(given) > 1:
             raise SceneError(f"{where[given[1]]}{given[1]}: over-determined, {given} are related "
                              f"(give one of {list(group)}; the others are derived)")
-    params, derived = _resolve(obj, exprs, {}, where)
-
-    # -- energy
+    # -- energy (read first: an object's complete() rule may depend on the terms)
     en = data.get("energy", {})
     for k in en:
         if k not in SECTIONS["energy"]:
@@ -450,6 +448,8 @@ def parse(text: str, *, default_name: str = "scene", origin: str = "") -> Scene:
     terms = en.get("terms", ["bend"])
     if not isinstance(terms, list) or not all(isinstance(t, str) for t in terms):
         raise SceneError(f"energy.terms: expected a list of strings, got {terms!r}")
+    params, derived = _resolve(obj, exprs, {}, where, terms)
+
     for t in terms:
         if t not in ENERGY_ALLOWED[obj]:
             hint = suggest(t, ENERGY_TERMS)

@@ -103,12 +103,15 @@ def test_elastic_factor_and_si_growth_rate_are_the_derived_expressions():
         with mp.workdps(30):
             e_ref = float(E(mp.mpf(xv), mp.mpf(pv)))
             rate_ref = float(g(mp.mpf(xv), mp.mpf(pv), mp.mpf(lav), mp.mpf(mu) / (mp.mpf(eta) * a)) * kappa / (mu * a * a))
-        assert float(generated.elastic_factor(x=xv, pbar=pv)) == pytest.approx(e_ref, rel=1e-12, abs=1e-12)
-        got = float(generated.growth_rate_si(x=xv, pbar=pv, Lambda_a=lav, kappa=kappa, a=a, eta=eta, mu=mu))
+        assert float(generated.elastic_factor(x=xv, pbar=pv, c0a=0.0)) == pytest.approx(e_ref, rel=1e-12, abs=1e-12)
+        got = float(generated.growth_rate_si(x=xv, pbar=pv, Lambda_a=lav, kappa=kappa, a=a, eta=eta, mu=mu, c0a=0.0))
         assert got == pytest.approx(rate_ref, rel=1e-11)
     # either viscosity zero: the limits of the derived rate
-    e = float(generated.elastic_factor(x=0.7, pbar=2.0))
-    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=0.0, mu=1.0)) \
+    e = float(generated.elastic_factor(x=0.7, pbar=2.0, c0a=0.0))
+    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=0.0, mu=1.0, c0a=0.0)) \
         == pytest.approx(-e / 2, rel=1e-14)
-    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=1.0, mu=0.0)) \
+    assert float(generated.growth_rate_si(x=0.7, pbar=2.0, Lambda_a=0.2, kappa=1.0, a=1.0, eta=1.0, mu=0.0, c0a=0.0)) \
         == pytest.approx(-e * 0.2, rel=1e-14)
+
+    # with spontaneous curvature c0 a: the q^2 coefficient shifts by 2 c0 a
+    assert float(generated.elastic_factor(x=0.7, pbar=2.0, c0a=0.3)) == pytest.approx(e + 2 * 0.3 * 0.49, rel=1e-14)

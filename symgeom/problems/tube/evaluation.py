@@ -140,7 +140,7 @@ def elastic_factor(qa, pbar):
     >>> float(elastic_factor(0.5, 3.0))
     -1.1875
     """
-    return _generated().elastic_factor(x=np.asarray(qa, dtype=float), pbar=np.asarray(pbar, dtype=float))
+    return _generated().elastic_factor(x=np.asarray(qa, dtype=float), pbar=np.asarray(pbar, dtype=float), c0a=0.0)
 
 
 def growth_rate(qa, pbar, lsd_over_a):

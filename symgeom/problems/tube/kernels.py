@@ -83,33 +83,42 @@ def tube() -> ModuleSpec:
         (Output("growth_rate", g, "1", "lambda mu a^2/kappa"),),
         kind="pointwise", summary="Growth rate lambda mu a^2/kappa from E(q) and the dynamical factor, as derived "
         "by symgeom.problems.tube.linear.", equation="polygrowth")
-    # E(q) a^4/kappa, with the pbar coefficient x^2 - 1 factored (no cancellation near x = 1)
-    E = T.E_dimensionless.xreplace({T.x: gx})
+    # E(q) a^4/kappa and the SI rate of the tube with spontaneous curvature (c0 = 0: the review's; the
+    # spontaneous derivation reduces to TubeLinearization there, checked in the tests), in c0a = c0 a
+    from .spontaneous import spontaneous_tube
+    S = spontaneous_tube()
+    c0a = sp.Symbol("c0a", real=True)
+    E = sp.expand(S.E_dimensionless.xreplace({S.x: gx}).subs(S.c0, c0a / S.a))
+    if sp.expand(E.subs(c0a, 0) - T.E_dimensionless.xreplace({T.x: gx})) != 0:
+        raise SpecError("tube: E(q) with c0 = 0 is not the review's linearization")
     E_pbar = sp.factor(E.coeff(T.pbar))
     E_form = sp.Add(E.subs(T.pbar, 0), sp.Mul(T.pbar, E_pbar, evaluate=False), evaluate=False)
     if sp.expand(E_form - E) != 0:
         raise SpecError("tube: E(q) is not affine in pbar")
     elastic = FunctionSpec(
         "elastic_factor",
-        (Input("x", gx, "field", "1", "x = q a"), Input("pbar", T.pbar, "parameter", "1", "p a^3/kappa")),
+        (Input("x", gx, "field", "1", "x = q a"), Input("pbar", T.pbar, "parameter", "1", "p a^3/kappa"),
+         Input("c0a", c0a, "parameter", "1", "spontaneous curvature c0 a (0: none)")),
         (Output("E", E_form, "1", "E(q) a^4/kappa"),),
-        kind="pointwise", summary="E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), as "
-        "derived by symgeom.problems.tube.linear.", equation="polygrowth")
+        kind="pointwise", summary="E(q) a^4/kappa of the tube (n.(f_bend + f_s) = -E hhat at first order), with "
+        "spontaneous curvature c0 a, as derived by symgeom.problems.tube.spontaneous.", equation="polygrowth")
     # the growth rate in SI, finite when either viscosity is dropped (mu = 0 or eta = 0)
-    kappa, a, eta, mu = T.kappa, T.a, T.eta, T.mu
-    g_si = sp.factor(sp.cancel(T.growth_rate.xreplace({syms["x"]: gx}).subs(syms["l"], mu / (eta * a))
-                               * kappa / (mu * a**2)))
+    kappa, a, eta, mu = S.kappa, S.a, S.eta, S.mu
+    ssyms = {s_.name: s_ for s_ in S.growth_rate.free_symbols}
+    g_si = sp.factor(sp.cancel(S.growth_rate.xreplace({ssyms["x"]: gx}).subs(ssyms["l"], mu / (eta * a))
+                               .subs(S.c0, c0a / a) * kappa / (mu * a**2)))
     growth_si = FunctionSpec(
         "growth_rate_si",
         (Input("x", gx, "field", "1", "x = q a"), Input("pbar", T.pbar, "parameter", "1", "p a^3/kappa"),
-         Input("Lambda_a", syms["Lambda_a"], "field", "1", "dynamical factor Lambda/a"),
+         Input("Lambda_a", ssyms["Lambda_a"], "field", "1", "dynamical factor Lambda/a"),
          Input("kappa", kappa, "parameter", "energy", "bending modulus"),
          Input("a", a, "parameter", "length", "tube radius"),
          Input("eta", eta, "parameter", "pressure*time", "solvent viscosity (0: dropped)"),
-         Input("mu", mu, "parameter", "pressure*time*length", "membrane surface viscosity (0: dropped)")),
+         Input("mu", mu, "parameter", "pressure*time*length", "membrane surface viscosity (0: dropped)"),
+         Input("c0a", c0a, "parameter", "1", "spontaneous curvature c0 a (0: none)")),
         (Output("growth_rate", g_si, "1/time", "lambda (1/s)"),),
-        kind="pointwise", summary="Growth rate lambda of the tube in SI units, the derived eq. polygrowth multiplied "
-        "out so that either viscosity may be zero.", equation="polygrowth")
+        kind="pointwise", summary="Growth rate lambda of the tube in SI units, the derived eq. polygrowth (with "
+        "spontaneous curvature c0 a) multiplied out so that either viscosity may be zero.", equation="polygrowth")
     # the robust evaluation as branched functions: N_I from its exact series for qa <= 2, scaled
     # Bessel functions (every exponential cancels) below 30, the asymptotic series from 30 on
     qa, pbar, lsd = sp.symbols("qa pbar lsd_over_a", real=True)

@@ -26,7 +26,8 @@ def _pbar(plan):
         return float(p["p"]) * a**3 / kappa
     if "gamma" in p:
         from .scene_object import laplace_pressure       # the cylinder's base balance (eq. gispk)
-        return laplace_pressure(float(p["gamma"]), a, kappa) * a**3 / kappa
+        c0 = float(p.get("c0", 0.0)) if plan.options.get("spontaneous") else 0.0
+        return laplace_pressure(float(p["gamma"]), a, kappa, c0) * a**3 / kappa
     raise SceneError(f"model {plan.model}: one of the parameters pbar, p or gamma is needed")
 
 
@@ -71,21 +72,21 @@ def run_tube(plan, ctx) -> ModelOutput:
     pbar = _pbar(plan)
     x = _tube_qa(plan)
     kern = ctx.cache.get(tube_recipe()).module         # E(q), Lambda/a and the SI rate, all derived
-    E = np.asarray(kern.elastic_factor(x=x, pbar=pbar))
+    c0a = parameter(plan, "c0", 0.0) * a if plan.options.get("spontaneous") else 0.0
     # the solvent's dynamical factor (with the solvent dropped the rate does not depend on it)
     La = np.asarray(kern.dynamical_factor(x)) if eta > 0 else np.full_like(x, np.inf)
     lam = np.asarray(kern.growth_rate_si(x=x, pbar=pbar, Lambda_a=La if eta > 0 else np.ones_like(x), kappa=kappa,
-                                         a=a, eta=eta, mu=mu))
+                                         a=a, eta=eta, mu=mu, c0a=c0a))
     k = int(np.argmax(lam))
     unstable = x[lam > 0]
     lsd = mu / eta if eta > 0 else float("inf")
     p_all = plan.scene.parameters
     lsd_scene = (p_all["eta_s"] / p_all["eta"]) if ("eta_s" in p_all and p_all.get("eta", 0) > 0) else lsd
     check = None
-    if eta > 0 and mu > 0:        # cross-check against the generated growth_rate (units kappa/(mu a^2))
+    if eta > 0 and mu > 0 and not c0a:   # cross-check against the generated growth_rate (units kappa/(mu a^2))
         ref = np.asarray(kern.growth_rate(x, pbar, lsd / a)) * kappa / (mu * a**2)
         check = float(np.max(np.abs(ref - lam)) / max(np.max(np.abs(ref)), 1e-300))
-    summary = json_values(pbar=pbar, lsd_over_a=lsd_scene / a, membrane_viscosity=bool(mu > 0), solvent_viscosity=bool(eta > 0),
+    summary = json_values(pbar=pbar, c0a=c0a, spontaneous=bool(c0a), lsd_over_a=lsd_scene / a, membrane_viscosity=bool(mu > 0), solvent_viscosity=bool(eta > 0),
                   fastest_qa=float(x[k]), fastest_rate=float(lam[k]),
                   unstable=bool(lam[k] > 0), unstable_band=[float(unstable.min()), float(unstable.max())]
                   if unstable.size else [], eta=eta, eta_s=mu, generated_rel_check=check,
@@ -113,13 +114,13 @@ def tube_modules(plan):
 
 
 MODELS = (
-    Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
+    Model("tube.pearling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma", "c0"), run_tube,
           "growth-rate curve of the pearling instability of a membrane tube", tube_modules,
           options=("q_range", "points"), diagram_metric=(("fastest_rate", "1/s"),), diagram_signed=True, ratio_axes=(("l_SD", "lsd_over_a", "l_SD/a"), ("eta_s", "lsd_over_a", "l_SD/a")), 
           plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,
           boundary_note="the growth rate is that of an infinite tube at continuous q a (eq. polygrowth); a "
                         "periodic tube's discrete wavenumbers are not modelled"),
-    Model("tube.buckling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma"), run_tube,
+    Model("tube.buckling", ("kappa", "a"), ("eta", "eta_s", "p", "pbar", "gamma", "c0"), run_tube,
           "growth-rate curve of the buckling instability of a membrane tube", tube_modules,
           options=("q_range", "points"), diagram_metric=(("fastest_rate", "1/s"),), diagram_signed=True, ratio_axes=(("l_SD", "lsd_over_a", "l_SD/a"), ("eta_s", "lsd_over_a", "l_SD/a")), 
           plan_requires=("kappa", "a", "eta", "eta_s", "pbar"), boundaries=(("infinite",),), check=_check_tube,

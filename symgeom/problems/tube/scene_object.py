@@ -34,6 +34,7 @@ def analyse_tube(c: PlanContext) -> str:
             c.term("pressure", "dropped", "pressure jump disregarded: the reservoir vesicle is large (Sec. IV B)",
                    None, False)
         c.term("stretching", "constraint", "tension fixed by the reservoir (gamma = -p_2d constant)", None, False)
+        spontaneous_curvature_term(c, R, "R")      # the tether's radius and force are those of c0 = 0
         return model
     if s.question != "stability":
         raise SceneError(f"scene.question: {s.question!r} is not supported for a tube (stability: pearling/buckling; "
@@ -45,7 +46,8 @@ def analyse_tube(c: PlanContext) -> str:
     c.require(model)
     a, kappa, eta, mu = p["a"], p["kappa"], p["eta"], p["eta_s"]
     c.scale("dimensionless pressure", "pbar", pbar, "", "p a^3/kappa")
-    c.scale("tension", "gamma", p.get("gamma", laplace_tension(pbar * kappa / a**3, a, kappa)), "N/m",
+    c0 = p.get("c0", 0.0) if "spontaneous" in s.energy else 0.0
+    c.scale("tension", "gamma", p.get("gamma", laplace_tension(pbar * kappa / a**3, a, kappa, c0)), "N/m",
             "p a + kappa/(2 a^2) (eq. gispk, dimensions restored)")
     crit = 1.0 if pbar >= 0 else -2 * (1 + math.sqrt(2))
     c.scale("pressure over threshold", "pbar/pbar_c", pbar / crit, "",
@@ -69,7 +71,9 @@ def analyse_tube(c: PlanContext) -> str:
                f"pearling threshold 1: the straight tube is linearly stable (Sec. IV E)", pbar, False)
     c.term("pressure", "kept", "enters through gamma and the Laplace balance (eq. gispk)", None, False)
     stretching_constraint(c, a, "a")
-    spontaneous_curvature_term(c, a, "a")
+    spontaneous_curvature_term(c, a, "a", carried_by=model,
+                               effect="it shifts the q^2 coefficient of E(q) a^4/kappa by 2 c0 a (derived from "
+                               "(kappa/2)(2H - c0)^2; the pearling threshold pbar = 1 is unchanged)")
     if r >= DROP or c.keep_all:
         c.term("membrane-viscosity", "kept", f"l_SD/a = {format_ratio(r)}" + (" >= 0.1" if r >= DROP else ", keep-all: forced"),
                r, False)
@@ -90,25 +94,34 @@ def analyse_tube(c: PlanContext) -> str:
     return model
 
 
-def laplace_tension(p, a, kappa):
-    """The tension of the straight tube's base balance, gamma = p a + kappa/(2 a^2) (eq. gispk with its
-    dimensions restored; the derived :attr:`TubeLinearization.tension_base`, checked in the tests).
-    Works on numbers and on SymPy symbols."""
-    return p * a + kappa / (2 * a**2)
+def laplace_tension(p, a, kappa, c0=0):
+    """The tension of the straight tube's base balance, gamma = p a + kappa/(2 a^2) - kappa c0^2/2 (eq. gispk
+    with its dimensions restored, and the spontaneous curvature c0; the derived ``tension_base`` of
+    :mod:`symgeom.problems.tube.spontaneous`, checked in the tests).  Works on numbers and on SymPy symbols."""
+    return p * a + kappa / (2 * a**2) - kappa * c0**2 / 2
 
 
-def laplace_pressure(gamma, a, kappa):
-    """The inverse of :func:`laplace_tension`: p = (gamma - kappa/(2 a^2))/a."""
-    return (gamma - kappa / (2 * a**2)) / a
+def laplace_pressure(gamma, a, kappa, c0=0):
+    """The inverse of :func:`laplace_tension`: p = (gamma - kappa/(2 a^2) + kappa c0^2/2)/a."""
+    return (gamma - kappa / (2 * a**2) + kappa * c0**2 / 2) / a
 
 
-def complete_tube(values) -> dict:
-    """A tube given its tension gamma (a tether, or a tube under tension) without p: the Laplace balance
-    p = gamma/a - kappa/(2 a^3) (eq. gispk, dimensions restored) and pbar = p a^3/kappa."""
-    if "gamma" in values and "p" not in values and "a" in values and "kappa" in values:
-        p = laplace_pressure(values["gamma"], values["a"], values["kappa"])
-        return {"p": (p, "gamma/a - kappa/(2*a**3)  (eq. gispk, dimensions restored)"),
-                "pbar": (p * values["a"] ** 3 / values["kappa"], "p*a**3/kappa")}
+def complete_tube(values, terms=()) -> dict:
+    """The Laplace balance of the straight tube between p and gamma (eq. gispk, dimensions restored), with the
+    spontaneous curvature c0 when the energy lists it: gamma from p, or p and pbar from a given gamma."""
+    if not ("a" in values and "kappa" in values):
+        return {}
+    a, kappa = values["a"], values["kappa"]
+    c0 = values.get("c0", 0.0) if "spontaneous" in terms else 0.0
+    extra = " - kappa*c0**2/2" if c0 else ""
+    if "gamma" in values and "p" not in values:
+        p = laplace_pressure(values["gamma"], a, kappa, c0)
+        return {"p": (p, f"gamma/a - kappa/(2*a**3){' + kappa*c0**2/(2*a)' if c0 else ''}  (eq. gispk, dimensions "
+                         "restored)"),
+                "pbar": (p * a**3 / kappa, "p*a**3/kappa")}
+    if "p" in values and "gamma" not in values:
+        return {"gamma": (laplace_tension(values["p"], a, kappa, c0),
+                          f"p*a + kappa/(2*a**2){extra}  (eq. gispk, dimensions restored)")}
     return {}
 
 
@@ -136,8 +149,6 @@ TUBE = SceneObject(
     derived={
         "pbar": (("p", "a", "kappa"), "p*a**3/kappa", lambda p: p["p"] * p["a"] ** 3 / p["kappa"]),
         "p": (("pbar", "a", "kappa"), "pbar*kappa/a**3", lambda p: p["pbar"] * p["kappa"] / p["a"] ** 3),
-        "gamma": (("p", "a", "kappa"), "p*a + kappa/(2*a**2)  (eq. gispk, dimensions restored)",
-                  lambda p: laplace_tension(p["p"], p["a"], p["kappa"])),
         "eta_s": (("l_SD", "eta"), "l_SD*eta", lambda p: p["l_SD"] * p["eta"]),
         "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
     },

@@ -254,8 +254,9 @@ class SceneObject:
         term -> the parameter it needs (e.g. ``twist`` -> ``C``).
     derived : mapping
         name -> (inputs, formula text, function of the parameter dict): computed when not given.
-    exclusive : tuple of tuple
-        Groups of mutually derived parameters, of which a scene may give one.
+    exclusive : tuple
+        Groups of mutually derived parameters, of which a scene may give one: a tuple of names, or
+        ``(names, when)`` for a group that applies only when every name of ``when`` is given.
     complete : callable, optional
         ``complete(values, energy_terms) -> {name: (value, formula)}``: parameters that only a
         combination of the resolved values fixes (added when not given).

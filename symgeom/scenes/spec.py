@@ -104,10 +104,16 @@ _EXCLUSIVE = _PerObject("exclusive")
 
 
 def _groups(obj: str, names) -> tuple:
-    """Groups of mutually derived parameters; p, pbar, gamma are related only through the radius a
-    (a tether's radius is its result, and its pressure is independent)."""
-    return tuple(g for g in _EXCLUSIVE.get(obj, ()) if "pbar" not in g or "a" in names)
-# the tube object derives gamma from p; given gamma (tether), its complete() rule gives p (laplace_pressure)
+    """The object's groups of mutually derived parameters that apply to the given ``names``: a group
+    declared as ``(group, when)`` applies only when every name of ``when`` is given (the tube's p, pbar,
+    gamma are related only through its radius a: a tether's radius is its result)."""
+    out = []
+    for entry in _EXCLUSIVE.get(obj, ()):
+        group, when = (entry[0], entry[1]) if entry and isinstance(entry[0], tuple) else (entry, ())
+        if all(w in names for w in when):
+            out.append(tuple(group))
+    return tuple(out)
+
 
 ENERGY_ALLOWED = _PerObject("energy_terms")
 BOUNDARY = _PerObject("boundary")

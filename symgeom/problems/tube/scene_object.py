@@ -152,7 +152,7 @@ TUBE = SceneObject(
         "eta_s": (("l_SD", "eta"), "l_SD*eta", lambda p: p["l_SD"] * p["eta"]),
         "l_SD": (("eta_s", "eta"), "eta_s/eta", lambda p: p["eta_s"] / p["eta"]),
     },
-    exclusive=(("p", "pbar", "gamma"), ("eta_s", "l_SD")),
+    exclusive=((("p", "pbar", "gamma"), ("a",)), ("eta_s", "l_SD")),
     complete=complete_tube,
     required_terms=("bend",),
     energy_requires={"stretching": "k", "spontaneous": "c0"},

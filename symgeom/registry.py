@@ -33,7 +33,7 @@ from typing import Callable, Mapping
 
 from .errors import SymgeomError
 
-__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Problem", "LoadReport", "load", "reload",
+__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Identity", "Numeric", "Problem", "LoadReport", "load", "reload",
            "generation", "report", "problems", "get",
            "all_rows", "all_kernels", "all_figures", "evaluate", "ENTRY_POINT_GROUP"]
 
@@ -83,6 +83,46 @@ class Figure:
     name: str
     draw: Callable
     description: str = ""
+
+
+@dataclass(frozen=True)
+class Numeric:
+    """Outcome of a numerical check: ``error`` must be <= ``tol``."""
+
+    error: float
+    tol: float
+    method: str
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.error <= self.tol)
+
+
+@dataclass(frozen=True)
+class Identity:
+    """A named identity checked on each of ``charts`` (``symgeom verify``); problems declare their own.
+
+    Parameters
+    ----------
+    name : str
+        Short identifier (``codazzi``, ``gauss-bonnet``, ...).
+    label : str
+        The review's equation label(s) it checks (``"codazzi"``, ``"dadtb"``).
+    charts : tuple of str
+        Names of the charts (or other subjects) it runs on.
+    check : callable
+        ``check(subject_name) -> list of residuals | Numeric``.
+    description : str
+        One line saying what is checked.
+    """
+
+    name: str
+    label: str
+    charts: tuple
+    check: Callable
+    description: str = ""
+    timeout: float = 60.0
+    slow: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -198,6 +238,8 @@ class Problem:
         The reproduce rows; a callable is called once, when rows are first needed.
     models : tuple or callable
         Scene models the problem provides (:class:`symgeom.scenemodel.Model`).
+    identities : tuple or callable
+        Identities ``symgeom verify`` proves for the problem (:class:`Identity`).
     scenes : tuple or callable
         Paths of the scene files the problem ships (``symgeom scene run <stem>`` finds them by
         their file stem, like symgeom's built-in scenes).
@@ -230,6 +272,7 @@ class Problem:
     models: object = ()
     scene_objects: object = ()
     scenes: object = ()
+    identities: object = ()
     checks: object = field(default_factory=dict)
     figures: object = ()
     order: int = 1000
@@ -254,6 +297,10 @@ class Problem:
     def model_list(self) -> tuple:
         """The scene models."""
         return tuple(self.models() if callable(self.models) else self.models)
+
+    def identity_list(self) -> tuple:
+        """The identities (:class:`Identity`)."""
+        return _tuple_of(self.identities, Identity, f"problem {self.id!r}: identities")
 
     def scene_files(self) -> tuple:
         """The paths of the scene files it ships."""

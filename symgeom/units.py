@@ -45,6 +45,7 @@ __all__ = [
     "default_registry",
     "dim",
     "check_homogeneous",
+    "dimension_residuals",
     "BASE",
     "NAMED",
     "ONE",
@@ -391,6 +392,16 @@ class Homogeneity:
 def _terms(e):
     e = to_sympy(e)
     return list(e.args) if isinstance(e, sp.Add) else [e]
+
+
+def dimension_residuals(d: Dim, expected: Dim) -> list:
+    """The exponent differences of ``d`` and ``expected`` (one per base dimension): all zero when they agree,
+    the form ``symgeom verify`` proves (an exact zero, not a comparison of names).
+
+    >>> dimension_residuals(Dim.of(length=1), Dim.of(length=1))
+    [0, 0, 0, 0, 0, 0, 0]
+    """
+    return [sp.Rational(a) - sp.Rational(b) for a, b in zip(d.exps, expected.exps)]
 
 
 def check_homogeneous(expr_or_equation, registry: DimensionRegistry) -> Homogeneity:

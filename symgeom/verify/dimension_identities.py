@@ -19,7 +19,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from ..units import Dim, default_registry, dim
+from ..units import Dim, default_registry, dim, dimension_residuals
 from .registry import Identity
 
 L = Dim.of(length=1)
@@ -54,7 +54,7 @@ def _registry(name):
 
 
 def _diff(d: Dim, expected: Dim) -> list:
-    return [sp.Rational(a) - sp.Rational(b) for a, b in zip(d.exps, expected.exps)]
+    return dimension_residuals(d, expected)
 
 
 def curvature_dimensions(name):
@@ -112,42 +112,6 @@ def curve_dimensions(name):
     return _diff(dim(C.curvature, reg), L ** -1) + _diff(dim(C.torsion, reg), L ** -1)
 
 
-def _has(module: str) -> bool:
-    import importlib.util
-
-    try:
-        return importlib.util.find_spec(module) is not None
-    except ModuleNotFoundError:
-        return False
-
-
-def tube_dimensions(name):
-    """Results of symgeom.problems.tube.linear: E(q) is energy/length^4 (E(q) h a pressure); the growth
-    rate (in units kappa/(mu a^2), variables x = q a, Lambda/a, l_SD/a) and p_0 a^3/kappa are pure numbers."""
-    from ..problems.tube.linear import shared_linearization
-
-    T = shared_linearization()
-    reg = default_registry("membrane").with_(a="length", q="1/length", pbar="dimensionless", x="dimensionless",
-                                             gamma_1="force/length", Lambda="length", Lambda_a="dimensionless",
-                                             l="dimensionless")
-    P = Dim.of(mass=1, length=-1, time=-2)
-    out = _diff(dim(T.E, reg), P / L) + _diff(dim(T.p0, reg), ONE)
-    return out + _diff(dim(T.growth_rate, reg), ONE)
-
-
-def ripple_dimensions(name):
-    """The ripple's Stokes flow (symgeom.problems.ripple.linear.flow): u_x, u_z velocities, p a pressure."""
-    from ..problems.ripple.linear import flow
-
-    reg = default_registry("membrane").with_(hdot="velocity")
-    out = []
-    for side in (1, -1):
-        ux, uz, p = flow(side)
-        out += _diff(dim(ux, reg), L / Dim.of(time=1)) + _diff(dim(uz, reg), L / Dim.of(time=1))
-        out += _diff(dim(p, reg), Dim.of(mass=1, length=-1, time=-2))
-    return out
-
-
 IDENTITIES = [
     Identity("dim-curvatures", "(H = K^a_a/2, K = det K^a_b)", SURFACES, curvature_dimensions,
              "H has dimension 1/length and K 1/length^2 on every chart (coordinates of any dimension)"),
@@ -159,9 +123,4 @@ IDENTITIES = [
              "2 gamma H is a pressure for a tension gamma"),
     Identity("dim-curve", "dN, dB, dT", ("generic-curve",), curve_dimensions,
              "Frenet curvature and torsion are inverse lengths"),
-] + ([Identity("dim-tube", "gispk, polygrowth", ("tube",), tube_dimensions,
-                 "E(q) ~ energy/length^4, p_0 a pressure, lambda 1/time (symgeom.problems.tube.linear)")]
-     if _has("symgeom.problems.tube.linear") else []) + (
-    [Identity("dim-ripple", "(Stokes flow of Sec. IV D)", ("ripple",), ripple_dimensions,
-              "u_x, u_z velocities and p a pressure (symgeom.problems.ripple.linear)")]
-    if _has("symgeom.problems.ripple.linear") else [])
+]

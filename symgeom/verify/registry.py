@@ -26,12 +26,15 @@ from __future__ import annotations
 import importlib
 import signal
 import time
-from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from dataclasses import dataclass
+from typing import Sequence
+
+from ..registry import Identity, Numeric
 
 __all__ = ["Identity", "Result", "Numeric", "collect", "run", "MODULES"]
 
-# Modules contributing identities, lowest layer first.  A module that does not exist yet is skipped.
+# symgeom's generic identity modules, lowest layer first (each must import: a failure is an error, never
+# skipped); identities of a particular problem come from the registered problems (Problem.identities).
 MODULES = (
     "symgeom.verify.geometry_identities",
     "symgeom.verify.curve_identities",
@@ -40,46 +43,6 @@ MODULES = (
     "symgeom.verify.rod_identities",
     "symgeom.verify.dimension_identities",
 )
-
-
-@dataclass(frozen=True)
-class Numeric:
-    """Outcome of a numerical check: ``error`` must be <= ``tol``."""
-
-    error: float
-    tol: float
-    method: str
-
-    @property
-    def ok(self) -> bool:
-        return bool(self.error <= self.tol)
-
-
-@dataclass(frozen=True)
-class Identity:
-    """A named identity checked on each of ``charts``.
-
-    Parameters
-    ----------
-    name : str
-        Short identifier (``codazzi``, ``gauss-bonnet``, ...).
-    label : str
-        The review's equation label(s) it checks (``"codazzi"``, ``"dadtb"``).
-    charts : tuple of str
-        Names of the charts (or other subjects) it runs on.
-    check : callable
-        ``check(subject_name) -> list of residuals | Numeric``.
-    description : str
-        One line saying what is checked.
-    """
-
-    name: str
-    label: str
-    charts: tuple
-    check: Callable
-    description: str = ""
-    timeout: float = 60.0
-    slow: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -96,17 +59,32 @@ class Result:
                 "method": self.method, "seconds": round(self.seconds, 4), "detail": self.detail}
 
 
-def collect(modules: Sequence[str] = MODULES) -> list[Identity]:
-    """All identities of the registered modules, in order."""
+def collect(modules: Sequence[str] = MODULES, problems: bool = True) -> list[Identity]:
+    """All identities: those of symgeom's generic modules, then those of every registered problem.
+
+    Parameters
+    ----------
+    modules : sequence of str
+        The generic identity modules (each defines ``IDENTITIES``); one that fails to import raises.
+    problems : bool
+        Add the identities the registered problems declare (:attr:`symgeom.registry.Problem.identities`).
+
+    Returns
+    -------
+    list of Identity
+    """
     out = []
     for m in modules:
-        try:
-            mod = importlib.import_module(m)
-        except ModuleNotFoundError as e:
-            if e.name == m:
-                continue
-            raise
-        out.extend(mod.IDENTITIES)
+        out.extend(importlib.import_module(m).IDENTITIES)
+    if problems:
+        from ..registry import problems as registered
+        for problem in registered():
+            out.extend(problem.identity_list())
+    names = [i.name for i in out]
+    duplicate = sorted({n for n in names if names.count(n) > 1})
+    if duplicate:
+        from ..registry import RegistryError
+        raise RegistryError(f"identities defined twice: {', '.join(duplicate)}")
     return out
 
 

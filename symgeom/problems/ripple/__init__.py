@@ -18,6 +18,11 @@ def _audit_checks():
     return CHECKS
 
 
-PROBLEM = Problem(id="ripple", title="relaxation rate of a ripple on a flat membrane", order=80, reference="Sec. IV D",
+def _identities():
+    from .identities import IDENTITIES
+    return IDENTITIES
+
+
+PROBLEM = Problem(identities=_identities, id="ripple", title="relaxation rate of a ripple on a flat membrane", order=80, reference="Sec. IV D",
                   rows=ROWS, models=_scene_models,
                   checks=_audit_checks)

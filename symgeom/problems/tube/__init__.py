@@ -31,7 +31,12 @@ def _audit_checks():
     return CHECKS
 
 
-PROBLEM = Problem(id="tube", figures=_figures, title="pearling and buckling instabilities of a tubular membrane",
+def _identities():
+    from .identities import IDENTITIES
+    return IDENTITIES
+
+
+PROBLEM = Problem(identities=_identities, id="tube", figures=_figures, title="pearling and buckling instabilities of a tubular membrane",
                   order=100, reference="Sec. IV E", rows=ROWS, models=_scene_models, scene_objects=_scene_objects,
                   kernels=(Kernel("tube", tube_spec, shipped=True),),
                   checks=_audit_checks)

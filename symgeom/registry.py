@@ -29,12 +29,13 @@ import math
 import re
 import time
 from dataclasses import dataclass, field, replace
+from types import MappingProxyType
 from typing import Callable, Mapping
 
 from .errors import SymgeomError
 
 __all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Identity", "Numeric", "Problem", "LoadReport", "load", "reload",
-           "generation", "report", "problems", "get",
+           "generation", "report", "problems", "table", "get",
            "all_rows", "all_kernels", "all_figures", "evaluate", "ENTRY_POINT_GROUP"]
 
 ENTRY_POINT_GROUP = "symgeom.problems"
@@ -427,6 +428,54 @@ def problems() -> tuple:
     if rep.failures:
         raise RegistryError("; ".join(rep.failures))
     return rep.problems
+
+
+_TABLES: dict = {}
+
+
+def table(key: str, items: Callable, kind: type, name_of: Callable, what: str) -> Mapping:
+    """A table over every registered problem, rebuilt after :func:`reload` (built once per generation).
+
+    Parameters
+    ----------
+    key : str
+        The cache key (one per kind of table).
+    items : callable
+        ``items(problem) -> iterable`` of the things each problem provides.
+    kind : type
+        What each thing must be.
+    name_of : callable
+        ``name_of(thing) -> str``, the table key, unique over the problems.
+    what : str
+        What the things are, for messages (``"scene model"``).
+
+    Returns
+    -------
+    Mapping
+        name -> thing (read-only).
+
+    Raises
+    ------
+    RegistryError
+        A problem failed to load, provides something of another type, or two problems provide the
+        same name.
+    """
+    cached = _TABLES.get(key)
+    if cached is not None and cached[0] == generation():
+        return cached[1]
+    out, owner = {}, {}
+    for problem in problems():
+        for thing in items(problem):
+            if not isinstance(thing, kind):
+                raise RegistryError(f"problem {problem.id!r}: {what} {thing!r} is not a "
+                                    f"{kind.__module__}.{kind.__qualname__}")
+            name = name_of(thing)
+            if name in out:
+                raise RegistryError(f"{what} {name!r} is provided by {owner[name]} and {problem.id}")
+            out[name], owner[name] = thing, problem.id
+    frozen = MappingProxyType(out)
+    _TABLES[key] = (generation(), frozen)
+    return frozen
 
 
 def get(problem_id: str) -> Problem:

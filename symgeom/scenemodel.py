@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from types import MappingProxyType
 from typing import Callable, Mapping
 
 import numpy as np
@@ -331,9 +330,6 @@ def profile_values(plan, name, grids: Mapping, derivative: str | None = None) ->
     return values
 
 
-_TABLE: dict = {}
-
-
 def model_table() -> Mapping:
     """Every scene model of every registered problem, by id (built once per process).
 
@@ -348,18 +344,5 @@ def model_table() -> Mapping:
         A problem failed to load, provides something that is not a :class:`Model`, or two problems
         provide the same model id.
     """
-    from .registry import RegistryError, generation, problems
-    if _TABLE.get("generation") != generation():
-        _TABLE.pop("models", None)
-    if "models" not in _TABLE:
-        table, owner = {}, {}
-        for problem in problems():
-            for model in problem.model_list():
-                if not isinstance(model, Model):
-                    raise RegistryError(f"problem {problem.id!r}: scene model {model!r} is not a symgeom.scenemodel.Model")
-                if model.id in table:
-                    raise RegistryError(f"scene model {model.id!r} is provided by {owner[model.id]} and {problem.id}")
-                table[model.id], owner[model.id] = model, problem.id
-        _TABLE["models"] = MappingProxyType(table)
-        _TABLE["generation"] = generation()
-    return _TABLE["models"]
+    from .registry import table
+    return table("scene models", lambda problem: problem.model_list(), Model, lambda model: model.id, "scene model")

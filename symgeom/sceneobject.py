@@ -299,9 +299,6 @@ class SceneObject:
         return tuple(q for q in QUESTIONS if q in self.options)
 
 
-_TABLE: dict = {}
-
-
 def object_table() -> Mapping:
     """Every scene object of every registered problem, by name (built once per process).
 
@@ -316,19 +313,6 @@ def object_table() -> Mapping:
         A problem failed to load, provides something that is not a :class:`SceneObject`, or two
         problems provide the same object name.
     """
-    from .registry import RegistryError, generation, problems
-    if _TABLE.get("generation") != generation():
-        _TABLE.pop("objects", None)
-    if "objects" not in _TABLE:
-        table, owner = {}, {}
-        for problem in problems():
-            for obj in problem.scene_object_list():
-                if not isinstance(obj, SceneObject):
-                    raise RegistryError(f"problem {problem.id!r}: scene object {obj!r} is not a "
-                                        "symgeom.sceneobject.SceneObject")
-                if obj.name in table:
-                    raise RegistryError(f"scene object {obj.name!r} is provided by {owner[obj.name]} and {problem.id}")
-                table[obj.name], owner[obj.name] = obj, problem.id
-        _TABLE["objects"] = MappingProxyType(table)
-        _TABLE["generation"] = generation()
-    return _TABLE["objects"]
+    from .registry import table
+    return table("scene objects", lambda problem: problem.scene_object_list(), SceneObject, lambda obj: obj.name,
+                 "scene object")

@@ -6,6 +6,6 @@ substitutes normal modes (e^{iqz}, e^{i sigma t}), turning jets into powers of i
 """
 
 from .perturb import Perturbation, expand_atoms, taylor_coefficients
-from .modes import NormalMode, LinearOperator
+from .modes import NormalMode, LinearOperator, dimensionless_pencil
 
-__all__ = ["Perturbation", "expand_atoms", "taylor_coefficients", "NormalMode", "LinearOperator"]
+__all__ = ["Perturbation", "expand_atoms", "taylor_coefficients", "NormalMode", "LinearOperator", "dimensionless_pencil"]

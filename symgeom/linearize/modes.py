@@ -28,7 +28,7 @@ from ..errors import SymgeomError
 from ..jets import JetSymbol
 from ..parsing import to_sympy
 
-__all__ = ["NormalMode", "LinearOperator", "ModeError"]
+__all__ = ["NormalMode", "LinearOperator", "ModeError", "dimensionless_pencil"]
 
 
 class ModeError(SymgeomError, ValueError):
@@ -124,3 +124,45 @@ class LinearOperator:
     @property
     def order(self) -> int:
         return max(self.coefficients)
+
+
+def dimensionless_pencil(expr, amplitude: str, coord, new_coord, length, substitutions, eigenvalue, scale):
+    """The eigenproblem ``lhs f = eigenvalue rhs f`` of a normal-mode equation, made dimensionless.
+
+    ``expr`` (= 0) is linear in the jets of ``amplitude`` along ``coord`` and affine in
+    ``eigenvalue``.  With coord = length * new_coord every k-th derivative gains length^-k; the
+    ``substitutions`` (e.g. sigma -> sigma~ A/(zeta L^4)) are made together with the change of
+    coordinate, then the equation is multiplied by ``scale``.
+
+    Parameters
+    ----------
+    expr : Expr
+    amplitude : str
+        The unknown's name (its jets are those of ``NormalMode(..., amplitude=...)``).
+    coord, new_coord : Symbol
+    length : Expr
+    substitutions : mapping
+    eigenvalue : Symbol
+        The dimensionless eigenvalue, appearing in ``expr`` through ``substitutions``.
+    scale : Expr
+
+    Returns
+    -------
+    tuple of LinearOperator
+        (lhs, rhs) in ``new_coord``.
+
+    Examples
+    --------
+    >>> s, u, L, k, lam = sp.symbols("s u L k lambda")
+    >>> f2 = JetSymbol("f", (s,), (2,))
+    >>> lhs, rhs = dimensionless_pencil(f2 + k * JetSymbol("f", (s,), (0,)), "f", s, u, L, {k: lam / L**2}, lam, L**2)
+    >>> lhs.coefficients, rhs.coefficients
+    ({2: 1}, {0: -1})
+    """
+    reps = {j: JetSymbol(amplitude, (new_coord,), j.orders) / length ** j.orders[0]
+            for j in expr.free_symbols if isinstance(j, JetSymbol) and j.function == amplitude}
+    E = expr.xreplace(reps).subs({coord: length * new_coord, **substitutions})
+    E = sp.expand(E * scale)
+    rhs = -sp.diff(E, eigenvalue)
+    lhs = sp.expand(E.subs(eigenvalue, 0))
+    return LinearOperator(lhs, amplitude, new_coord), LinearOperator(sp.expand(rhs), amplitude, new_coord)

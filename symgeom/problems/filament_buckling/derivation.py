@@ -27,7 +27,7 @@ import sympy as sp
 
 from ...errors import SymgeomError
 from ...jets import JetSymbol, total_diff, unknown
-from ...linearize import LinearOperator, NormalMode, Perturbation
+from ...linearize import NormalMode, Perturbation, dimensionless_pencil
 
 __all__ = ["BucklingDerivation", "derivation"]
 
@@ -93,16 +93,11 @@ class BucklingDerivation:
         sigma = sigma~ A/(zeta_perp L^4) and P = pbar A/L^2."""
         sigma_t, pbar = sp.symbols("sigmatilde pbar")
         mode = NormalMode("x", {self.t: -sp.I * self.sigma}, amplitude="f")   # e^{i(-i sigma)t} = e^{sigma t}
-        E = mode.apply(self.shape_first_order)
-        u = self.u
-        reps = {j: JetSymbol("f", (u,), j.orders) / self.L ** j.orders[0]
-                for j in E.free_symbols if isinstance(j, JetSymbol) and j.function == "f"}
-        E = E.xreplace(reps).subs({self.s: self.L * u, self.sigma: sigma_t * self.A / (self.zeta_perp * self.L**4),
-                                   self.P: pbar * self.A / self.L**2})
-        E = sp.expand(E * self.L**4 / self.A)
-        rhs = -sp.diff(E, sigma_t)
-        lhs = sp.expand(E.subs(sigma_t, 0))
-        return LinearOperator(lhs, "f", u), LinearOperator(sp.expand(rhs), "f", u), pbar
+        lhs, rhs = dimensionless_pencil(
+            mode.apply(self.shape_first_order), "f", self.s, self.u, self.L,
+            {self.sigma: sigma_t * self.A / (self.zeta_perp * self.L**4), self.P: pbar * self.A / self.L**2},
+            sigma_t, self.L**4 / self.A)
+        return lhs, rhs, pbar
 
 
 @lru_cache(maxsize=1)

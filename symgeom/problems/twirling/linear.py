@@ -69,7 +69,7 @@ from scipy.optimize import brentq
 
 from ...errors import SymgeomError
 from ...jets import JetSymbol, total_diff, unknown
-from ...linearize import LinearOperator, NormalMode, Perturbation
+from ...linearize import NormalMode, Perturbation, dimensionless_pencil
 from ...numerics.evp import BoundaryCondition, PolyOdeEvp, sigma_from_mu
 
 __all__ = ["TwirlingDerivation", "derivation", "boundary_conditions", "eigenproblem", "spectrum",
@@ -255,18 +255,11 @@ class TwirlingDerivation:
         s = L u, sigma = sigma~ A/(zeta_perp L^4), omega_0 = Wr A/(zeta_r L^2)."""
         sig_t, Wr = sp.symbols("sigmatilde W_r")
         m = NormalMode("xi", {self.t: self.sigma}, amplitude="f")
-        E = m.apply(self.complex_equation)
-        u = self.u
-        reps = {}
-        for j in E.free_symbols:
-            if isinstance(j, JetSymbol) and j.function == "f":
-                reps[j] = JetSymbol("f", (u,), j.orders) / self.L ** j.orders[0]
-        E = E.xreplace(reps).subs({self.s: self.L * u, self.sigma: sig_t * self.A / (self.zeta_perp * self.L**4),
-                                   self.omega0: Wr * self.A / (self.zeta_r * self.L**2)})
-        E = sp.expand(E * self.L**4 / self.A)
-        rhs = -sp.diff(E, sig_t)
-        lhs = sp.expand(E.subs(sig_t, 0))
-        return LinearOperator(lhs, "f", u), LinearOperator(sp.expand(rhs), "f", u), Wr
+        lhs, rhs = dimensionless_pencil(
+            m.apply(self.complex_equation), "f", self.s, self.u, self.L,
+            {self.sigma: sig_t * self.A / (self.zeta_perp * self.L**4),
+             self.omega0: Wr * self.A / (self.zeta_r * self.L**2)}, sig_t, self.L**4 / self.A)
+        return lhs, rhs, Wr
 
 
 @lru_cache(maxsize=1)

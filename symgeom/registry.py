@@ -34,9 +34,9 @@ from typing import Callable, Mapping
 
 from .errors import SymgeomError
 
-__all__ = ["RegistryError", "Kernel", "Row", "Computed", "Figure", "Identity", "Numeric", "Problem", "LoadReport", "load", "reload",
+__all__ = ["RegistryError", "Kernel", "Benchmark", "Row", "Computed", "Figure", "Identity", "Numeric", "Problem", "LoadReport", "load", "reload",
            "generation", "report", "problems", "table", "get",
-           "all_rows", "all_kernels", "all_figures", "evaluate", "ENTRY_POINT_GROUP"]
+           "all_rows", "all_kernels", "all_figures", "all_benchmarks", "evaluate", "ENTRY_POINT_GROUP"]
 
 ENTRY_POINT_GROUP = "symgeom.problems"
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -64,6 +64,38 @@ class Kernel:
     name: str
     build: Callable
     shipped: bool = False
+
+
+@dataclass(frozen=True)
+class Benchmark:
+    """A speed-against-error benchmark a problem owns (``symgeom bench NAME``).
+
+    Parameters
+    ----------
+    name : str
+        The name ``symgeom bench`` knows it by, unique over the registered problems and the
+        generic benchmarks (``geometry``, ``membrane``, ``codegen``, ``scenes``).
+    run : callable
+        ``run(quick: bool) -> dict`` with keys ``"title"``, ``"rows"`` (a list of dicts) and
+        ``"text"`` (a Markdown section); speeds as ratios against a baseline of the same run.
+    description : str
+        One line: what is measured against what.
+
+    Examples
+    --------
+    >>> Benchmark("demo", lambda quick: {"title": "demo", "rows": [], "text": "## demo"}).name
+    'demo'
+    """
+
+    name: str
+    run: Callable
+    description: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not _ID.match(self.name):
+            raise RegistryError(f"benchmark name {self.name!r} must be lower case letters, digits and _")
+        if not callable(self.run):
+            raise RegistryError(f"benchmark {self.name!r}: run must be callable")
 
 
 @dataclass(frozen=True)
@@ -251,6 +283,8 @@ class Problem:
         Ledger check functions by name.
     figures : tuple or callable
         The problem's figures (:class:`Figure`).
+    benchmarks : tuple or callable
+        The problem's benchmarks (:class:`Benchmark`), run by ``symgeom bench``.
     order : int
         Position in listings and in ``symgeom reproduce`` (then by id); symgeom's own problems
         follow the review's sections (10 ... 100), others default to 1000.
@@ -276,6 +310,7 @@ class Problem:
     identities: object = ()
     checks: object = field(default_factory=dict)
     figures: object = ()
+    benchmarks: object = ()
     order: int = 1000
     package: str = ""
 
@@ -322,6 +357,10 @@ class Problem:
     def figure_list(self) -> tuple:
         """The figures (:class:`Figure`; a callable ``figures`` is called)."""
         return _tuple_of(self.figures, Figure, f"problem {self.id!r}: figures")
+
+    def benchmark_list(self) -> tuple:
+        """The benchmarks (:class:`Benchmark`; a callable ``benchmarks`` is called)."""
+        return _tuple_of(self.benchmarks, Benchmark, f"problem {self.id!r}: benchmarks")
 
 
 @dataclass(frozen=True)
@@ -525,4 +564,16 @@ def all_kernels(shipped: bool | None = None) -> tuple:
             seen[k.name] = p.id
             if shipped is None or k.shipped == shipped:
                 out.append((p, k))
+    return tuple(out)
+
+
+def all_benchmarks() -> tuple:
+    """``(problem, benchmark)`` pairs of every registered problem; benchmark names unique."""
+    out, seen = [], {}
+    for p in problems():
+        for b in p.benchmark_list():
+            if b.name in seen:
+                raise RegistryError(f"benchmark {b.name!r} is owned by two problems ({seen[b.name]} and {p.id})")
+            seen[b.name] = p.id
+            out.append((p, b))
     return tuple(out)

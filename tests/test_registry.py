@@ -127,3 +127,39 @@ def test_reproduce_only_a_problem_id(capsys):
     res = json.loads(capsys.readouterr().out)["results"]
     assert {r["id"] for r in res} == {"timescales.sopc.tau_s", "timescales.sopc.tau_b"}
     assert all(r["status"] == "agrees" for r in res)
+
+
+def test_bench_runs_a_registered_problems_benchmark(capsys):
+    """`symgeom bench` reads the registry: a problem's Benchmark is listed and run like a generic one."""
+    from importlib.metadata import EntryPoint
+
+    from symgeom.bench import cli
+    from symgeom.registry import Benchmark
+
+    calls = []
+
+    def run(quick):
+        calls.append(quick)
+        return {"title": "demo", "rows": [{"n": 1, "error": 0.5}], "text": "## demo bench\n\n| n | error |"}
+
+    demo = _problem("demo_bench", benchmarks=(Benchmark("demo_bench", run, "a demo"),))
+    installed = [EntryPoint(p.id, f"{p.package}:PROBLEM", registry.ENTRY_POINT_GROUP) for p in registry.reload().problems]
+    try:
+        registry.reload(installed + [FakeEntryPoint("demo_bench", "tests.demo:PROBLEM", demo)])
+        ns = types.SimpleNamespace(names=[], list=True, quick=True, json=False, write=None)
+        assert cli.main(ns) == 0
+        listing = capsys.readouterr().out
+        assert "demo_bench" in listing and "stability" in listing and "geometry" in listing
+        ns = types.SimpleNamespace(names=["demo_bench"], list=False, quick=True, json=True, write=None)
+        assert cli.main(ns) == 0
+        assert json.loads(capsys.readouterr().out)["demo_bench"]["rows"] == [{"n": 1, "error": 0.5}]
+        assert calls == [True]
+        clash = _problem("clash", benchmarks=(Benchmark("demo_bench", run),))
+        registry.reload(installed + [FakeEntryPoint("demo_bench", "tests.demo:PROBLEM", demo),
+                                     FakeEntryPoint("clash", "tests.clash:PROBLEM", clash)])
+        with pytest.raises(RegistryError, match="owned by two problems"):
+            registry.all_benchmarks()
+    finally:
+        registry.reload()
+    with pytest.raises(RegistryError, match="lower case"):
+        Benchmark("Bad Name", run)

@@ -1,4 +1,7 @@
-"""``symgeom bench [NAME ...] [--quick] [--json] [--write FILE]``.
+"""``symgeom bench [NAME ...] [--list] [--quick] [--json] [--write FILE]``.
+
+The benchmarks are the generic ones of :mod:`symgeom.bench` and those the registered problems
+declare (:class:`symgeom.registry.Benchmark`).
 
 Exit status: 0 when every benchmark ran; 1 when one raised: the others still run and are
 reported, the failure is reported in place of its section (``--json``: ``{"error": ...}``), a
@@ -8,50 +11,61 @@ was; 2 for an unknown or unavailable benchmark.
 
 from __future__ import annotations
 
-import importlib
 import json
 import sys
 
-KNOWN = ("geometry", "membrane", "codegen", "stability", "dynamics", "scenes")
+#: the generic benchmarks (engines, no problem's physics); a problem's own come from the registry
+GENERIC = ("geometry", "membrane", "codegen", "scenes")
+
+
+def _generic_runner(name):
+    """The ``run`` of the generic benchmark ``name`` (one of :data:`GENERIC`; an import error propagates)."""
+    import importlib
+
+    return importlib.import_module(f"{__package__}.{name}").run
+
+
+def _catalogue():
+    """name -> (run, description), generic first, then the registered problems' in registry order."""
+    from ..registry import all_benchmarks
+
+    what = {"geometry": "geometry quantities against plain SymPy", "membrane": "membrane force proof against plain SymPy",
+            "codegen": "generated NumPy against lambdify; catalogue generation time",
+            "scenes": "scene load, plan and run times"}
+    out = {n: (lambda quick, n=n: _generic_runner(n)(quick=quick), f"generic: {what[n]}") for n in GENERIC}
+    for problem, bench in all_benchmarks():
+        if bench.name in out:
+            from ..registry import RegistryError
+
+            raise RegistryError(f"benchmark {bench.name!r} of problem {problem.id!r} clashes with a generic benchmark")
+        out[bench.name] = (bench.run, f"{problem.id}: {bench.description}".rstrip(": "))
+    return out
 
 
 def add_arguments(p):
-    p.add_argument("names", nargs="*", help=f"benchmarks to run (default: all available of {', '.join(KNOWN)})")
+    p.add_argument("names", nargs="*", help="benchmarks to run (default: all; the generic "
+                   f"{', '.join(GENERIC)} and those of the registered problems: symgeom bench --list)")
+    p.add_argument("--list", action="store_true", help="list the benchmarks and exit")
     p.add_argument("--quick", action="store_true", help="fewer repetitions")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--write", metavar="FILE", help="write the Markdown report to FILE (e.g. docs/benchmarks.md)")
 
 
-def _available():
-    out = []
-    for n in KNOWN:
-        try:
-            importlib.import_module(f"symgeom.bench.{n}")
-        except ModuleNotFoundError as e:
-            if e.name == f"symgeom.bench.{n}":
-                continue
-            raise
-        out.append(n)
-    return out
-
-
 def main(args) -> int:
-    names = args.names or _available()
+    catalogue = _catalogue()
+    if getattr(args, "list", False):
+        for n, (_, what) in catalogue.items():
+            print(f"{n:12s} {what}")
+        return 0
+    names = args.names or list(catalogue)
     for n in names:
-        if n not in KNOWN:
-            print(f"symgeom bench: unknown benchmark {n!r}; known: {', '.join(KNOWN)}", file=sys.stderr)
+        if n not in catalogue:
+            print(f"symgeom bench: unknown benchmark {n!r}; known: {', '.join(catalogue)}", file=sys.stderr)
             return 2
     reports, failed = {}, {}
     for n in names:
         try:
-            try:
-                mod = importlib.import_module(f"symgeom.bench.{n}")
-            except ModuleNotFoundError as e:
-                if e.name == f"symgeom.bench.{n}":
-                    print(f"symgeom bench: benchmark {n!r} is not available in this version", file=sys.stderr)
-                    return 2
-                raise
-            reports[n] = mod.run(quick=args.quick)
+            reports[n] = catalogue[n][0](args.quick)
         except Exception as e:  # noqa: BLE001 - one failing benchmark must not hide the others
             failed[n] = f"{type(e).__name__}: {e}"
             if not args.json:

@@ -59,7 +59,7 @@ print(json.dumps(rows))
 
 
 def run(quick: bool = False) -> dict:
-    from . import run_worker
+    from ..benchmarking import run_worker
 
     rows = run_worker(_WORKER, "1" if quick else "0", name="bench scenes")
     pairs = []

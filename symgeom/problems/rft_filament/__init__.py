@@ -7,7 +7,7 @@ A/2 (Omega_1^2 + Omega_2^2) + C/2 Omega_3^2 (eq. st_rodE); they are generated in
 filament problem (twirling, relaxation, driven, in a flow) run on.
 """
 
-from ...registry import Kernel, Problem
+from ...registry import Benchmark, Kernel, Problem
 from .kernels import filament_spec
 
 
@@ -21,6 +21,14 @@ def _figures():
     return FIGURES
 
 
+def _run_dynamics_benchmark(quick):
+    from .bench import run
+    return run(quick=quick)
+
+
 PROBLEM = Problem(id="rft_filament", figures=_figures, title="equations of motion of an inextensible Kirchhoff rod in RFT",
                   order=20, reference="Sec. III A-E", scene_objects=_scene_objects,
-                  kernels=(Kernel("filament_rft", filament_spec, shipped=True),))
+                  kernels=(Kernel("filament_rft", filament_spec, shipped=True),),
+                  benchmarks=(Benchmark("dynamics", _run_dynamics_benchmark,
+                                        "error of a filament relaxation against time: SBDF2/3 on the generated "
+                                        "kernel vs explicit finite differences"),))

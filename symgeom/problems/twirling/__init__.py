@@ -6,7 +6,7 @@ linear theory (eqs. reqn, LambdaEqn, twisteqn) is derived and solved in
 (:mod:`symgeom.problems.rft_filament.solver`, kernel of :mod:`symgeom.problems.rft_filament`).
 """
 
-from ...registry import Problem
+from ...registry import Benchmark, Problem
 from .rows import ROWS
 
 
@@ -20,6 +20,11 @@ def _figures():
     return FIGURES
 
 
+def _run_onset_benchmark(quick):
+    from .bench import run
+    return run(quick=quick)
+
+
 def _audit_checks():
     from .audit import CHECKS
     return CHECKS
@@ -27,4 +32,7 @@ def _audit_checks():
 
 PROBLEM = Problem(id="twirling", figures=_figures, title="twirling and whirling of a motor-driven elastic filament",
                   order=40, reference="Sec. III F", rows=ROWS, models=_scene_models,
-                  checks=_audit_checks)
+                  checks=_audit_checks,
+                  benchmarks=(Benchmark("stability", _run_onset_benchmark,
+                                        "error of the whirling onset against time: ultraspherical, collocation, "
+                                        "shooting"),))

@@ -50,7 +50,7 @@ def _fd_operator(m: int):
 
 
 def explicit_baseline(m: int):
-    from ..problems.rft_filament.solver import beam_mode
+    from .solver import beam_mode
     L, s = _fd_operator(m)
     lam = np.linalg.eigvals(L)
     dt_max = 2.0 / np.max(np.abs(lam.real))
@@ -70,7 +70,7 @@ def explicit_baseline(m: int):
 
 
 def ours(n: int, steps: int, order: int = 2):
-    from ..problems.rft_filament.solver import End, Filament, FilamentParams, beam_mode, straight_state
+    from .solver import End, Filament, FilamentParams, beam_mode, straight_state
     p = FilamentParams(A=1.0, C=1.0, zeta_perp=1.0, zeta_par=0.5, zeta_r=1.0, L=1.0, n=n)
     rod = Filament(p, base=End("clamped"), tip=End("free"))
     phi, beta = beam_mode("clamped-free", rod.s, 1.0)

@@ -37,7 +37,7 @@ print(json.dumps(out))
 
 
 def run(quick: bool = False) -> dict:
-    from . import run_worker
+    from ...benchmarking import run_worker
 
     rows = run_worker(_WORKER, "1" if quick else "0", name="bench stability")
     ref = next(r for r in rows if r["method"] == "ultraspherical" and r["N"] == 256)

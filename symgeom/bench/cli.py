@@ -42,6 +42,11 @@ def _catalogue():
     return out
 
 
+def benchmark_names() -> tuple:
+    """The names ``symgeom bench`` knows: the generic benchmarks, then the registered problems'."""
+    return tuple(_catalogue())
+
+
 def add_arguments(p):
     p.add_argument("names", nargs="*", help="benchmarks to run (default: all; the generic "
                    f"{', '.join(GENERIC)} and those of the registered problems: symgeom bench --list)")

@@ -315,8 +315,8 @@ def _check_names(cmd, ns) -> str | None:
         return (_unknown("identity", ns.identity, [i.name for i in identities])
                 or _unknown("chart", ns.chart, sorted({c for i in identities for c in i.charts})))
     if cmd == "bench":
-        from ..bench.cli import KNOWN
-        return _unknown("benchmark", ns.names, KNOWN)
+        from ..bench.cli import benchmark_names
+        return _unknown("benchmark", ns.names, benchmark_names())
     if cmd == "generate":
         from ..codegen.catalog import entries
         return _unknown("catalogue module", ns.only, [e.name for e in entries()])

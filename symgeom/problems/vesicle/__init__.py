@@ -1,0 +1,26 @@
+"""Closed vesicles: the sphere as a base state, its modes and relaxation, axisymmetric shapes.
+
+The sphere r = R(1 + u) n_hat is linearized in :mod:`symgeom.problems.vesicle.sphere_modes` (energy to
+second order with the area and volume multipliers: mode energies and the equipartition spectrum),
+the Stokes flow inside and outside in :mod:`symgeom.problems.vesicle.stokes` (Lamb's solution:
+relaxation rates), both generated into the kernel ``vesicle``.
+"""
+
+from ...registry import Benchmark, Kernel, Problem
+
+
+def _kernel_spec():
+    from .kernels import vesicle_spec
+    return vesicle_spec()
+
+
+def _rows():
+    from .rows import ROWS
+    return ROWS
+
+
+PROBLEM = Problem(id="vesicle", title="closed vesicles: sphere modes, relaxation spectrum, axisymmetric shapes",
+                  reference="beyond the review (Sec. IV E cites vesicles); Milner & Safran, PRA 36, 4371 (1987); "
+                            "Seifert, Berndl & Lipowsky, PRA 44, 1182 (1991)",
+                  order=110, rows=_rows,
+                  kernels=(Kernel("vesicle", _kernel_spec, shipped=True),))

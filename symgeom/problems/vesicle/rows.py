@@ -1,0 +1,39 @@
+"""Reproduce rows of the vesicle: relaxation rates of the sphere's shape modes, branch transitions."""
+
+from __future__ import annotations
+
+from ...registry import Computed, Row
+
+__all__ = ["ROWS", "milner_safran_rate"]
+
+
+def milner_safran_rate(l, sigma_bar):
+    """omega eta R^3/kappa of Milner & Safran (1987), eq. (12) with eta_in = eta_out, as printed.
+
+    Used only to *compare* with the derived kernel in the rows' notes and the tests; the solver
+    never calls it.
+    """
+    return (l + 2) * (l - 1) * l * (l + 1) * (l * (l + 1) + sigma_bar) / ((2 * l + 1) * (2 * l * l + 2 * l - 1))
+
+
+def _kernel(ctx):
+    if "vesicle_kernel" not in ctx:
+        from ...codegen import load
+        ctx["vesicle_kernel"] = load("vesicle")
+    return ctx["vesicle_kernel"]
+
+
+def _relaxation(l, sigma_bar):
+    def compute(ctx):
+        out = _kernel(ctx).relaxation_rate(l=float(l), sigma_bar=float(sigma_bar), eta_ratio=1.0)
+        value = float(out.omega)
+        ms = milner_safran_rate(l, sigma_bar)
+        return Computed(value, f"Milner & Safran 1987 (eta_in = eta_out): {ms:.12g}, relative difference "
+                               f"{abs(value - ms) / ms:.1e}; derived (Lamb's solution, incompressible membrane, no slip)")
+    return compute
+
+
+ROWS = tuple(
+    Row(f"vesicle.relaxation.l{l}.s{s}", f"omega_{l} eta R^3/kappa of a quasi-spherical vesicle, sigma_bar = {s}, "
+        "eta_in = eta_out", None, _relaxation(l, s), provider="symgeom.problems.vesicle.rows")
+    for l in (2, 3, 5, 10) for s in (0, 10))

@@ -64,8 +64,19 @@ def test_ripple_scene_carries_spontaneous_curvature(tmp_path):
     assert small.options["spontaneous"] is False and "spontaneous" not in small.kept()
 
 
-def test_nonlinear_flat_model_refuses_spontaneous_curvature_that_matters():
+def test_nonlinear_flat_model_carries_spontaneous_curvature_and_agrees_with_the_ripple(tmp_path):
+    """The nonlinear Monge run (the exact force of (kappa/2)(2H - c0)^2) and the ripple's linear theory (the
+    spontaneous ripple derivation) give the same small-amplitude rates: two derivations, one answer."""
     from symgeom.scenes.plan import plan
-    with pytest.raises(SceneError, match="spontaneous curvature matters and no model of this scene carries it"):
-        plan(_flat("dynamics"))
+    from symgeom.scenes.run import run_scene
+    dynamics = plan(_flat("dynamics"))
+    assert dynamics.options["spontaneous"] is True and dynamics.term("spontaneous").status == "kept"
+    out = run_scene(dynamics, progress=False, cache_dir=str(tmp_path)).summary
+    assert out["spontaneous"] is True and out["max_rel_diff"] < 1e-6
+    ripple = run_scene(plan(_flat("stability")), progress=False, cache_dir=str(tmp_path)).summary
+    L = dynamics.scene.parameters["L"]
+    for (mx, my), rate in zip(out["modes"], out["measured_rates"]):
+        q = 2 * math.pi * math.hypot(mx, my) / L
+        kappa, eta, gamma_eff = 1e-19, 1e-3, ripple["effective_tension"]
+        assert rate == pytest.approx(-(kappa * q**3 + gamma_eff * q) / (4 * eta), rel=1e-6)
     assert math.isfinite(plan(_flat("dynamics", c0="1e-3 1/um")).scale("c0 /q_min").value)

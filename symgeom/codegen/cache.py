@@ -184,8 +184,10 @@ class KernelAdapter:
     """A generated module whose functions accept (and ignore) keyword arguments they do not declare.
 
     A reduced kernel (e.g. without twist) declares fewer inputs than the full one; the solvers pass
-    the full set, so each function is wrapped to pick the arguments it takes.  Functions missing
-    from the module are supplied by ``extras`` (name -> callable), e.g. a zero film force.
+    the full set, so each function is wrapped to pick the arguments it takes (the wrapper's
+    ``inputs`` attribute names them, so a caller can tell that an argument would be dropped).
+    Functions missing from the module are supplied by ``extras`` (name -> callable), e.g. a zero
+    film force.
     """
 
     def __init__(self, module, extras=None):
@@ -211,6 +213,7 @@ class KernelAdapter:
                 return _t(*args, **{k: v for k, v in kw.items() if k in _keep})
             fn.__name__ = name
             fn.__doc__ = target.__doc__
+            fn.inputs = keep
         self._wrapped[name] = fn
         return fn
 

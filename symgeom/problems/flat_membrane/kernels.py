@@ -21,7 +21,7 @@ from ...codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs
 from ...errors import SpecError
 from ...parsing import to_sympy
 
-__all__ = ["monge_spec", "monge_recipe", "membrane_monge", "membrane_module", "membrane_expressions", "azimuth_free",
+__all__ = ["monge_spec", "monge_recipe", "monge_spontaneous_spec", "membrane_monge", "membrane_module", "membrane_expressions", "azimuth_free",
            "MEMBRANE_SIGN_NOTE"]
 
 
@@ -165,15 +165,84 @@ def monge_spec(tension: bool = True):
                       description="Exact nonlinear expressions derived from symgeom.geometry. " + MEMBRANE_SIGN_NOTE)
 
 
-def monge_recipe(tension: bool = True) -> Recipe:
+@lru_cache(maxsize=None)
+def monge_spontaneous_spec(tension: bool = True) -> ModuleSpec:
+    """ModuleSpec of the spontaneous-curvature membrane force on the Monge patch z = h(x, y).
+
+    The bending force is the normal force of E = (kappa/2)(2H - c_0)^2 derived by Guven's method
+    (:func:`symgeom.mechanics.membrane.normal_force` of
+    :func:`symgeom.mechanics.energies.spontaneous_curvature` on ``charts.monge()``), exact and
+    nonlinear; at c_0 = 0 it is the review's -2 kappa (nabla^2 H + 2H^3 - 2HK) (eq. fmembrane).
+
+    Parameters
+    ----------
+    tension : bool
+        Whether the film force 2 gamma H (eq. fsoap) is an output (and gamma an input).
+
+    Returns
+    -------
+    symgeom.codegen.spec.ModuleSpec
+        Module ``membrane_monge_spontaneous`` (``..._bend`` without the tension), one function
+        ``membrane_forces`` returning n . f_bend, [n . f_film,] H, K and sqrt(g).
+
+    Examples
+    --------
+    >>> [i.name for i in monge_spontaneous_spec(False).functions[0].inputs][-2:]
+    ['kappa', 'c_0']
+    """
+    from ...geometry import charts
+    from ...mechanics.energies import spontaneous_curvature
+    from ...mechanics.membrane import normal_force
+
+    chart = charts.monge()
+    ex = membrane_expressions(chart)
+    energy = spontaneous_curvature()
+    c0 = sp.Symbol("c_0")
+    force = normal_force(chart, energy).subs(sp.Symbol("kappa"), ex["kappa"])   # one kappa (positive)
+    outs = [Output("bending_force_normal", force, "energy/length^3", "n . f_bend of (kappa/2)(2H - c_0)^2")]
+    if tension:
+        outs.append(Output("tension_force_normal", ex["tension"], "energy/length^3", "n . f_film = 2 gamma H"))
+    outs += [Output("mean_curvature", ex["H"], "length^-1", "H = K^a_a/2"),
+             Output("gaussian_curvature", ex["K"], "length^-2", "K = det K^a_b"),
+             Output("sqrt_g", ex["sqrt_g"], "1", "sqrt(g)")]
+    ins = list(jet_inputs([o.expr for o in outs], units=None, description="{name}"))
+    ins.append(Input("kappa", ex["kappa"], "parameter", "energy", "bending rigidity kappa"))
+    if tension:
+        ins.append(Input("gamma", ex["gamma"], "parameter", "energy/length^2", "tension gamma (uniform)"))
+    ins.append(Input("c_0", c0, "parameter", "length^-1", "spontaneous curvature c_0"))
+    f = FunctionSpec("membrane_forces", tuple(ins), tuple(outs),
+                     summary="n . f_bend of the spontaneous-curvature energy (kappa/2)(2H - c_0)^2"
+                             + (", n . f_film" if tension else "") + ", H, K and sqrt(g) on a Monge patch "
+                             "z = h(x, y), exact and nonlinear.",
+                     equation="fmembrane" + (", fsoap" if tension else ""),
+                     notes=MEMBRANE_SIGN_NOTE + " The force is derived from Guven's stress of the "
+                           "spontaneous-curvature energy; at c_0 = 0 it reduces to eq. (fmembrane).",
+                     tuple_name="MembraneForces")
+    name = "membrane_monge_spontaneous" + ("" if tension else "_bend")
+    return ModuleSpec(name, "Membrane force of the spontaneous-curvature energy and curvatures on a Monge patch.",
+                      (f,), section="Sec. IV A-B (spontaneous curvature: beyond the review)",
+                      description="Exact nonlinear expressions derived from symgeom.geometry and Guven's stress "
+                                  "(symgeom.mechanics.membrane.normal_force). " + MEMBRANE_SIGN_NOTE)
+
+
+def _monge_kernel_spec(tension: bool = True, spontaneous: bool = False) -> ModuleSpec:
+    return monge_spontaneous_spec(tension) if spontaneous else monge_spec(tension)
+
+
+def monge_recipe(tension: bool = True, spontaneous: bool = False) -> Recipe:
     """The Monge membrane kernel for the kernel cache, with or without the film tension force.
 
     Parameters
     ----------
     tension : bool
+        Whether the film force 2 gamma H is part of the kernel.
+    spontaneous : bool
+        Whether the bending force is that of (kappa/2)(2H - c_0)^2 (:func:`monge_spontaneous_spec`)
+        instead of the review's (kappa/2)(2H)^2.
 
     Returns
     -------
     symgeom.codegen.cache.Recipe
     """
-    return Recipe("membrane_monge", (("tension", bool(tension)),), monge_spec)
+    options = (("tension", bool(tension)),) + ((("spontaneous", True),) if spontaneous else ())
+    return Recipe("membrane_monge", options, _monge_kernel_spec)

@@ -15,7 +15,8 @@ from ...scenemodel import (Model, ModelOutput, TIME_OPTIONS, json_values, number
                            relative_difference)
 from ..rft_filament.scene import amplitude_figure
 
-__all__ = ["MODELS", "membrane_box", "monge_modules", "no_tension_forces", "run_flat_dynamics", "tension_kept"]
+__all__ = ["MODELS", "membrane_box", "monge_modules", "no_tension_forces", "run_flat_dynamics", "spontaneous_kept",
+           "tension_kept"]
 
 
 def membrane_box(plan):
@@ -28,6 +29,13 @@ def tension_kept(plan):
     if "tension" in plan.options:
         return bool(plan.options["tension"])
     return "tension" in plan.kept() and plan.scene.parameters.get("gamma", 0.0) > 0
+
+
+def spontaneous_kept(plan):
+    """Whether the plan keeps the spontaneous curvature (the scene's c0 then enters the run)."""
+    if "spontaneous" in plan.options:
+        return bool(plan.options["spontaneous"])
+    return "spontaneous" in plan.kept() and plan.scene.parameters.get("c0", 0.0) != 0
 
 
 def _flat_points(plan):
@@ -58,9 +66,11 @@ def _check_flat_dynamics(plan):
 def run_flat_dynamics(plan, ctx) -> ModelOutput:
     """Nonlinear relaxation of a periodic Monge membrane (:mod:`symgeom.problems.flat_membrane.solver`).
 
-    Scaling: length ell = L/(2 pi) (box 2 pi), kappa = eta = 1, time eta ell^3/kappa, tension gamma ell^2/kappa
-    (the kernel without the film force when the plan drops the tension).  Returns the measured rates of
-    the listed modes (SI) vs -(kappa q^3 + gamma q)/(4 eta), and E(t) of a run from their sum.
+    Scaling: length ell = L/(2 pi) (box 2 pi), kappa = eta = 1, time eta ell^3/kappa, tension gamma ell^2/kappa,
+    spontaneous curvature c0 ell (the kernel without the film force when the plan drops the tension, the
+    kernel of (kappa/2)(2H - c0)^2 when it keeps the spontaneous curvature).  Returns the measured rates of
+    the listed modes (SI) vs -(kappa q^3 + gamma_eff q)/(4 eta), gamma_eff = gamma + kappa c0^2/2, and E(t)
+    of a run from their sum.
     """
     from ...problems.flat_membrane.solver import MongeMembrane, MongeParams
     from .kernels import monge_recipe
@@ -69,12 +79,14 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     ell = Lb / (2 * np.pi)
     tscale = eta * ell**3 / kappa
     gamma = parameter(plan, "gamma", 0.0) * ell**2 / kappa if tension else 0.0
+    spontaneous = spontaneous_kept(plan)
+    c0 = parameter(plan, "c0", 0.0) * ell if spontaneous else 0.0
     n = _flat_points(plan)
-    kern = ctx.cache.get(monge_recipe(tension=tension))
+    kern = ctx.cache.get(monge_recipe(tension=tension, spontaneous=spontaneous))
     extras = None
     if not tension:
         extras = {"membrane_forces": no_tension_forces(kern.module)}
-    m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n),
+    m = MongeMembrane(MongeParams(kappa=1.0, eta=1.0, gamma=gamma, lx=2 * np.pi, ly=2 * np.pi, nx=n, ny=n, c0=c0),
                       kernel=kern.adapter(extras))
     if option(plan, "shape") is not None:
         return _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension)
@@ -94,8 +106,9 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
         dt = number_option(plan, "dt", T / steps * tscale) / tscale
         res = m.solve(h0, T, dt)
         bar.advance()
-    # the energy includes gamma x (flat box area), the same for every shape: the relaxation is in the excess
-    flat = gamma * (2 * np.pi) ** 2
+    # the energy includes (gamma + kappa c0^2/2) x (flat box area), the same for every shape: the relaxation is
+    # in the excess
+    flat = m.effective_tension * (2 * np.pi) ** 2
     excess = np.asarray(res.energy) - flat
     # linear theory of the excess: mode m (equal amplitudes) holds (kappa q^4 + gamma q^2) h^2 ~ q |rate| and
     # decays as exp(2 rate t)
@@ -104,16 +117,18 @@ def run_flat_dynamics(plan, ctx) -> ModelOutput:
     e_lin = excess[0] * e_lin / e_lin[0]
     summary = json_values(modes=[[r[0], r[1]] for r in rows], measured_rates=[r[2] for r in rows],
                   linear_rates=[r[3] for r in rows], max_rel_diff=max(relative_difference(r[2], r[3]) for r in rows),
-                  tension=tension, n=n, box=Lb, amplitude=amp * ell, time_unit=tscale, steps=res.steps,
+                  tension=tension, spontaneous=spontaneous, c0=c0 / ell, n=n, box=Lb, amplitude=amp * ell,
+                  time_unit=tscale, steps=res.steps,
                   t_end=T * tscale,
                   excess_energy_ratio=float(excess[-1] / excess[0]) if excess[0] else "nan",
                   linear_excess_energy_ratio=float(e_lin[-1] / e_lin[0]),
                   flat_energy=flat * kappa, kernel=kern.name,
-                  note="excess energy = E - gamma (box area), E = int (kappa/2 (2H)^2 + gamma) dS; its linear "
-                       "theory sum_m E_m exp(2 rate_m t), E_m ~ -q_m rate_m (equal amplitudes)")
+                  note="excess energy = E - gamma_eff (box area), E = int (kappa/2 (2H - c0)^2 + gamma) dS, "
+                       "gamma_eff = gamma + kappa c0^2/2; its linear theory sum_m E_m exp(2 rate_m t), "
+                       "E_m ~ -q_m rate_m (equal amplitudes)")
     arrays = {"t": res.t * tscale, "energy": res.energy * kappa, "excess_energy": excess * kappa,
               "linear_excess_energy": e_lin * kappa, "h_final": res.h[-1] * ell, "h_initial": res.h[0] * ell}
-    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma (box area) (J)", "excess_energy"),))
+    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma_eff (box area) (J)", "excess_energy"),))
 
 
 def _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension) -> ModelOutput:
@@ -141,7 +156,7 @@ def _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension) ->
     if np.abs(fine[beyond]).max() > 1e-8 * np.abs(fine).max():
         raise SceneError(f"question.shape: the shape has Fourier modes at |m| >= n/2 = {n // 2} that n = {n} points "
                          "per side do not resolve; raise question.n")
-    rate = -(q**3 + gamma * q) / 4                        # units kappa = eta = 1, ell = 1
+    rate = m.linear_rate(q)                               # units kappa = eta = 1, ell = 1
     slow = float(np.min(-rate[present]))
     T = number_option(plan, "t_end", 2.0 / slow * tscale) / tscale
     steps = number_option(plan, "steps", 40, int)
@@ -149,23 +164,24 @@ def _run_shape(plan, ctx, m, kern, n, Lb, ell, tscale, kappa, gamma, tension) ->
     with ctx.bar(1, "membrane shape") as bar:
         res = m.solve(h0, T, dt)
         bar.advance()
-    flat = gamma * (2 * np.pi) ** 2
+    flat = m.effective_tension * (2 * np.pi) ** 2
     excess = np.asarray(res.energy) - flat
-    weight = (q**4 + gamma * q**2) * np.abs(spectrum) ** 2
+    weight = (q**4 + m.effective_tension * q**2) * np.abs(spectrum) ** 2
     e_lin = np.array([float(np.sum(weight[present] * np.exp(2 * rate[present] * t))) for t in res.t])
     e_lin = excess[0] * e_lin / e_lin[0]
-    summary = json_values(shape=option(plan, "shape"), modes=int(present.sum()), tension=tension, n=n, box=Lb,
+    summary = json_values(shape=option(plan, "shape"), modes=int(present.sum()), tension=tension,
+                          spontaneous=m.params.c0 != 0, c0=m.params.c0 / ell, n=n, box=Lb,
                           amplitude=float(np.abs(h0).max()) * ell, time_unit=tscale, steps=res.steps, t_end=T * tscale,
                           excess_energy_ratio=float(excess[-1] / excess[0]) if excess[0] else "nan",
                           linear_excess_energy_ratio=float(e_lin[-1] / e_lin[0]),
                           rel_diff=relative_difference(float(excess[-1] / excess[0]), float(e_lin[-1] / e_lin[0])),
                           flat_energy=flat * kappa, kernel=kern.name,
-                          note="excess energy E - gamma (box area) against its linear theory sum_q E_q exp(2 rate_q t) "
+                          note="excess energy E - gamma_eff (box area) against its linear theory sum_q E_q exp(2 rate_q t) "
                                "over the shape's Fourier modes, E_q ~ (kappa q^4 + gamma q^2)|h_q|^2 (the mean "
                                "height removed)")
     arrays = {"t": res.t * tscale, "energy": res.energy * kappa, "excess_energy": excess * kappa,
               "linear_excess_energy": e_lin * kappa, "h_final": res.h[-1] * ell, "h_initial": res.h[0] * ell}
-    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma (box area) (J)", "excess_energy"),))
+    return ModelOutput(summary, arrays, (amplitude_figure(arrays, "E - gamma_eff (box area) (J)", "excess_energy"),))
 
 
 def no_tension_forces(module):
@@ -180,16 +196,17 @@ def no_tension_forces(module):
         r = module.membrane_forces(**{k: v for k, v in kw.items() if k in keep})
         return F(r.bending_force_normal, np.zeros_like(r.bending_force_normal), r.mean_curvature,
                  r.gaussian_curvature, r.sqrt_g)
+    membrane_forces.inputs = keep | {"gamma"}
     return membrane_forces
 
 
 def monge_modules(plan):
     from .kernels import monge_recipe
-    return (monge_recipe(tension=tension_kept(plan)),)
+    return (monge_recipe(tension=tension_kept(plan), spontaneous=spontaneous_kept(plan)),)
 
 
 MODELS = (
-    Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma", "amplitude"), run_flat_dynamics,
+    Model("membrane.flat.dynamics", ("kappa", "eta", "L"), ("gamma", "amplitude", "c0"), run_flat_dynamics,
           "nonlinear Monge-membrane relaxation: mode rates vs the linear rate, energy", monge_modules,
           options=("n", "modes", "shape") + TIME_OPTIONS, diagram_metric=(("max_rel_diff", ""),), 
           plan_requires=("kappa", "eta", "L"), boundaries=(("periodic",),), check=_check_flat_dynamics),

@@ -105,11 +105,10 @@ def analyse_flat_membrane(c: PlanContext) -> str:
             c.terms.append(dropped_term("tension", r, "gamma/(kappa q^2)"))
             c.options["tension"] = False
     stretching_constraint(c, Lbox, "box" if "L" in p else "2 pi/q_min")
-    if model == "membrane.ripple":
-        spontaneous_curvature_term(c, 1 / qmin, "/q_min", carried_by=model,
-                                   effect="on a flat membrane it acts as the extra tension kappa c0^2/2")
-    else:
-        spontaneous_curvature_term(c, 1 / qmin, "/q_min")
+    spontaneous_curvature_term(c, 1 / qmin, "/q_min", carried_by=model,
+                               effect="on a nearly flat membrane it acts as the extra tension kappa c0^2/2"
+                                      + ("" if model == "membrane.ripple" else "; the nonlinear run uses the exact "
+                                         "force of (kappa/2)(2H - c0)^2"))
     if "eta_s" in p:
         r = c.scale("l_SD q", "l_SD q", p["eta_s"] / eta * qmax, "", "at the largest q")
         c.term("membrane-viscosity", "dropped", f"l_SD q = {format_ratio(r)}, but with no tangential flow at linear order it "

@@ -50,7 +50,8 @@ class MongeParams:
     """Parameters of the periodic Monge membrane (SI or any consistent units).
 
     kappa : bending modulus (energy); gamma : tension (energy/area); eta : solvent viscosity;
-    lx, ly : box size; nx, ny : grid points (even).
+    lx, ly : box size; nx, ny : grid points (even); c0 : spontaneous curvature (1/length) of the
+    energy (kappa/2)(2H - c0)^2 (0: the review's Helfrich energy).
     """
 
     kappa: float
@@ -60,6 +61,7 @@ class MongeParams:
     ly: float = 2 * np.pi
     nx: int = 32
     ny: int = 32
+    c0: float = 0.0
 
     def __post_init__(self):
         for name in ("kappa", "eta", "lx", "ly"):
@@ -68,6 +70,8 @@ class MongeParams:
                 raise SymgeomError(f"MongeParams.{name} must be positive and finite, got {v!r}")
         if not np.isfinite(self.gamma) or self.gamma < 0:
             raise SymgeomError(f"MongeParams.gamma must be >= 0 (a tension), got {self.gamma!r}")
+        if not np.isfinite(self.c0):
+            raise SymgeomError(f"MongeParams.c0 must be finite, got {self.c0!r}")
         for name in ("nx", "ny"):
             v = getattr(self, name)
             if int(v) != v or v < 4 or v % 2:
@@ -86,9 +90,22 @@ class MongeResult:
     info: dict = field(default_factory=dict)
 
 
-def _kernel():
-    from ...codegen import load
-    return load("membrane_monge")
+def _kernel(spontaneous: bool = False):
+    if not spontaneous:
+        from ...codegen import load
+        return load("membrane_monge")
+    from ...codegen.cache import KernelCache
+    from .kernels import monge_recipe
+    return KernelCache().get(monge_recipe(tension=True, spontaneous=True)).adapter()
+
+
+def _declared_inputs(function) -> frozenset:
+    """The keyword inputs a kernel function takes (a cache adapter's wrapper names them in ``inputs``)."""
+    declared = getattr(function, "inputs", None)
+    if declared is not None:
+        return frozenset(declared)
+    import inspect
+    return frozenset(inspect.signature(function).parameters)
 
 
 class MongeMembrane:
@@ -99,8 +116,16 @@ class MongeMembrane:
     params : MongeParams
     kernel : module-like, optional
         The generated Monge kernel (a ``membrane_forces`` function as in
-        ``generated/membrane_monge.py``); default ``symgeom.codegen.load("membrane_monge")``.
-        A scene plan passes a cached, reduced kernel here (e.g. without film tension).
+        ``generated/membrane_monge.py``); default ``symgeom.codegen.load("membrane_monge")``,
+        or with ``params.c0 != 0`` the spontaneous-curvature kernel
+        (:func:`symgeom.problems.flat_membrane.kernels.monge_spontaneous_spec`, built into the user
+        cache on first use).  A scene plan passes a cached, reduced kernel here (e.g. without film
+        tension).
+
+    Raises
+    ------
+    SymgeomError
+        If ``params.c0 != 0`` and the kernel has no ``c_0`` input.
     """
 
     def __init__(self, params: MongeParams, *, kernel=None):
@@ -118,14 +143,27 @@ class MongeMembrane:
         self._mobility = np.zeros_like(self.q)
         nz = self.q > 0
         self._mobility[nz] = 1.0 / (4 * p.eta * self.q[nz])
-        self._kernel = _kernel() if kernel is None else kernel
+        self._kernel = _kernel(p.c0 != 0) if kernel is None else kernel
+        self._takes_c0 = "c_0" in _declared_inputs(self._kernel.membrane_forces)
+        if p.c0 != 0 and not self._takes_c0:
+            raise SymgeomError("MongeParams.c0 != 0 needs a kernel of the spontaneous-curvature force (an input c_0; "
+                               "symgeom.problems.flat_membrane.kernels.monge_recipe(spontaneous=True)); this kernel "
+                               "has none")
 
     # ------------------------------------------------------------------ physics
+    @property
+    def effective_tension(self) -> float:
+        """gamma + kappa c0^2/2: the tension a nearly flat membrane feels (the energy density of the flat
+        state, (kappa/2) c0^2 + gamma, is a tension)."""
+        p = self.params
+        return p.gamma + p.kappa * p.c0**2 / 2
+
     def linear_rate(self, q):
-        """-(kappa q^3 + gamma q)/(4 eta): the small-amplitude relaxation rate of mode q."""
+        """-(kappa q^3 + gamma_eff q)/(4 eta): the small-amplitude relaxation rate of mode q, with
+        gamma_eff = gamma + kappa c0^2/2 (:attr:`effective_tension`)."""
         p = self.params
         q = np.asarray(q, dtype=float)
-        return -(p.kappa * q**3 + p.gamma * q) / (4 * p.eta)
+        return -(p.kappa * q**3 + self.effective_tension * q) / (4 * p.eta)
 
     def jets(self, h: np.ndarray) -> dict:
         """Spectral derivatives h_x ... h_yyyy of a periodic height field."""
@@ -145,6 +183,8 @@ class MongeMembrane:
         j = self.jets(h)
         args = {k: j[k] for k in ("h_x", "h_y", "h_xx", "h_xy", "h_yy", "h_xxx", "h_xxy", "h_xyy", "h_yyy",
                                   "h_xxxx", "h_xxxy", "h_xxyy", "h_xyyy", "h_yyyy")}
+        if self._takes_c0:
+            args["c_0"] = self.params.c0
         return self._kernel.membrane_forces(**args, kappa=self.params.kappa, gamma=self.params.gamma)
 
     def normal_force(self, h: np.ndarray) -> np.ndarray:
@@ -156,10 +196,10 @@ class MongeMembrane:
         return np.real(np.fft.ifft2(np.fft.fft2(self.normal_force(h)) * self._mobility))
 
     def energy(self, h: np.ndarray) -> float:
-        """E = int [ (kappa/2)(2H)^2 + gamma ] dS over the box (eqs. helf-can, soap film)."""
+        """E = int [ (kappa/2)(2H - c0)^2 + gamma ] dS over the box (eqs. helf-can, soap film)."""
         f = self.forces(h)
         p = self.params
-        dens = (p.kappa / 2 * (2 * f.mean_curvature) ** 2 + p.gamma) * f.sqrt_g
+        dens = (p.kappa / 2 * (2 * f.mean_curvature - p.c0) ** 2 + p.gamma) * f.sqrt_g
         return float(dens.mean() * p.lx * p.ly)
 
     # ------------------------------------------------------------------ time stepping

@@ -20,7 +20,6 @@ import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import sysconfig
 from dataclasses import replace
@@ -30,6 +29,7 @@ from types import MappingProxyType
 
 import numpy as np
 import pytest
+from installtools import IGNORE, run
 import sympy as sp
 
 from symgeom import registry
@@ -401,26 +401,16 @@ def test_example_uses_only_public_symgeom_api():
 
 
 # ------------------------------------------------------------------------------------------ slow
-_IGNORE = shutil.ignore_patterns(".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".pytest_cache",
-                                 ".hypothesis", "out", ".ipynb_checkpoints")
-
-
-def _run(cmd, *, cwd, env=None, timeout=900, check=True):
-    res = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
-    if check and res.returncode != 0:
-        raise AssertionError(f"{' '.join(map(str, cmd))} exited {res.returncode}\nstdout:\n{res.stdout[-3000:]}\n"
-                             f"stderr:\n{res.stderr[-3000:]}")
-    return res
 
 
 @pytest.mark.slow
 def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into_the_cache(tmp_path):
     src = tmp_path / "src"                       # a copy of the checkout: builds leave nothing in the tree
-    shutil.copytree(ROOT, src, ignore=_IGNORE)
+    shutil.copytree(ROOT, src, ignore=IGNORE)
     venv = tmp_path / "venv"
-    _run([sys.executable, "-m", "venv", venv], cwd=tmp_path)
+    run([sys.executable, "-m", "venv", venv], cwd=tmp_path)
     py = venv / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
-    site = Path(_run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+    site = Path(run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                      cwd=tmp_path).stdout.strip()).resolve()
     ours = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
     (site / "_symgeom_test_deps.pth").write_text("".join(f"{p}\n" for p in sorted(ours)), encoding="utf-8")
@@ -428,12 +418,12 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
     # setuptools, if any, may be older), then installed into the venv as a user installs them
     dist = tmp_path / "dist"
     for project in (src, src / "examples" / "euler_buckling"):
-        _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q", "-w", dist,
+        run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q", "-w", dist,
               project], cwd=tmp_path)
     (core,), (plugin,) = dist.glob("symgeom-*.whl"), dist.glob("symgeom_euler_buckling-*.whl")
     pip = [py, "-m", "pip", "install", "--no-index", "-q"]
-    _run(pip + ["--no-deps", core], cwd=tmp_path)
-    _run(pip + [plugin], cwd=tmp_path)           # its dependencies (symgeom, sympy, numpy, scipy) are installed
+    run(pip + ["--no-deps", core], cwd=tmp_path)
+    run(pip + [plugin], cwd=tmp_path)           # its dependencies (symgeom, sympy, numpy, scipy) are installed
     work, cache = tmp_path / "elsewhere", tmp_path / "cache"
     work.mkdir()
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
@@ -441,11 +431,11 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
                MPLBACKEND="Agg")
     symgeom = venv / "bin" / "symgeom"
 
-    where = json.loads(_run([py, "-c", f"import json, symgeom, {PACKAGE}; print(json.dumps([symgeom.__file__, "
+    where = json.loads(run([py, "-c", f"import json, symgeom, {PACKAGE}; print(json.dumps([symgeom.__file__, "
                                        f"{PACKAGE}.__file__]))"], cwd=work, env=env).stdout)
     assert all(Path(f).resolve().is_relative_to(site) for f in where), where     # installed, not the checkout
 
-    listing = json.loads(_run([symgeom, "problems", "list", "--json"], cwd=work, env=env).stdout)
+    listing = json.loads(run([symgeom, "problems", "list", "--json"], cwd=work, env=env).stdout)
     assert listing["failures"] == []
     (entry,) = [p for p in listing["problems"] if p["id"] == "euler_buckling"]
     assert entry["package"] == PACKAGE and entry["rows"] == ROW_IDS
@@ -457,7 +447,7 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
         return {p: p.stat().st_mtime_ns for p in site.rglob("*") if "__pycache__" not in p.parts}
 
     before = tree()
-    res = _run([symgeom, "reproduce", "--only", "euler_buckling"], cwd=work, env=env)
+    res = run([symgeom, "reproduce", "--only", "euler_buckling"], cwd=work, env=env)
     rows = {line.split()[0]: line.split() for line in res.stdout.splitlines() if line.startswith("euler_buckling.")}
     assert sorted(rows) == sorted(ROW_IDS), res.stdout
     assert all("agrees" in cells for cells in rows.values()), res.stdout
@@ -467,7 +457,7 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
     (kernel,) = cache.glob("euler_buckling_*.py")
     stamp = kernel.stat().st_mtime_ns
 
-    res = _run([symgeom, "reproduce", "--only", "euler_buckling", "--json"], cwd=work, env=env)
+    res = run([symgeom, "reproduce", "--only", "euler_buckling", "--json"], cwd=work, env=env)
     results = json.loads(res.stdout)["results"]
     assert [r["id"] for r in results] == ROW_IDS and {r["status"] for r in results} == {"agrees"}
     assert all(r["rel_diff"] < 1e-12 for r in results[:3])
@@ -476,7 +466,7 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
 
     # the example's scene: planned and run by the installed symgeom, the kernel from the same cache
     column = src / "examples" / "euler_buckling" / "scenes" / "column.toml"
-    res = _run([symgeom, "scene", "plan", column], cwd=work, env=env)
+    res = run([symgeom, "scene", "plan", column], cwd=work, env=env)
     assert f"model: {MODEL}" in res.stdout and "P_E" in res.stdout and "WARNING" not in res.stdout, res.stdout
     text = column.read_text(encoding="utf-8")
     A, L, P = 2.2e-23, 1e-5, 1e-12                                             # the column's values, SI
@@ -490,7 +480,7 @@ def test_installed_plugin_is_listed_reproduced_runs_its_scene_and_generates_into
         variants[ends] = (path, p_c)
     for ends, (path, p_c) in variants.items():
         out = tmp_path / "results" / ends
-        res = _run([symgeom, "scene", "run", path, "--out", out], cwd=work, env=env)
+        res = run([symgeom, "scene", "run", path, "--out", out], cwd=work, env=env)
         assert f"model {MODEL}" in res.stdout and res.stderr == "", res.stderr
         record = json.loads((out / "result.json").read_text(encoding="utf-8"))
         summary = record["summary"]

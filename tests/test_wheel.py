@@ -9,27 +9,16 @@ at this environment's site-packages.
 import json
 import os
 import shutil
-import subprocess
 import sys
 import sysconfig
 import zipfile
 from pathlib import Path
 
 import pytest
+from installtools import IGNORE, run
 
 ROOT = Path(__file__).resolve().parent.parent
 GENERATED = sorted(p.name for p in (ROOT / "generated").glob("*.py"))
-#: what the wheel build must not see (the build runs on a copy of the working tree)
-_IGNORE = shutil.ignore_patterns(".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".pytest_cache",
-                                 ".hypothesis", "out", ".ipynb_checkpoints")
-
-
-def _run(cmd, *, cwd, env=None, timeout=900, check=True):
-    res = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
-    if check and res.returncode != 0:
-        raise AssertionError(f"{' '.join(map(str, cmd))} exited {res.returncode}\nstdout:\n{res.stdout[-3000:]}\n"
-                             f"stderr:\n{res.stderr[-3000:]}")
-    return res
 
 
 pytestmark = pytest.mark.slow
@@ -42,9 +31,9 @@ def build_wheel(tmp: Path) -> Path:
                          "(PEP 639 license metadata): pip install -e '.[test]' brings setuptools >= 77")
     tmp.mkdir(parents=True)
     src = tmp / "src"
-    shutil.copytree(ROOT, src, ignore=_IGNORE)
+    shutil.copytree(ROOT, src, ignore=IGNORE)
     dist = tmp / "dist"
-    _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q",
+    run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q",
           "-w", dist, src], cwd=tmp)
     (whl,) = dist.glob("symgeom-*.whl")
     return whl
@@ -54,10 +43,10 @@ def make_venv(wheel: Path, tmp: Path) -> dict:
     """A fresh venv with the wheel installed; dependencies from this environment via a .pth file."""
     tmp.mkdir(parents=True)
     env_dir = tmp / "venv"
-    _run([sys.executable, "-m", "venv", env_dir], cwd=tmp)          # its pip comes from ensurepip (offline)
+    run([sys.executable, "-m", "venv", env_dir], cwd=tmp)          # its pip comes from ensurepip (offline)
     py = env_dir / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
-    _run([py, "-m", "pip", "install", "--no-deps", "--no-index", "-q", wheel], cwd=tmp)
-    site = Path(_run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], cwd=tmp).stdout.strip())
+    run([py, "-m", "pip", "install", "--no-deps", "--no-index", "-q", wheel], cwd=tmp)
+    site = Path(run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], cwd=tmp).stdout.strip())
     ours = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
     (site / "_symgeom_test_deps.pth").write_text("".join(f"{p}\n" for p in sorted(ours)), encoding="utf-8")
     work = tmp / "elsewhere"          # the user's working directory: no checkout in sight
@@ -87,7 +76,7 @@ def check_installed_package(venv):
     code = ("import json, symgeom, symgeom.codegen as cg; m = cg.load('membrane_monge'); "
             "print(json.dumps([symgeom.__file__, m.__name__, m.__file__, str(cg.generated_dir()), "
             "cg.checkout_root() is None]))")
-    sym, name, mod, gen, no_checkout = json.loads(_run([venv["py"], "-c", code], cwd=venv["work"],
+    sym, name, mod, gen, no_checkout = json.loads(run([venv["py"], "-c", code], cwd=venv["work"],
                                                        env=venv["env"]).stdout)
     site = venv["site"].resolve()
     assert Path(sym).resolve().is_relative_to(site), sym          # the wheel, not the checkout
@@ -99,7 +88,7 @@ def check_reproduce(venv):
     from symgeom.reproduce.rows import all_rows
 
     env = dict(venv["env"], SYMGEOM_CACHE=str(venv["tmp"] / "kernels"))
-    res = _run([venv["bin"] / "symgeom", "reproduce", "--json"], cwd=venv["work"], env=env, check=False)
+    res = run([venv["bin"] / "symgeom", "reproduce", "--json"], cwd=venv["work"], env=env, check=False)
     assert res.returncode == 0, res.stderr[-3000:]
     rows = json.loads(res.stdout)["results"]
     errors = {r["id"]: r["note"] for r in rows if r["status"] == "error"}
@@ -111,24 +100,24 @@ def check_reproduce(venv):
 def check_generate(venv):
     site, env = venv["site"], venv["env"]
     symgeom = venv["bin"] / "symgeom"
-    res = _run([symgeom, "generate", "--check"], cwd=venv["work"], env=env)
+    res = run([symgeom, "generate", "--check"], cwd=venv["work"], env=env)
     assert f"{len(GENERATED)} files fresh in {site.resolve() / 'symgeom' / 'generated'}" in res.stdout
 
     def tree():
         return {p: p.stat().st_mtime_ns for p in site.rglob("*") if "__pycache__" not in p.parts}
 
     before = tree()
-    res = _run([symgeom, "generate"], cwd=venv["work"], env=env)
+    res = run([symgeom, "generate"], cwd=venv["work"], env=env)
     cache = venv["tmp"] / "xdg" / "symgeom" / "generated"                 # platformdirs, $XDG_CACHE_HOME
     assert sorted(p.name for p in cache.glob("*.py")) == GENERATED
     for n in GENERATED:
         assert (cache / n).read_text(encoding="utf-8") == (site / "symgeom" / "generated" / n).read_text(encoding="utf-8")
     assert str(cache) in res.stdout and "user cache" in res.stdout
-    res = _run([symgeom, "generate", "--only", "tube", "--out", site / "symgeom" / "generated"], cwd=venv["work"],
+    res = run([symgeom, "generate", "--only", "tube", "--out", site / "symgeom" / "generated"], cwd=venv["work"],
                env=env, check=False)
     assert res.returncode == 2 and "refusing to write" in res.stderr
     assert tree() == before                                             # site-packages untouched
-    res = _run([symgeom, "generate", "--only", "tube"], cwd=venv["work"], env=dict(env, SYMGEOM_CACHE=str(venv["tmp"] / "c2")))
+    res = run([symgeom, "generate", "--only", "tube"], cwd=venv["work"], env=dict(env, SYMGEOM_CACHE=str(venv["tmp"] / "c2")))
     assert (venv["tmp"] / "c2" / "tube.py").is_file()
 
 

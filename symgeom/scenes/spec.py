@@ -232,9 +232,6 @@ def _resolve(obj: str, exprs: Mapping, fixed: Mapping, where: Mapping, terms=())
                     val = float(fn({i: env[i][0] for i in inputs}))
                 except (ValueError, ZeroDivisionError, OverflowError) as err:
                     raise SceneError(f"{k}: cannot derive {formula} ({err})") from None
-                if k in ("zeta_perp", "zeta_par") and not env["L"][0] > env["a"][0]:
-                    raise SceneError(f"geometry.a: radius {env['a'][0]:g} m is not smaller than L = {env['L'][0]:g} m "
-                                     f"(a slender filament needs a << L)")
                 _check_sign(obj, k, val, f"derived ({formula}): ")
                 env[k] = (val, spec[k][0])
                 derived[k] = formula

@@ -181,6 +181,14 @@ def analyse_filament(c: PlanContext) -> str:
     return model
 
 
+def slender_log(p) -> float:
+    """ln(L/a) of the RFT drag coefficients (eqs. zperpasymp, zparasymp); a ValueError unless a < L."""
+    if not p["L"] > p["a"]:
+        raise ValueError(f"geometry.a: radius {p['a']:g} m is not smaller than L = {p['L']:g} m (a slender filament "
+                         "needs a << L)")
+    return math.log(p["L"] / p["a"])
+
+
 FILAMENT = SceneObject(
     "filament",
     parameters={
@@ -210,8 +218,8 @@ FILAMENT = SceneObject(
     base_states=("straight",),
     energy_terms=("bend", "twist", "stretching"),
     derived={
-        "zeta_perp": (("eta", "L", "a"), "4*pi*eta/log(L/a)", lambda p: 4 * math.pi * p["eta"] / math.log(p["L"] / p["a"])),
-        "zeta_par": (("eta", "L", "a"), "2*pi*eta/log(L/a)", lambda p: 2 * math.pi * p["eta"] / math.log(p["L"] / p["a"])),
+        "zeta_perp": (("eta", "L", "a"), "4*pi*eta/log(L/a)", lambda p: 4 * math.pi * p["eta"] / slender_log(p)),
+        "zeta_par": (("eta", "L", "a"), "2*pi*eta/log(L/a)", lambda p: 2 * math.pi * p["eta"] / slender_log(p)),
         "zeta_r": (("eta", "a"), "4*pi*eta*a**2", lambda p: 4 * math.pi * p["eta"] * p["a"] ** 2),
     },
 )

@@ -16,12 +16,16 @@ runtime
     The shared runtime of the generated modules, ``symgeom.generated.runtime``.
 filament_rft
     Resistive-force-theory filament equations (generated from symgeom's rod mechanics).
+filament_sbt
+    Local slender-body theory of a filament (generated from symgeom's Stokeslet line integrals).
 membrane_axisymmetric
     Membrane forces and curvatures on a surface of revolution r = (rho(z) cos phi, rho(z) sin phi, z) (generated from symgeom's geometry).
 membrane_monge
     Membrane forces and curvatures on a Monge patch z = h(x, y) (generated from symgeom's geometry).
 tube
     Pearling and buckling of a tubular polymersome: dynamical factor and growth rate (generated from symgeom's Stokes solution and linearization).
+vesicle
+    Quasi-spherical vesicle: mode stiffness, equipartition spectrum and relaxation rate (generated from symgeom's sphere linearization and Stokes solution).
 """
 
-__all__ = ["runtime", "filament_rft", "membrane_axisymmetric", "membrane_monge", "tube", ]
+__all__ = ["runtime", "filament_rft", "filament_sbt", "membrane_axisymmetric", "membrane_monge", "tube", "vesicle", ]

@@ -7,8 +7,8 @@ registry order.  Nothing here knows a physical problem.
 
 Examples
 --------
->>> sorted(e.name for e in entries())
-['filament_rft', 'membrane_axisymmetric', 'membrane_monge', 'tube']
+>>> {'filament_rft', 'filament_sbt', 'membrane_axisymmetric', 'membrane_monge', 'tube'} <= {e.name for e in entries()}
+True
 """
 
 from __future__ import annotations

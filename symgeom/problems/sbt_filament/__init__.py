@@ -1,0 +1,18 @@
+"""Slender-body theory for inextensible elastic filaments: nonlocal hydrodynamics beyond RFT (Sec. III D).
+
+The local part of SBT is derived from the Stokeslet line integral (:mod:`.derivation`) and
+generated into ``filament_sbt`` (:mod:`.kernels`); the nonlocal integral is evaluated by a
+spectrally accurate product-integration quadrature on the Chebyshev grid (:mod:`.quadrature`);
+the mobility of one or several filaments is :mod:`.mobility`, the elastic filament
+:mod:`.solver` (the RFT rod's grid, ends and tension constraint, stiff terms implicit).  Rigid
+spheroids are checked against Chwang & Wu's exact resistances (:mod:`.spheroid`, rows
+``sbt.spheroid.*``).
+"""
+
+from ...registry import Kernel, Problem
+from .kernels import sbt_spec
+from .rows import ROWS
+
+PROBLEM = Problem(id="sbt_filament", title="slender-body theory of inextensible elastic filaments", order=25,
+                  reference="Sec. III D; Keller & Rubinow 1976, Johnson 1980, Tornberg & Shelley 2004",
+                  rows=ROWS, kernels=(Kernel("filament_sbt", sbt_spec, shipped=True),))

@@ -1,0 +1,376 @@
+"""An inextensible elastic filament in slender-body theory (Tornberg & Shelley 2004's formulation).
+
+The filament is the RFT rod's (:class:`~symgeom.problems.rft_filament.chebyshev_rod.ChebyshevRod`):
+Chebyshev points on [0, L], r = cubic + Q^4 u with u = r'''', the same ends (free, clamped,
+hinged, a motor rate at a clamped end, a prescribed end motion) and the same boundary rows.  The
+force per length it exerts on the fluid is the generated elastic force of the RFT kernel
+(``filament_rft.elastic_force``: f = F', F = -A r''' + C Omega_3 r' x r'' + Lambda r') plus an
+external force density (gravity), and the velocity is
+
+    d_t r = M[r] f + u_flow,
+
+with M the slender-body mobility of :mod:`.mobility` (local operator generated, nonlocal
+integral by the spectral quadrature of :mod:`.quadrature`), a dense 3n x 3n matrix.
+
+Tension, as in the RFT solver: an explicit tension from the inextensibility condition
+r'.d_s(d_t r) = 0 at the current state (for SBT a dense n x n linear system instead of RFT's
+second-order ODE: the interior rows t.D(M (f_0 + B Lambda)) = 0, Lambda = 0 at a free end and
+t.v = t.V_end at a clamped or hinged end), plus an implicit increment dLambda, solved together
+with the new shape, that enforces |r'_new| = 1 at the interior points by Newton iterations (the
+end points are corrected by the RFT rod's projection).
+
+Time stepping: SBDF1-3 of :mod:`symgeom.numerics.timestepping` with the stiff terms implicit
+and their coefficients frozen and extrapolated: the bending force -A r'''' and the twist-bend
+force C (Omega_3 r' x r'')' (in r''' and r'') through the full frozen mobility M (local and
+nonlocal), the tension increment, and the twist diffusion C Omega_3''/zeta_r (twist equation
+d_t Omega_3 = C Omega_3''/zeta_r + r' x r'' . d_s(d_t r), eq. twisteqn, with the feedback
+explicit; zeta_r = 4 pi mu a^2).  Without the nonlocal part (``SBTParams(nonlocal_part=False)``)
+this is the RFT filament with the generated local drag coefficients (:meth:`SBTParams.rft_params`).
+
+Not supported with SBT (refused with an error): sliding ends; a background flow with the twist
+equation on (the flow's spin on the twist is RFT's only).
+
+Examples
+--------
+>>> from symgeom.problems.rft_filament.rodgrid import straight_state
+>>> p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=12)
+>>> rod = SBTFilament(p, base=End("free"), tip=End("free"), gravity=(1.0, 0.0, 0.0))
+>>> res = rod.solve(straight_state(p.rft_params()), None, 0.01, 0.005)
+>>> bool(res.r[-1, 0].mean() > 0), res.nsteps
+(True, 2)
+"""
+
+from __future__ import annotations
+
+from typing import Callable, NamedTuple
+
+import numpy as np
+
+from ...errors import DynamicsError, SymgeomError
+from ...numerics.timestepping import (CheckpointOptions, ImexStage, StepperOptions, TextProgress, make_integrator,
+                                     uniform_steps)
+from ..rft_filament.chebyshev_rod import ChebyshevRod, jet_vector
+from ..rft_filament.flows import flow_at
+from ..rft_filament.rodends import End
+from ..rft_filament.solver import FilamentResult
+from .mobility import SBTParams, self_mobility
+
+__all__ = ["SBTFilament", "SBTParams", "End", "Frozen", "SBTStage"]
+
+_BLOW_UP_SPEED_ERROR = 0.1
+_JETS = [f"{c}_{'s' * k}" for c in "xyz" for k in range(1, 5)]
+
+
+class Frozen(NamedTuple):
+    """The implicit operators frozen at a state (extrapolated by the SBDF scheme)."""
+
+    mobility: np.ndarray        # M (3n, 3n)
+    twist_r3: np.ndarray        # d f / d r''' of the twist-bend force (3, 3, n)
+    twist_r2: np.ndarray        # d f / d r'' (3, 3, n)
+    tension: np.ndarray         # G = M B: d v / d Lambda (3n, n)
+    tangent: np.ndarray         # r' (3, n)
+
+
+class SBTStage(NamedTuple):
+    """Everything explicit at one state."""
+
+    shape_rate: np.ndarray
+    twist_rate: np.ndarray | None
+    frozen: Frozen
+    tension: np.ndarray
+    velocity: np.ndarray
+    force: np.ndarray           # force per length on the fluid (3, n), with the external force
+
+
+def _rft_kernel():
+    from ...codegen import load
+    return load("filament_rft")
+
+
+class SBTFilament(ChebyshevRod):
+    """An elastic filament in slender-body theory (module docstring).
+
+    Parameters
+    ----------
+    params : SBTParams
+    base, tip : End
+        As for the RFT filament (no ``slide``).
+    flow : callable, optional
+        Background flow ``flow(x) -> u`` (e.g. :class:`~symgeom.problems.rft_filament.flows.LinearFlow`).
+    gravity : 3-vector, optional
+        External force per length on the filament (buoyancy-corrected weight), uniform.
+    twist : bool
+        Evolve Omega_3 (True) or keep its initial profile.
+    background : callable, optional
+        ``background(positions) -> (3, n)`` extra velocity (the flow of other filaments, set by a
+        suspension).
+    """
+
+    def __init__(self, params: SBTParams, *, base: End = End("clamped"), tip: End = End("free"),
+                 flow: Callable | None = None, gravity=None, twist: bool = True, background: Callable | None = None):
+        if not isinstance(params, SBTParams):
+            raise SymgeomError(f"SBTFilament needs SBTParams, got {type(params).__name__}")
+        for end in (base, tip):
+            if end.slide is not None:
+                raise SymgeomError("SBTFilament: sliding ends are not supported with slender-body theory (use the "
+                                   "RFT filament)")
+        if flow is not None and twist and params.C > 0:
+            raise SymgeomError("SBTFilament: a background flow with the twist equation on is not supported (pass "
+                               "twist=False or C = 0)")
+        super().__init__(params.rft_params(), base=base, tip=tip)
+        self.sbt = params
+        self.flow = flow
+        self.background = background
+        self.twist = bool(twist)
+        g = np.zeros(3) if gravity is None else np.asarray(gravity, dtype=float)
+        if g.shape != (3,) or not np.all(np.isfinite(g)):
+            raise SymgeomError(f"gravity must be a finite 3-vector (force per length), got {gravity!r}")
+        self.gravity = g
+        self._kernel = _rft_kernel()
+        self.zeta_r = self.params.zeta_r
+
+    # ------------------------------------------------------------------ explicit parts
+    def _force_linearisation(self, jets, twist, twist_s):
+        """f = f_0 + b_L Lambda + b_Ls Lambda' (each (3, n)) and the twist-bend derivatives d f/d r''',
+        d f/d r'' (3, 3, n) from the generated elastic force (linear in each; differences are exact)."""
+        p = self.sbt
+        n = p.n
+        implicit_twist = p.C > 0 and bool(np.any(twist))
+        cases = 10 if implicit_twist else 3
+        args = {k: np.repeat(jets[k][None], cases, axis=0) for k in _JETS}
+        lam = np.zeros((cases, n))
+        lam_s = np.zeros((cases, n))
+        lam[1] = 1.0
+        lam_s[2] = 1.0
+        A = np.full((cases, 1), p.A)
+        if implicit_twist:                         # cases 3..9: the pure twist force at unit r''' / r'' components
+            A[3:] = 0.0
+            for c in "xyz":
+                for o in ("ss", "sss", "ssss"):
+                    args[f"{c}_{o}"][3:] = 0.0
+            for j, c in enumerate("xyz"):
+                args[f"{c}_sss"][3 + j] = 1.0
+                args[f"{c}_ss"][6 + j] = 1.0
+        F = np.array(self._kernel.elastic_force(**args, Omega3=np.repeat(twist[None], cases, 0),
+                                                Omega3_s=np.repeat(twist_s[None], cases, 0), Lambda=lam, Lambda_s=lam_s,
+                                                A=A, C=p.C)) * np.ones((1, cases, n))
+        f0 = F[:, 0]
+        if implicit_twist:
+            r3 = np.stack([F[:, 3 + j] - F[:, 9] for j in range(3)], axis=1)
+            r2 = np.stack([F[:, 6 + j] - F[:, 9] for j in range(3)], axis=1)
+        else:
+            r3 = r2 = np.zeros((3, 3, n))
+        return f0, F[:, 1] - f0, F[:, 2] - f0, r3, r2
+
+    def _end_velocity(self, end, t, position):
+        v = np.zeros(3) if end.velocity is None else np.asarray(end.velocity(t), dtype=float)
+        return v
+
+    def explicit_stage(self, rep, twist, t: float = 0.0, dt: float | None = None) -> SBTStage:
+        """Velocity, tension and the frozen implicit operators at a state (values or representation)."""
+        p = self.sbt
+        n = p.n
+        if not isinstance(rep, tuple):
+            rep = self.represent(np.asarray(rep, dtype=float))
+        twist = np.asarray(twist, dtype=float)
+        jets = self.jets_rep(rep)
+        X = self.values(rep)
+        T = jet_vector(jets, 1)
+        D1 = self.D[1]
+        M = self_mobility(X, T, self.s, p)
+        twist_s = D1 @ twist
+        f0, bL, bLs, r3, r2 = self._force_linearisation(jets, twist, twist_s)
+        f0 = f0 + self.gravity[:, None]
+        B = np.concatenate([bL[c][:, None] * np.eye(n) + bLs[c][:, None] * D1 for c in range(3)], axis=0)   # (3n, n)
+        G = M @ B
+        v0 = (M @ f0.ravel()).reshape(3, n)
+        if self.flow is not None:
+            v0 = v0 + flow_at(self.flow, X)
+        if self.background is not None:
+            v0 = v0 + np.asarray(self.background(X), dtype=float)
+        # tension: t . d_s v = 0 inside (with a penalty when dt is given), end conditions at the ends
+        Gs = G.reshape(3, n, n)
+        rows = np.einsum("cj,jk,ckl->jl", T, D1, Gs)
+        rhs = -np.einsum("cj,jk,ck->j", T, D1, v0)
+        if dt and p.penalty:
+            rhs = rhs + (p.penalty / dt) * (1.0 - np.sum(T * T, axis=0)) / 2
+        for end, i in ((self.base, 0), (self.tip, n - 1)):
+            if end.kind == "free":
+                rows[i] = 0.0
+                rows[i, i], rhs[i] = 1.0, 0.0
+            else:
+                ti = T[:, i]
+                rows[i] = ti @ Gs[:, i, :]
+                rhs[i] = ti @ (self._end_velocity(end, t, X[:, i]) - v0[:, i])
+        tension = np.linalg.solve(rows, rhs)
+        v = v0 + (G @ tension).reshape(3, n)
+        force = f0 + bL * tension + bLs * (D1 @ tension)
+        r4, r3v, r2v = jet_vector(jets, 4), jet_vector(jets, 3), jet_vector(jets, 2)
+        implicit_force = -p.A * r4 + np.einsum("ikn,kn->in", r3, r3v) + np.einsum("ikn,kn->in", r2, r2v)
+        shape_rate = v - (M @ implicit_force.ravel()).reshape(3, n)
+        twist_rate = None
+        if self.twist:
+            binormal = np.cross(T.T, r2v.T).T
+            twist_rate = np.sum(binormal * (v @ D1.T), axis=0)
+        return SBTStage(shape_rate, twist_rate, Frozen(M, r3, r2, G, T), tension, v, force)
+
+    def velocity(self, r, Omega3=None, t: float = 0.0):
+        """(d_t r, Lambda) at a state (values (3, n) or representation)."""
+        twist = np.zeros(self.sbt.n) if Omega3 is None else np.asarray(Omega3, dtype=float)
+        stage = self.explicit_stage(r, twist, t)
+        return stage.velocity, stage.tension
+
+    # ------------------------------------------------------------------ implicit solve
+    def implicit_solve(self, frozen: Frozen, shift: float, shape_rhs, t_new: float, implicit_tension: bool = True):
+        """(c, u) of shift r - M (-A r'''' + E3 r''' + E2 r'') - G dLambda = shape_rhs with the boundary
+        rows and, with ``implicit_tension``, |r'_new| = 1 inside (Newton on t* r'_new = (1 + |t*|^2)/2),
+        dLambda = 0 at a free end and t.(G dLambda) = 0 at a clamped or hinged end."""
+        p = self.sbt
+        n = p.n
+        m = n + 4
+        R = self._jet_maps
+        M = frozen.mobility
+        Fx = np.zeros((3 * n, 3 * m))
+        for a in range(3):
+            Fx[a * n:(a + 1) * n, a * m:(a + 1) * m] -= p.A * R[4]
+            for b in range(3):
+                if np.any(frozen.twist_r3[a, b]) or np.any(frozen.twist_r2[a, b]):
+                    Fx[a * n:(a + 1) * n, b * m:(b + 1) * m] += (frozen.twist_r3[a, b][:, None] * R[3]
+                                                                 + frozen.twist_r2[a, b][:, None] * R[2])
+        top = -M @ Fx
+        for a in range(3):
+            top[a * n:(a + 1) * n, a * m:(a + 1) * m] += shift * R[0]
+        shape_matrix = np.concatenate([top, self._boundary_matrix], axis=0)
+        rhs_rows = np.concatenate([np.asarray(shape_rhs).ravel(), self._boundary_values(t_new)])
+        if not implicit_tension:
+            cu = np.linalg.solve(shape_matrix, rhs_rows).reshape(3, m)
+            return cu[:, :4].copy(), cu[:, 4:].copy()
+        by_tension = np.concatenate([-frozen.tension, np.zeros((12, n))], axis=0)
+        solved = np.linalg.solve(shape_matrix, np.concatenate([rhs_rows[:, None], by_tension], axis=1))
+        particular, response = solved[:, 0], solved[:, 1:]
+        schur = np.zeros((n, n))
+        schur_rhs = np.zeros(n)
+        Gs = frozen.tension.reshape(3, n, n)
+        for end, i in ((self.base, 0), (self.tip, n - 1)):
+            if end.kind == "free":
+                schur[i, i] = 1.0
+            else:
+                schur[i] = frozen.tangent[:, i] @ Gs[:, i, :]
+        inner = np.arange(1, n - 1)
+        R1 = R[1][inner]
+        tangent = frozen.tangent
+        previous = np.inf
+        for _ in range(8):
+            Cr = np.concatenate([tangent[c, inner, None] * R1 for c in range(3)], axis=1)
+            schur[inner] = -Cr @ response
+            schur_rhs[inner] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ particular
+            y = np.linalg.solve(schur, schur_rhs)
+            cu = (particular - response @ y).reshape(3, m)
+            Tn = cu @ R[1].T
+            g = float(np.max(np.abs(0.5 * (np.sum(Tn[:, inner] ** 2, axis=0) - 1.0))))
+            tangent = Tn
+            if g <= 1e-14 or (g <= 1e-12 and g > 0.25 * previous):
+                break
+            previous = g
+        return cu[:, :4].copy(), cu[:, 4:].copy()
+
+    def twist_solve(self, shift: float, twist_rhs):
+        """Omega_3 of (shift - (C/zeta_r) d_s^2) Omega_3 = rhs with Omega_3' = zeta_r omega/C at a
+        clamped end and Omega_3 = 0 at a free or hinged one."""
+        p = self.sbt
+        n = p.n
+        Mx = shift * np.eye(n) - (p.C / self.zeta_r) * self.D[2]
+        b = np.array(twist_rhs, dtype=float)
+        for end, i in ((self.base, 0), (self.tip, n - 1)):
+            if end.kind == "clamped" and p.C > 0:
+                Mx[i], b[i] = self.D[1][i], self.zeta_r * end.omega / p.C
+            else:
+                Mx[i] = 0.0
+                Mx[i, i], b[i] = 1.0, 0.0
+        return np.linalg.solve(Mx, b)
+
+    # ------------------------------------------------------------------ time stepping
+    def solve(self, r0, Omega0, t_end: float, dt: float, *, save_every: int = 1, order: int = 2,
+              implicit_tension: bool = True, progress: bool | Callable = False, checkpoint: str | None = None,
+              start_substeps: int | None = None) -> FilamentResult:
+        """Integrate from (r0, Omega0) to t_end with step dt by SBDF of ``order`` (module docstring).
+
+        Raises :class:`~symgeom.errors.DynamicsError` on a non-finite state, a blow-up (|r'| off by
+        more than 10 %) or a failed solve, naming the time and the step, with the last good state in
+        ``err.state`` (and written to ``checkpoint`` if given).
+        """
+        p = self.sbt
+        r = np.array(r0, dtype=float)
+        if r.shape != (3, p.n):
+            raise DynamicsError(f"r0 has shape {r.shape}, expected (3, n) = (3, {p.n})")
+        Om = np.zeros(p.n) if Omega0 is None else np.array(Omega0, dtype=float)
+        if Om.shape != (p.n,) or not (np.all(np.isfinite(r)) and np.all(np.isfinite(Om))):
+            raise DynamicsError("the initial state has the wrong shape or non-finite values")
+        if order not in (1, 2, 3):
+            raise DynamicsError(f"order must be 1, 2 or 3, got {order!r}")
+        nsteps, dt = uniform_steps(t_end, dt, at_least_one=True)
+        self.resolve_ends(r)
+        rep = self.represent(r)
+        if implicit_tension:
+            try:
+                rep, _ = self.project(rep)
+            except DynamicsError:
+                rep, _ = self.project(rep, t=0.0)
+        initial_length = self.length(rep)
+        ts, rs, Os, ds, ls = [0.0], [self.values(rep)], [Om.copy()], [self.speed_error(rep)], [0.0]
+
+        def record(snap):
+            rep_, Om_ = snap.state
+            ts.append(snap.t)
+            rs.append(self.values(rep_))
+            Os.append(np.array(Om_, dtype=float))
+            ds.append(self.speed_error(rep_))
+            ls.append(self.length(rep_) / initial_length - 1.0)
+
+        def save(snap, msg):
+            rep_, Om_ = snap.state
+            FilamentResult(np.array([snap.t]), self.values(rep_)[None], np.asarray(Om_)[None],
+                           np.array([self.speed_error(rep_)]), self.s, self.params, snap.step, False, msg).save(checkpoint)
+            return f"written to {checkpoint}.npz"
+
+        run = make_integrator(
+            f"sbdf{order}", _SBTSplitting(self, implicit_tension), (rep, Om), dt=dt,
+            options=StepperOptions(start_substeps=start_substeps,
+                                   checkpoints=(CheckpointOptions(every=save_every, final=True, write=record),),
+                                   label="the SBT filament run"),
+            progress=TextProgress() if progress is True else (progress or None),
+            check=self._blow_up,
+            failure_state=lambda snap: (self.values(snap.state[0]), np.array(snap.state[1]), snap.t),
+            on_failure=save if checkpoint else None)
+        run.run(nsteps)
+        return FilamentResult(np.array(ts), np.array(rs), np.array(Os), np.array(ds), self.s, self.params, nsteps,
+                              length_change=np.array(ls))
+
+    def _blow_up(self, state) -> str | None:
+        error = self.speed_error(state[0])
+        if error > _BLOW_UP_SPEED_ERROR:
+            return f"blew up (max | |r'| - 1 | = {error:.2g} > {_BLOW_UP_SPEED_ERROR}; reduce dt)"
+        return None
+
+
+class _SBTSplitting:
+    """The SBT filament as an IMEX splitting: state ((c, u), Omega_3)."""
+
+    def __init__(self, rod: SBTFilament, implicit_tension: bool):
+        self.rod = rod
+        self.implicit_tension = implicit_tension
+
+    def evaluate(self, state, t, h):
+        rep, twist = state
+        stage = self.rod.explicit_stage(rep, twist, t, None if self.implicit_tension else h)
+        return ImexStage(state, values=(self.rod.values(rep), twist), explicit=(stage.shape_rate, stage.twist_rate),
+                         frozen=stage.frozen)
+
+    def solve_implicit(self, shift, rhs, frozen, t_new, newest):
+        rod = self.rod
+        shape_rhs, twist_rhs = rhs
+        c, u = rod.implicit_solve(frozen, shift, shape_rhs, t_new, self.implicit_tension)
+        if self.implicit_tension and np.all(np.isfinite(u)) and 1e-10 < rod.speed_error((c, u)) < 1e-3:
+            (c, u), _ = rod.project((c, u), strict=False)
+        twist = newest[1] if twist_rhs is None else rod.twist_solve(shift, twist_rhs)
+        return (c, u), twist

@@ -131,3 +131,27 @@ def test_bad_input_is_refused_with_a_clear_error():
     folded[0] = np.abs(rod.s - 0.5)
     with pytest.raises(DynamicsError, match="crosses itself"):
         rod.velocity(folded)
+
+
+def test_twirling_with_the_twist_coupled_implicitly_is_the_rft_run_without_the_nonlocal_part():
+    """A motor-driven rod at 1.05 omega_c (RFT units zeta_perp = zeta_r = A = C = L = 1): shape and twist
+    solved together as in the RFT solver; without K the two solvers follow the same trajectory."""
+    from symgeom.problems.rft_filament.solver import beam_mode
+    c = 2 * math.log(100.0)
+    p = SBTParams(A=1.0, C=1.0, mu=(c + 1) / (8 * math.pi), radius=0.01, n=16, zeta_r=1.0, nonlocal_part=False)
+    W = 1.05 * 8.8651
+    assert abs(p.rft_params().zeta_perp - 1.0) < 1e-12
+    gaps = []
+    for dt in (2e-3, 1e-3):
+        rod = SBTFilament(p, base=End("clamped", omega=W), tip=End("free"))
+        ref = Filament(p.rft_params(), base=End("clamped", omega=W), tip=End("free"))
+        phi, _ = beam_mode("clamped-free", rod.s, 1.0)
+        r0 = straight_state(p.rft_params())
+        r0[0] = 1e-2 * phi
+        Om0 = W * (rod.s - 1.0)
+        a = rod.solve(r0, Om0, 0.2, dt, order=3)
+        b = ref.solve(r0, Om0, 0.2, dt, order=3)
+        gaps.append(max(np.max(np.abs(a.r[-1] - b.r[-1])), np.max(np.abs(a.Omega3[-1] - b.Omega3[-1])) / W))
+    # the explicit tensions differ (dense solve vs RFT's ODE), so the runs agree to the time error,
+    # which shrinks faster than dt^2 between them: the same limit
+    assert gaps[1] < 3e-5 and gaps[1] < gaps[0] / 4, gaps

@@ -51,7 +51,8 @@ class SBTParams:
 
     A, C : bend and twist moduli; mu : viscosity; radius : the largest radius a of the spheroidal
     profile; L : length; n : Chebyshev points; nonlocal : False drops K (the local theory, exactly
-    RFT with :meth:`drag_coefficients`); penalty as in FilamentParams.
+    RFT with :meth:`drag_coefficients`); penalty as in FilamentParams; zeta_r : rotational drag per
+    length, default 4 pi mu a^2 (generated ``rotational_drag``), given to compare with an RFT run.
 
     Examples
     --------
@@ -69,6 +70,7 @@ class SBTParams:
     n: int = 24
     nonlocal_part: bool = True
     penalty: float = 1.0
+    zeta_r: float | None = None
 
     def __post_init__(self):
         for name in ("A", "mu", "radius", "L"):
@@ -82,6 +84,8 @@ class SBTParams:
                                f"(a slender filament)")
         if int(self.n) != self.n or self.n < 8:
             raise SymgeomError(f"SBTParams.n must be an integer >= 8, got {self.n!r}")
+        if self.zeta_r is not None and not (np.isfinite(self.zeta_r) and self.zeta_r > 0):
+            raise SymgeomError(f"SBTParams.zeta_r must be positive and finite (or None), got {self.zeta_r!r}")
 
     @property
     def aspect_ratio(self) -> float:
@@ -95,10 +99,11 @@ class SBTParams:
 
     def drag_coefficients(self) -> tuple:
         """(zeta_perp, zeta_par, zeta_r) of the local theory (generated ``drag_coefficients``,
-        ``rotational_drag`` at the largest radius)."""
+        ``rotational_drag`` at the largest radius unless ``zeta_r`` is given)."""
         k = kernel()
         zp, zl = k.drag_coefficients(log_term=self.log_term, mu=self.mu)
-        return float(zp), float(zl), float(k.rotational_drag(rho=self.radius, mu=self.mu))
+        zr = float(k.rotational_drag(rho=self.radius, mu=self.mu)) if self.zeta_r is None else float(self.zeta_r)
+        return float(zp), float(zl), zr
 
     def rft_params(self) -> FilamentParams:
         """The RFT filament SBT reduces to without its nonlocal part (same grid, moduli, ends)."""

@@ -22,9 +22,11 @@ end points are corrected by the RFT rod's projection).
 Time stepping: SBDF1-3 of :mod:`symgeom.numerics.timestepping` with the stiff terms implicit
 and their coefficients frozen and extrapolated: the bending force -A r'''' and the twist-bend
 force C (Omega_3 r' x r'')' (in r''' and r'') through the full frozen mobility M (local and
-nonlocal), the tension increment, and the twist diffusion C Omega_3''/zeta_r (twist equation
-d_t Omega_3 = C Omega_3''/zeta_r + r' x r'' . d_s(d_t r), eq. twisteqn, with the feedback
-explicit; zeta_r = 4 pi mu a^2).  Without the nonlocal part (``SBTParams(nonlocal_part=False)``)
+nonlocal), the tension increment, and -- with the twist equation on -- the twist, solved together
+with the shape as in the RFT solver: the twist force in (Omega_3, Omega_3') at frozen shape, the
+diffusion C Omega_3''/zeta_r and the feedback r' x r'' . d_s M(-A r'''' + twist force) of eq.
+twisteqn, d_t Omega_3 = C Omega_3''/zeta_r + r' x r'' . d_s(d_t r) (zeta_r = 4 pi mu a^2 unless
+given); without this coupling grid-scale twist noise destroys a whirling run.  Without the nonlocal part (``SBTParams(nonlocal_part=False)``)
 this is the RFT filament with the generated local drag coefficients (:meth:`SBTParams.rft_params`).
 
 Not supported with SBT (refused with an error): sliding ends; a background flow with the twist
@@ -69,6 +71,8 @@ class Frozen(NamedTuple):
     twist_r2: np.ndarray        # d f / d r'' (3, 3, n)
     tension: np.ndarray         # G = M B: d v / d Lambda (3n, n)
     tangent: np.ndarray         # r' (3, n)
+    twist_force: np.ndarray     # (q0, q1) (2, 3, n): the twist force C Omega_3 r' x r''' + C Omega_3' r' x r''
+    binormal: np.ndarray        # k = r' x r'' (3, n): the shape's feedback on the twist
 
 
 class SBTStage(NamedTuple):
@@ -207,12 +211,23 @@ class SBTFilament(ChebyshevRod):
         force = f0 + bL * tension + bLs * (D1 @ tension)
         r4, r3v, r2v = jet_vector(jets, 4), jet_vector(jets, 3), jet_vector(jets, 2)
         implicit_force = -p.A * r4 + np.einsum("ikn,kn->in", r3, r3v) + np.einsum("ikn,kn->in", r2, r2v)
+        binormal = np.cross(T.T, r2v.T).T
+        coupled = self.twist and p.C > 0
+        q = np.zeros((2, 3, n))
+        twist_force = np.zeros((3, n))
+        if coupled:   # the twist force in (Omega_3, Omega_3') at frozen shape, implicit with the twist equation
+            q[0] = p.C * np.cross(T.T, r3v.T).T
+            q[1] = p.C * binormal
+            twist_force = q[0] * twist + q[1] * twist_s
+            implicit_force = implicit_force + twist_force
         shape_rate = v - (M @ implicit_force.ravel()).reshape(3, n)
         twist_rate = None
         if self.twist:
-            binormal = np.cross(T.T, r2v.T).T
             twist_rate = np.sum(binormal * (v @ D1.T), axis=0)
-        return SBTStage(shape_rate, twist_rate, Frozen(M, r3, r2, G, T), tension, v, force)
+            if coupled:
+                coupled_velocity = (M @ (-p.A * r4 + twist_force).ravel()).reshape(3, n)
+                twist_rate = twist_rate - np.sum(binormal * (coupled_velocity @ D1.T), axis=0)
+        return SBTStage(shape_rate, twist_rate, Frozen(M, r3, r2, G, T, q, binormal), tension, v, force)
 
     def velocity(self, r, Omega3=None, t: float = 0.0):
         """(d_t r, Lambda) at a state (values (3, n) or representation)."""
@@ -221,73 +236,106 @@ class SBTFilament(ChebyshevRod):
         return stage.velocity, stage.tension
 
     # ------------------------------------------------------------------ implicit solve
-    def implicit_solve(self, frozen: Frozen, shift: float, shape_rhs, t_new: float, implicit_tension: bool = True):
-        """(c, u) of shift r - M (-A r'''' + E3 r''' + E2 r'') - G dLambda = shape_rhs with the boundary
-        rows and, with ``implicit_tension``, |r'_new| = 1 inside (Newton on t* r'_new = (1 + |t*|^2)/2),
-        dLambda = 0 at a free end and t.(G dLambda) = 0 at a clamped or hinged end."""
+    def implicit_solve(self, frozen: Frozen, shift: float, shape_rhs, t_new: float, implicit_tension: bool = True,
+                       twist_rhs=None):
+        """One implicit step: the new (c, u) and, with ``twist_rhs``, Omega_3.
+
+        Shape rows: shift r - M (-A r'''' + E3 r''' + E2 r'' + q0 Omega_3 + q1 Omega_3') - G dLambda =
+        shape_rhs, and the boundary rows.  With ``implicit_tension``: |r'_new| = 1 inside (Newton on
+        t* r'_new = (1 + |t*|^2)/2), dLambda = 0 at a free end and t.(G dLambda) = 0 at a clamped or
+        hinged end.  With ``twist_rhs``: shift Omega_3 - (C/zeta_r) Omega_3'' - k . d_s M(-A r'''' +
+        q0 Omega_3 + q1 Omega_3') = twist_rhs (k = r' x r''), Omega_3' = zeta_r omega/C at a clamped
+        end, Omega_3 = 0 at a free or hinged one; q = 0 unless the twist equation is on and C > 0.
+        The extra unknowns (Omega_3, dLambda) are eliminated by a Schur complement, as in the RFT
+        solver.  Returns ((c, u), Omega_3 or None)."""
         p = self.sbt
         n = p.n
         m = n + 4
         R = self._jet_maps
         M = frozen.mobility
+        D1 = self.D[1]
         Fx = np.zeros((3 * n, 3 * m))
+        bend = np.zeros((3 * n, 3 * m))
         for a in range(3):
-            Fx[a * n:(a + 1) * n, a * m:(a + 1) * m] -= p.A * R[4]
+            bend[a * n:(a + 1) * n, a * m:(a + 1) * m] = -p.A * R[4]
             for b in range(3):
                 if np.any(frozen.twist_r3[a, b]) or np.any(frozen.twist_r2[a, b]):
                     Fx[a * n:(a + 1) * n, b * m:(b + 1) * m] += (frozen.twist_r3[a, b][:, None] * R[3]
                                                                  + frozen.twist_r2[a, b][:, None] * R[2])
-        top = -M @ Fx
+        bend_velocity = M @ bend
+        top = -(bend_velocity + M @ Fx)
         for a in range(3):
             top[a * n:(a + 1) * n, a * m:(a + 1) * m] += shift * R[0]
         shape_matrix = np.concatenate([top, self._boundary_matrix], axis=0)
         rhs_rows = np.concatenate([np.asarray(shape_rhs).ravel(), self._boundary_values(t_new)])
-        if not implicit_tension:
+        with_twist = twist_rhs is not None
+        coupled = with_twist and p.C > 0 and bool(np.any(frozen.twist_force))
+        if not (implicit_tension or with_twist):
             cu = np.linalg.solve(shape_matrix, rhs_rows).reshape(3, m)
-            return cu[:, :4].copy(), cu[:, 4:].copy()
-        by_tension = np.concatenate([-frozen.tension, np.zeros((12, n))], axis=0)
-        solved = np.linalg.solve(shape_matrix, np.concatenate([rhs_rows[:, None], by_tension], axis=1))
-        particular, response = solved[:, 0], solved[:, 1:]
-        schur = np.zeros((n, n))
-        schur_rhs = np.zeros(n)
-        Gs = frozen.tension.reshape(3, n, n)
-        for end, i in ((self.base, 0), (self.tip, n - 1)):
-            if end.kind == "free":
-                schur[i, i] = 1.0
-            else:
-                schur[i] = frozen.tangent[:, i] @ Gs[:, i, :]
+            return (cu[:, :4].copy(), cu[:, 4:].copy()), None
+        n_extra = n * (with_twist + implicit_tension)
+        tw, tl = 0, n * with_twist                                         # offsets of Omega_3 and dLambda
+        shape_by_extra = np.zeros((3 * n + 12, n_extra))
+        extra_by_shape = np.zeros((n_extra, 3 * m))
+        extra_matrix = np.zeros((n_extra, n_extra))
+        extra_rhs = np.zeros(n_extra)
+        k = frozen.binormal
+
+        def feedback(w):          # k . d_s w for w (3n, cols): (n, cols)
+            w3 = w.reshape(3, n, -1)
+            return sum(k[c][:, None] * (D1 @ w3[c]) for c in range(3))
+        if with_twist:
+            extra_matrix[:n, :n] = shift * np.eye(n) - (p.C / self.zeta_r) * self.D[2]
+            if coupled:
+                Q = np.concatenate([frozen.twist_force[0][c][:, None] * np.eye(n) + frozen.twist_force[1][c][:, None] * D1
+                                    for c in range(3)], axis=0)            # (3n, n)
+                MQ = M @ Q
+                shape_by_extra[:3 * n, tw:tw + n] = -MQ
+                extra_matrix[:n, :n] -= feedback(MQ)
+                extra_by_shape[:n] = -feedback(bend_velocity)
+            extra_rhs[:n] = twist_rhs
+            for end, i in ((self.base, 0), (self.tip, n - 1)):
+                extra_by_shape[i] = 0.0
+                extra_matrix[i] = 0.0
+                if end.kind == "clamped" and p.C > 0:
+                    extra_matrix[i, :n] = D1[i]
+                    extra_rhs[i] = self.zeta_r * end.omega / p.C
+                else:
+                    extra_matrix[i, i] = 1.0
+                    extra_rhs[i] = 0.0
         inner = np.arange(1, n - 1)
+        if implicit_tension:
+            shape_by_extra[:3 * n, tl:tl + n] = -frozen.tension
+            Gs = frozen.tension.reshape(3, n, n)
+            for end, i in ((self.base, 0), (self.tip, n - 1)):
+                if end.kind == "free":
+                    extra_matrix[tl + i, tl + i] = 1.0
+                else:
+                    extra_matrix[tl + i, tl:tl + n] = frozen.tangent[:, i] @ Gs[:, i, :]
+        solved = np.linalg.solve(shape_matrix, np.concatenate([rhs_rows[:, None], shape_by_extra], axis=1))
+        particular, response = solved[:, 0], solved[:, 1:]
+        schur = extra_matrix - extra_by_shape @ response
+        schur_rhs = extra_rhs - extra_by_shape @ particular
+        rows = tl + inner
         R1 = R[1][inner]
         tangent = frozen.tangent
         previous = np.inf
-        for _ in range(8):
-            Cr = np.concatenate([tangent[c, inner, None] * R1 for c in range(3)], axis=1)
-            schur[inner] = -Cr @ response
-            schur_rhs[inner] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ particular
+        for _ in range(8 if implicit_tension else 1):
+            if implicit_tension:
+                Cr = np.concatenate([tangent[c, inner, None] * R1 for c in range(3)], axis=1)
+                schur[rows] = extra_matrix[rows] - Cr @ response
+                schur_rhs[rows] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ particular
             y = np.linalg.solve(schur, schur_rhs)
             cu = (particular - response @ y).reshape(3, m)
+            if not implicit_tension:
+                break
             Tn = cu @ R[1].T
             g = float(np.max(np.abs(0.5 * (np.sum(Tn[:, inner] ** 2, axis=0) - 1.0))))
             tangent = Tn
             if g <= 1e-14 or (g <= 1e-12 and g > 0.25 * previous):
                 break
             previous = g
-        return cu[:, :4].copy(), cu[:, 4:].copy()
-
-    def twist_solve(self, shift: float, twist_rhs):
-        """Omega_3 of (shift - (C/zeta_r) d_s^2) Omega_3 = rhs with Omega_3' = zeta_r omega/C at a
-        clamped end and Omega_3 = 0 at a free or hinged one."""
-        p = self.sbt
-        n = p.n
-        Mx = shift * np.eye(n) - (p.C / self.zeta_r) * self.D[2]
-        b = np.array(twist_rhs, dtype=float)
-        for end, i in ((self.base, 0), (self.tip, n - 1)):
-            if end.kind == "clamped" and p.C > 0:
-                Mx[i], b[i] = self.D[1][i], self.zeta_r * end.omega / p.C
-            else:
-                Mx[i] = 0.0
-                Mx[i, i], b[i] = 1.0, 0.0
-        return np.linalg.solve(Mx, b)
+        return (cu[:, :4].copy(), cu[:, 4:].copy()), (y[:n].copy() if with_twist else None)
 
     # ------------------------------------------------------------------ time stepping
     def solve(self, r0, Omega0, t_end: float, dt: float, *, save_every: int = 1, order: int = 2,
@@ -369,8 +417,7 @@ class _SBTSplitting:
     def solve_implicit(self, shift, rhs, frozen, t_new, newest):
         rod = self.rod
         shape_rhs, twist_rhs = rhs
-        c, u = rod.implicit_solve(frozen, shift, shape_rhs, t_new, self.implicit_tension)
+        (c, u), twist = rod.implicit_solve(frozen, shift, shape_rhs, t_new, self.implicit_tension, twist_rhs)
         if self.implicit_tension and np.all(np.isfinite(u)) and 1e-10 < rod.speed_error((c, u)) < 1e-3:
             (c, u), _ = rod.project((c, u), strict=False)
-        twist = newest[1] if twist_rhs is None else rod.twist_solve(shift, twist_rhs)
-        return (c, u), twist
+        return (c, u), (newest[1] if twist is None else twist)

@@ -1,0 +1,126 @@
+"""``symgeom bench sbt``: slender-body theory's error against wall time, next to RFT in the same run.
+
+Four parts, timed in a child process with single-threaded BLAS (on a shared 2-core machine
+multithreaded BLAS makes small dense solves erratic):
+
+1. rigid spheroids: SBT's transverse resistance at a/b = 10, 100 against Chwang & Wu's exact
+   value, at several n (the uniform force density is exact on any grid: the error is SBT's own);
+   and the nonlocal quadrature on a helix against a reference at n = 65 (its spectral convergence);
+2. flexible relaxation: the clamped-free decay rate by SBT at several n (error against n = 40)
+   and by RFT with SBT's local drag, with their wall times;
+3. one SBDF2 step at n = 32, SBT against RFT, same dt (the ratio; target <= 3);
+4. cost per step of M free filaments (n = 16) with the direct pair sum and, when installed,
+   fmm3dpy, up to M = 1000 (M = 100 with ``--quick``; the direct sum above M = 300 only without it).
+"""
+
+from __future__ import annotations
+
+_WORKER = r"""
+import json, math, sys, time
+import numpy as np
+from symgeom.problems.sbt_filament.mobility import SBTParams, grid, self_mobility
+from symgeom.problems.sbt_filament.spheroid import exact_resistance, sbt_resistance
+from symgeom.problems.sbt_filament.solver import End, SBTFilament
+from symgeom.problems.sbt_filament.suspension import SBTSuspension, have_fmm, induced_velocity
+from symgeom.problems.rft_filament.solver import Filament
+from symgeom.problems.rft_filament.rodgrid import graph_state, linear_beam_mode, straight_state
+quick = sys.argv[1] == "1"
+def best(f, reps=3):
+    f()
+    ts = []
+    for _ in range(reps):
+        t = time.perf_counter(); r = f(); ts.append(time.perf_counter() - t)
+    return r, min(ts)
+out = []
+for ar in (10, 100):
+    exact = exact_resistance("transverse", ar)
+    for n in (8, 16, 32, 64):
+        v, t = best(lambda: sbt_resistance("transverse", ar, n))
+        out.append({"part": "spheroid", "ar": ar, "n": n, "error": abs(v - exact) / exact, "seconds": t})
+def helix(s):
+    R, c = 0.4, 0.6
+    w = 1 / math.sqrt(R * R + c * c)
+    X = np.array([R * np.cos(w * s), R * np.sin(w * s), c * w * s])
+    T = np.array([-R * w * np.sin(w * s), R * w * np.cos(w * s), c * w + 0 * s])
+    return X, T, np.array([np.cos(2 * s), s * s, 1 / (1 + s)])
+def nonlocal_at_middle(n):
+    p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
+    s = grid(p)
+    X, T, F = helix(s)
+    q = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n, nonlocal_part=False)
+    v = ((self_mobility(X, T, s, p) - self_mobility(X, T, s, q)) @ F.ravel()).reshape(3, n)
+    return v[:, (n - 1) // 2]
+ref = nonlocal_at_middle(65)
+for n in (9, 17, 33):
+    v, t = best(lambda: nonlocal_at_middle(n))
+    out.append({"part": "quadrature", "n": n, "error": float(np.max(np.abs(v - ref)) / np.max(np.abs(ref))), "seconds": t})
+def decay(n, sbt, dt=1e-3, steps=20):
+    p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
+    rod = SBTFilament(p, base=End("clamped"), tip=End("free")) if sbt else Filament(p.rft_params(), base=End("clamped"), tip=End("free"), twist=False)
+    h, _ = linear_beam_mode(("clamped", "free"), rod.s, 1.0)
+    r0 = graph_state(p.rft_params(), 1e-4 * h)
+    res = rod.solve(r0, None, dt * steps, dt, order=3)
+    return -math.log(res.r[-1, 0, -1] / res.r[0, 0, -1]) / res.t[-1]
+refs = {True: decay(40, True), False: decay(40, False)}
+for sbt in (True, False):
+    for n in (12, 16, 24, 32):
+        v, t = best(lambda: decay(n, sbt), reps=2)
+        out.append({"part": "relaxation", "model": "SBT" if sbt else "RFT", "n": n, "rate": v,
+                    "error": abs(v - refs[sbt]) / refs[sbt], "seconds": t})
+out.append({"part": "relaxation-gap", "rate_sbt": refs[True], "rate_rft": refs[False]})
+def step_time(sbt, n=32, steps=40):
+    p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
+    rod = SBTFilament(p, base=End("clamped"), tip=End("free")) if sbt else Filament(p.rft_params(), base=End("clamped"), tip=End("free"), twist=False)
+    h, _ = linear_beam_mode(("clamped", "free"), rod.s, 1.0)
+    r0 = graph_state(p.rft_params(), 0.1 * h)
+    t = time.perf_counter(); rod.solve(r0, None, steps * 1e-3, 1e-3); return (time.perf_counter() - t) / steps
+ts = [min(step_time(True) for _ in range(3)), min(step_time(False) for _ in range(3))]
+out.append({"part": "step", "n": 32, "sbt_seconds": ts[0], "rft_seconds": ts[1], "ratio": ts[0] / ts[1]})
+p = SBTParams(A=1.0, mu=1.0, radius=0.005, n=16)
+rng = np.random.default_rng(0)
+for M in ((1, 10, 30, 100) if quick else (1, 10, 30, 100, 300, 1000)):
+    side = int(math.ceil(M ** (1 / 3)))
+    base = straight_state(p.rft_params()) - np.array([[0.0], [0.0], [0.5]])
+    r0s = [base + 1.5 * np.array([[k % side], [(k // side) % side], [k // side ** 2]]) for k in range(M)]
+    for fmm in ((False, True) if have_fmm() else (False,)):
+        if M > 300 and not fmm and quick:
+            continue
+        sus = SBTSuspension(p, M, gravity=(1.0, 0.0, 0.0), fmm=fmm)
+        t = time.perf_counter(); sus.solve(r0s, 2e-3, 1e-3); sec = (time.perf_counter() - t) / 2
+        out.append({"part": "many", "M": M, "method": "fmm3dpy" if fmm else "direct", "seconds_per_step": sec})
+print(json.dumps(out))
+"""
+
+
+def run(quick: bool = False) -> dict:
+    """Run the benchmark (see the module docstring); ``{"title", "rows", "text"}``."""
+    from ...benchmarking import run_worker
+
+    rows = run_worker(_WORKER, "1" if quick else "0", name="bench sbt")
+    lines = ["## Slender-body theory: error against time (`symgeom bench sbt`)", "",
+             "Single-threaded BLAS, best of repeats, one run on a shared machine.", "",
+             "**Rigid spheroids** (transverse F/(mu U a) vs Chwang & Wu) and the **nonlocal quadrature** on a helix "
+             "(middle point, vs n = 65):", "",
+             "| case | n | rel. error | ms |", "|---|---|---|---|"]
+    for r in rows:
+        if r["part"] == "spheroid":
+            lines.append(f"| spheroid a/b = {r['ar']} | {r['n']} | {r['error']:.2e} | {1e3 * r['seconds']:.2f} |")
+        elif r["part"] == "quadrature":
+            lines.append(f"| quadrature, helix | {r['n']} | {r['error']:.1e} | {1e3 * r['seconds']:.2f} |")
+    gap = next(r for r in rows if r["part"] == "relaxation-gap")
+    lines += ["", "**Flexible relaxation** (clamped-free mode 1, a/L = 0.01, SBDF3, dt = 1e-3, 20 steps; error vs "
+              "n = 40 of the same model; SBT's rate %.6f vs RFT's %.6f with SBT's local drag: %.1f %% slower):"
+              % (gap["rate_sbt"], gap["rate_rft"], 100 * (1 - gap["rate_sbt"] / gap["rate_rft"])), "",
+              "| model | n | rate | rel. error | s |", "|---|---|---|---|---|"]
+    for r in rows:
+        if r["part"] == "relaxation":
+            lines.append(f"| {r['model']} | {r['n']} | {r['rate']:.8f} | {r['error']:.1e} | {r['seconds']:.3f} |")
+    st = next(r for r in rows if r["part"] == "step")
+    lines += ["", f"**One step** at n = 32, same dt (SBDF2, amplitude 0.1 L): SBT {1e3 * st['sbt_seconds']:.2f} ms, "
+              f"RFT {1e3 * st['rft_seconds']:.2f} ms: ratio {st['ratio']:.2f} (target <= 3).", "",
+              "**Cost per step vs M** filaments of n = 16 (2 steps, SBDF2):", "",
+              "| M | method | s per step |", "|---|---|---|"]
+    for r in rows:
+        if r["part"] == "many":
+            lines.append(f"| {r['M']} | {r['method']} | {r['seconds_per_step']:.3g} |")
+    return {"title": "sbt", "rows": rows, "text": "\n".join(lines)}

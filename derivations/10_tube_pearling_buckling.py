@@ -200,7 +200,7 @@ band = np.linspace(1e-3, 2.6, 400)[growth_rate(np.linspace(1e-3, 2.6, 400), -5.0
 assert np.all(growth_rate(band, -4.8, 1000.0) < 0) and band.min() < float(b["qa"]) < band.max()
 figure_curves = {kind: curves(kind) for kind in ("pearling", "buckling")}
 for kind, cs in figure_curves.items():
-    for label, qa, lam, dashed in cs:
+    for label, _qa, lam, _dashed in cs:
         assert np.all(np.isfinite(lam)), label
     print(kind + ":", "; ".join(f"{label}: max {lam.max():.3f} at qa = {qa[lam.argmax()]:.3f}"
                                 for label, qa, lam, _ in cs))
@@ -212,7 +212,7 @@ lam3 = growth_rate(xs_p, 3.0, 1000.0)
 assert abs(fp["rate"] - lam3.max()) < 1e-4 and fp["rate"] >= lam3.max() and abs(fp["qa"] - xs_p[lam3.argmax()]) < 0.01
 if plt is not None:
     fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
-    for ax, (kind, cs) in zip(axs, figure_curves.items()):
+    for ax, (_kind, cs) in zip(axs, figure_curves.items()):
         for label, qa, lam, dashed in cs:
             ax.plot(qa, lam, "k--" if dashed else "-", label=label)
         ax.axhline(0, color="k", lw=0.5)

@@ -21,7 +21,7 @@ SUBCOMMANDS = {
     "audit": ("symgeom.audit.cli", "the equation ledger: check every equation of the review"),
     "scene": ("symgeom.scenes.cli", "describe a physical problem, plan the model, run it"),
     "problems": ("symgeom.cli_problems", "the registered physical problems: problems list [--json]"),
-    "docs": ("symgeom.doctools.cli", "the API reference, the review's figures and the doc checks (docs api [--check], docs figures, docs check)"),
+    "docs": ("symgeom.doctools.cli", "the documentation site, the review's figures and the doc checks (docs build, docs figures, docs check)"),
 }
 
 

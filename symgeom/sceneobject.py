@@ -92,6 +92,8 @@ class Term:
     flagged : bool
         True when the ratio is near the threshold (within a factor 10): the decision is fragile.
 
+    Examples
+    --------
     >>> Term("inertia", "dropped", "Re = 1e-6 << 1", 1e-6, False).status
     'dropped'
     """

@@ -29,7 +29,7 @@ Examples
 from __future__ import annotations
 
 import itertools
-from typing import Callable, Sequence
+from typing import Callable
 
 import sympy as sp
 

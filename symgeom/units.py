@@ -431,11 +431,11 @@ def check_homogeneous(expr_or_equation, registry: DimensionRegistry) -> Homogene
     try:
         if lhs is None:
             terms = _terms(rhs)
-            ref_term, ref = terms[0], dim(terms[0], registry)
+            ref = dim(terms[0], registry)
             others, side = terms[1:], "the first term"
         else:
             lterms = _terms(lhs)
-            ref_term, ref = lterms[0], dim(lterms[0], registry)
+            ref = dim(lterms[0], registry)
             others, side = lterms[1:] + (_terms(rhs) if rhs != 0 else []), "the left side"
         bad = []
         for t in others:

@@ -89,7 +89,7 @@ def test_summary_coverage(rows):
 
 def _mutation_cases():
     out = []
-    for e, c in ledger.load():
+    for _e, c in ledger.load():
         if c is None or c.check in (None, "registry"):
             continue
         out.append(c.id)
@@ -142,7 +142,7 @@ def test_mutants_fail(rows, eid):
 def test_registry_backed_entries_name_real_identities(rows):
     from symgeom.verify import registry
     names = {i.name for i in registry.collect()}
-    for e, c in ledger.load():
+    for _e, c in ledger.load():
         if c is not None and c.check == "registry":
             r = rows[c.id]
             if r.status == "verified":

@@ -14,7 +14,7 @@ from symgeom.codegen import load
 from symgeom.codegen.catalog import entries
 from symgeom.problems.flat_membrane.kernels import azimuth_free, membrane_monge
 from symgeom.codegen.printer import NumPyCodePrinter, count_flops, cse
-from symgeom.codegen.render import WriteError, generate, render_module, write_atomic
+from symgeom.codegen.render import WriteError, render_module, write_atomic
 from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output, jet_inputs, jet_symbols, jet_units
 from symgeom.errors import SpecError, SymgeomError
 from symgeom.jets import InverseSymbol, RootSymbol, jet, unknown
@@ -93,7 +93,6 @@ def test_derived_lines_single_sqrt():
     for e in P.outputs:  # no power of sqrtg above one survives
         assert all(not (p.base == sq and abs(p.exp) > 1) for p in e.atoms(sp.Pow))
     # numerically the rewrite is exact
-    vals = {hx: 0.3, hy: -0.7}
     Gv = 1 + 0.3**2 + 0.7**2
     num = {sp.Symbol("h_x"): 0.3, sp.Symbol("h_y"): -0.7, g: Gv, sq: Gv**0.5, gi: 1 / Gv}
     ref = [Gv**1.5 / Gv**2 + Gv**2 / Gv + Gv, Gv**2.5]

@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 from symgeom.algebra import prove_zero
-from symgeom.jets import InverseSymbol, JetSymbol, RootSymbol, total_diff, unknown
+from symgeom.jets import InverseSymbol, JetSymbol, RootSymbol, unknown
 from symgeom.linearize import LinearOperator, NormalMode, Perturbation
 from symgeom.linearize.modes import ModeError
 from symgeom.linearize.perturb import PerturbationError, expand_atoms, taylor_coefficients

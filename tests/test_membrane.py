@@ -3,13 +3,13 @@
 import pytest
 import sympy as sp
 
-from symgeom.algebra import clear_inverses, prove_zero
+from symgeom.algebra import prove_zero
 from symgeom.errors import ChartError, EnergyError, SymgeomError
 from symgeom.geometry import charts
 from symgeom.jets import RootSymbol, jets_of, unknown
 from symgeom.mechanics import energies as en
 from symgeom.mechanics.membrane import (MembraneMechanics, force, force_across, normal_force,
-                                        review_bending_force, stress, tether)
+                                        stress, tether)
 from symgeom.mechanics.viscous import ViscousMechanics, review_fvisint, viscous_force, viscous_stress
 from symgeom.verify import membrane_identities as mi
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import ast
 import builtins
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -30,7 +29,7 @@ CANARY = "symgeom_canary_file"
 # (hostile string, a token the refusal must name)
 HOSTILE = [
     (f"__import__('os').system('touch {CANARY}')", ".system"),
-    (f"__import__('os')", "__import__"),
+    ("__import__('os')", "__import__"),
     (f"exec(\"open('{CANARY}', 'w')\")", "exec"),
     (f"eval(\"open('{CANARY}', 'w')\")", "eval"),
     (f"open('{CANARY}', 'w')", "open"),

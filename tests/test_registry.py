@@ -7,7 +7,7 @@ import types
 import pytest
 
 from symgeom import registry
-from symgeom.registry import Computed, Kernel, Problem, RegistryError, Row
+from symgeom.registry import Computed, Problem, RegistryError, Row
 
 
 class FakeEntryPoint:

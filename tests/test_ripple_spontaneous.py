@@ -6,7 +6,6 @@ import math
 import pytest
 import sympy as sp
 
-from symgeom.errors import SceneError
 from symgeom.problems.ripple.derivation import spontaneous_ripple
 
 

@@ -124,7 +124,7 @@ def test_tube_model_follows_the_pressure_sign(scenes):
     assert plan(scenes["tube-buckling"]).options["regime"] == "buckling"
     # pressure given in Pa instead of pbar: the same plan
     s = scenes["tube-pearling"]
-    p = _set(s, p=f"3*kappa/a**3")
+    p = _set(s, p="3*kappa/a**3")
     assert plan(p).options["pbar"] == pytest.approx(3.0, rel=1e-12)
 
 

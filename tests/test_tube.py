@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from symgeom.problems.tube import evaluation as N
-from symgeom.problems.tube.stokes import TubeStokes, review_dynamical_factor
+from symgeom.problems.tube.stokes import TubeStokes
 
 
 @pytest.fixture(scope="module")

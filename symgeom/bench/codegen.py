@@ -83,7 +83,7 @@ def _calibration(n, repeat):
         exec(_kernel_source(name, step, chains, steps), ns)  # noqa: S102 - our own generated text
         f = numba.njit(ns[name], error_model="numpy")
         f(a, b, out)
-        t = _best(lambda: f(a, b, out), repeat)
+        t = _best(lambda f=f: f(a, b, out), repeat)
         if name == "addmul":
             rates[name] = (ops * chains * steps + overhead) * n / t
         else:

@@ -87,7 +87,7 @@ def run(quick: bool = False) -> dict:
              "", "Plan's twist decision: " + red0["twist_term"], "",
              "| run | n | twist | kernel | steps | s per run | decay rate (1/s) | rel. diff vs linear | speed-up |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for n, red, full, _, _ in pairs:
+    for _n, red, full, _, _ in pairs:
         for r in (red, full):
             lines.append("| %s | %d | %s | %s | %d | %.3f | %.10g | %.1e | %.2fx |" % (
                 r["run"], r["n"], r["twist"], r["kernel"], r["steps"], r["seconds"], r["decay_rate"],

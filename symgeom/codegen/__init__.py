@@ -89,7 +89,7 @@ def _generated_package():
     except BaseException:
         sys.modules.pop(GENERATED_PACKAGE, None)
         raise
-    setattr(sys.modules["symgeom"], "generated", mod)
+    sys.modules["symgeom"].generated = mod
     return mod
 
 

@@ -98,8 +98,8 @@ class Recipe:
         The module's name (its spec's name may add a variant suffix, e.g. ``filament_rft_bend``).
     options : tuple of (str, value) pairs, or a mapping
         The options the module is built with (sorted; part of the cache key).
-    build : callable
-        ``build(**options) -> ModuleSpec``: the owning problem's builder (not compared: the key
+    build_spec : callable
+        ``build_spec(**options) -> ModuleSpec``: the owning problem's builder (not compared: the key
         and the builder's source, in the fingerprint, identify the recipe).
     """
 

@@ -1,29 +1,41 @@
-"""``symgeom docs``: the API reference, the review's figures and the documentation checks.
+"""``symgeom docs``: the documentation site, the review's figures and the documentation checks.
 
-* ``symgeom docs api [--out docs/api] [--check]`` -- write (or, with ``--check``, compare: exit 1
-  listing stale pages) the API reference generated from the docstrings;
+* ``symgeom docs build [--site-dir site] [--no-cache] [--no-execute]`` -- build the site with
+  MkDocs, strictly (any warning -- a broken link, anchor or cross-reference, a docstring MkDocs
+  cannot read -- fails the build; so does a notebook that raises).  Needs the ``docs`` extra
+  (``pip install -e ".[docs]"``; exit 2 with a message if missing);
 * ``symgeom docs figures [--out docs/figures] [--only NAME ...]`` -- redraw the review's figures
   (needs matplotlib, the ``plot`` extra; exit 2 with a message if missing);
 * ``symgeom docs check [--root .]`` -- every relative link and anchor of docs/*.md, README.md,
-  derivations/README.md and the Markdown cells of the notebooks derivations/NN_*.py resolves, every
-  quoted ``symgeom ...`` command parses and names only identities, charts, scenes, ... that exist,
-  and every quoted repository path exists (exit 1 listing the problems).
+  CONTRIBUTING.md, CHANGELOG.md, derivations/README.md and the Markdown cells of the notebooks
+  derivations/NN_*.py resolves, every quoted ``symgeom ...`` command parses with the real parser
+  and names only identities, charts, scenes, ... that exist, every quoted repository path exists,
+  and every docs/*.md page is in the map of docs/index.md, from which the site's navigation is
+  built (exit 1 listing the problems).
 
 Paths are relative to the current directory (run from the repository root).
 """
 
 from __future__ import annotations
 
+import os
+import subprocess
 import sys
+from pathlib import Path
 
-__all__ = ["add_arguments", "main"]
+__all__ = ["add_arguments", "main", "build_site"]
 
 
 def add_arguments(p):
+    """The ``symgeom docs`` subcommands and their options (argparse)."""
     sub = p.add_subparsers(dest="docs_command", metavar="WHAT")
-    a = sub.add_parser("api", help="write the API reference (docs/api) from the numpydoc docstrings")
-    a.add_argument("--out", metavar="DIR", default="docs/api", help="target directory (default docs/api)")
-    a.add_argument("--check", action="store_true", help="write nothing; exit 1 listing stale pages")
+    b = sub.add_parser("build", help="build the documentation site (MkDocs, strict; needs the docs extra)")
+    b.add_argument("--root", metavar="DIR", default=".", help="repository root, where mkdocs.yml is (default .)")
+    b.add_argument("--site-dir", metavar="DIR", default=None, help="output directory (default <root>/site)")
+    b.add_argument("--no-cache", action="store_true",
+                   help="execute every notebook (default: reuse an execution whose sources are unchanged)")
+    b.add_argument("--no-execute", action="store_true",
+                   help="quick preview: show the notebooks without executing them (never for CI)")
     f = sub.add_parser("figures", help="redraw the registered problems' figures (needs matplotlib)")
     f.add_argument("--out", metavar="DIR", default="docs/figures", help="target directory (default docs/figures)")
     from .figures import figure_names
@@ -33,32 +45,73 @@ def add_arguments(p):
     c.add_argument("--root", metavar="DIR", default=".", help="repository root (default .)")
 
 
+def build_site(root=".", site_dir=None, cache: bool = True, execute: bool = True) -> int:
+    """Run ``mkdocs build --strict`` on ``<root>/mkdocs.yml`` (in a child process) and return its
+    exit status.
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The repository root.
+    site_dir : str or pathlib.Path, optional
+        Where the site is written (default ``<root>/site``).
+    cache : bool
+        Reuse executed notebooks whose sources are unchanged.
+    execute : bool
+        Execute the notebooks (False: shown without outputs).
+
+    Returns
+    -------
+    int
+        0 when the site was built with no warning.
+
+    Raises
+    ------
+    symgeom.doctools.DocsError
+        When MkDocs or a plugin of the ``docs`` extra is not installed, or there is no mkdocs.yml.
+    """
+    import importlib.util
+
+    from . import DocsError
+    root = Path(root).resolve()
+    config = root / "mkdocs.yml"
+    if not config.exists():
+        raise DocsError(f"symgeom docs build: no mkdocs.yml in {root} (run from the repository root or pass --root)")
+    missing = [m for m in ("mkdocs", "material", "mkdocstrings_handlers.python", "mkdocs_jupyter", "nbclient",
+                           "jupytext", "mathjax") if _missing(importlib.util, m)]
+    if missing:
+        raise DocsError("symgeom docs build needs the docs extra (missing: " + ", ".join(missing)
+                        + "): pip install -e \".[docs]\"")
+    env = dict(os.environ, NO_MKDOCS_2_WARNING="1", SYMGEOM_DOCS_CACHE="1" if cache else "0",
+               SYMGEOM_DOCS_EXECUTE="1" if execute else "0")
+    cmd = [sys.executable, "-m", "mkdocs", "build", "--strict", "--clean", "--config-file", str(config)]
+    if site_dir is not None:
+        cmd += ["--site-dir", str(Path(site_dir).resolve())]
+    return subprocess.run(cmd, cwd=root, env=env).returncode
+
+
+def _missing(util, name: str) -> bool:
+    try:
+        return util.find_spec(name) is None
+    except ModuleNotFoundError:
+        return True
+
+
 def main(args) -> int:
+    """Run ``symgeom docs WHAT``; the exit status (2 for a usage or environment error)."""
     from . import DocsError
     what = getattr(args, "docs_command", None)
     if what is None:
-        print("symgeom docs: choose one of api, figures, check (symgeom docs --help)", file=sys.stderr)
+        print("symgeom docs: choose one of build, figures, check (symgeom docs --help)", file=sys.stderr)
         return 2
     try:
-        if what == "api":
-            from . import api
-            pages = api.build()
-            if args.check:
-                stale = api.check(args.out, pages)
-                for s in stale:
-                    print(s)
-                if stale:
-                    print(f"symgeom docs api --check: {len(stale)} stale page(s); run `symgeom docs api`",
-                          file=sys.stderr)
-                    return 1
-                print(f"symgeom docs api --check: {len(pages)} pages fresh in {args.out}")
-                return 0
-            changed = api.write(args.out, pages)
-            print(f"symgeom docs api: {len(pages)} pages in {args.out}, {len(changed)} written or removed")
-            untracked = api.untracked_modules()
-            if untracked:
-                print("symgeom docs api: warning: pages of modules git does not track (stale in a clean clone "
-                      "unless committed with them): " + ", ".join(untracked), file=sys.stderr)
+        if what == "build":
+            status = build_site(args.root, args.site_dir, cache=not args.no_cache, execute=not args.no_execute)
+            if status:
+                print(f"symgeom docs build: failed (mkdocs exit {status}; every warning is an error)", file=sys.stderr)
+                return 1
+            where = Path(args.site_dir) if args.site_dir else Path(args.root) / "site"
+            print(f"symgeom docs build: site in {where}")
             return 0
         if what == "figures":
             from . import figures
@@ -66,11 +119,10 @@ def main(args) -> int:
             print("figures: " + ", ".join(str(p) for p in paths))
             return 0
         if what == "check":
-            from . import links
+            from . import links, site
             files = links.markdown_files(args.root)
-            prose = links.markdown_files(args.root, include_api=False)
-            problems = (links.check_links(files) + links.check_commands(prose)
-                        + links.check_paths(prose, args.root))
+            problems = (links.check_links(files) + links.check_commands(files)
+                        + links.check_paths(files, args.root) + site.unlisted_guides(args.root))
             for pr in problems:
                 print(pr)
             print(f"symgeom docs check: {len(files)} files, {len(problems)} problem(s)")

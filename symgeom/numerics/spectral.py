@@ -126,7 +126,6 @@ def chebyshev_points(n: int) -> np.ndarray:
 def chebyshev_differentiation(n: int) -> np.ndarray:
     """Collocation differentiation matrix on ``chebyshev_points(n)`` (Trefethen, Spectral Methods in
     MATLAB, cheb.m), with the negative-sum trick for the diagonal."""
-    N = n - 1
     x = chebyshev_points(n)
     c = np.ones(n)
     c[0] = c[-1] = 2.0

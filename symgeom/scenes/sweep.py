@@ -60,7 +60,7 @@ from pathlib import Path
 from typing import Mapping
 
 from ..errors import SymgeomError
-from .scene import Scene, SceneError, load
+from .scene import Scene, SceneError, load  # noqa: F401 - load: the examples below use it
 
 __all__ = ["SweepResult", "run_sweep", "point_key", "fingerprint"]
 

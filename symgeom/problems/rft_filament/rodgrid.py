@@ -180,12 +180,12 @@ def linear_beam_mode(ends, s: np.ndarray, L: float, mode: int = 1) -> tuple[np.n
 
     xs = np.linspace(0.0, b, 64 * (mode + 1) + 1)
     k = int(np.argmax(np.abs(h(xs))))
-    x_max, h_max = xs[k], float(h(xs[k]))
+    h_max = float(h(xs[k]))
     if 0 < k < len(xs) - 1:            # an interior maximum: refine it
         r = minimize_scalar(lambda x: -abs(float(h(x))), bounds=(xs[k - 1], xs[k + 1]), method="bounded",
                             options={"xatol": 1e-13})
         if abs(float(h(r.x))) > abs(h_max):
-            x_max, h_max = r.x, float(h(r.x))
+            h_max = float(h(r.x))
     return h(b * np.asarray(s, dtype=float) / L) / h_max, b
 
 

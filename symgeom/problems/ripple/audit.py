@@ -32,7 +32,7 @@ def ripple_stokes(forms, params):
     decay."""
     x, z, q, eta, hd = sym("x"), sym("z"), sym("q"), sym("eta"), sym("hdot")
     out = []
-    for (lhs, rhs), side in zip(forms, (1, -1)):
+    for (_lhs, rhs), side in zip(forms, (1, -1)):
         f = _solution(side)
         f[params["role"]] = rhs
         ux, uz, p = f["u_x"], f["u_z"], f["p"]

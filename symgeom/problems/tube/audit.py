@@ -122,9 +122,9 @@ def buckling_threshold(forms, params):
     kappa, a = sym("kappa"), sym("a")
     target = {"p": pc * kappa / a ** 3, "pbar": pc, "qa": sp.sqrt(xstar)}[params["quantity"]]
     out = []
-    for lhs, rhs in forms:
-        if rhs.is_Float or (rhs.is_number and rhs.atoms(sp.Float)):
-            out.append(sp.Float(round(float(target.subs({kappa: 1, a: 1})), 3)) - rhs)
+    for _lhs, rhs in forms:
+        if rhs.atoms(sp.Float):  # a printed decimal (-4.828, or -4.828 kappa/a^3): to its three decimals
+            out.append(sp.Float(round(float(target.subs({kappa: 1, a: 1})), 3)) - rhs.subs({kappa: 1, a: 1}))
         else:
             out.append(sp.simplify(rhs - target))
     return out

@@ -117,7 +117,10 @@ def mutants(forms, kind: str, which: tuple | None = None, families: tuple | None
 
 # ------------------------------------------------------------------ kinds
 def check_dimensions(forms, params) -> Outcome:
-    reg = default_registry(params.get("context", "scales")).with_(**params.get("dims", {}))
+    from .notation import NOTATION_DIMS
+
+    ctx = params.get("context", "scales")
+    reg = default_registry(ctx).with_(**{**NOTATION_DIMS.get(ctx, {}), **params.get("dims", {})})
     msgs = []
     for lhs, rhs in forms:
         h = check_homogeneous((lhs, rhs), reg)

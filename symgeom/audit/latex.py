@@ -395,6 +395,18 @@ def tokenize(latex: str) -> list:
         out.append((t, v))
     if open_bar:
         raise LatexError("unpaired |")
+    # digits in a subscript are indices: g_{12} is g with indices 1, 2
+    split, in_sub = [], []
+    for k, (t, v) in enumerate(out):
+        if t == "LBRACE":
+            in_sub.append(k > 0 and out[k - 1][0] == "SUB")
+        elif t == "RBRACE" and in_sub:
+            in_sub.pop()
+        if t == "NUM" and in_sub and in_sub[-1] and v.isdigit() and len(v) > 1:
+            split.extend(("NUM", c) for c in v)
+            continue
+        split.append((t, v))
+    out = split
     # blanks only mean something inside a script's braces (index placeholders)
     keep, depth_stack = [], []
     for k, (t, v) in enumerate(out):

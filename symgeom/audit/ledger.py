@@ -8,10 +8,21 @@ excludes definitions, quoted results and entries that are not checkable for a st
 reason -- entries waiting for another layer's check ("check not yet available") or not yet
 curated count as checkable and unchecked.
 
+The printed form is the input (:mod:`symgeom.audit.printed`): every entry's LaTeX quote is parsed
+(or reported ``not-parsed`` with the reason), its indices are checked (index hygiene), and it is
+lowered to the language of the entry's check.  A check then runs on the *printed* relations; the
+hand transcription is compared with them: ``matched`` (the same relations), ``differs`` (the check
+decides: the printed form passes -- a transcription error, reported -- or fails while the
+transcription passes -- a discrepancy of the print), ``reading`` (the hand form is a declared
+reading of the print: a numerical claim evaluated from the estimate it quotes, a dimension check
+of the printed relation), ``not-lowered`` (the check's language has no name for something
+printed: the transcription is checked, and the row says so).
+
 Status rules
 ------------
 * a check passes on the printed forms -> ``verified``;
-* it fails, and passes on the curated ``corrected`` forms -> ``discrepancy``;
+* it fails (or the printed form fails index hygiene), and passes on the curated ``corrected``
+  forms or the transcription -> ``discrepancy``;
 * the check belongs to a layer that does not exist yet -> ``not-checkable`` with reason
   "check not yet available: <name>";
 * ``definition`` / ``quoted`` / ``not-checkable`` fixed by the curation (a definition with forms
@@ -24,6 +35,8 @@ import json
 import time
 from dataclasses import asdict, dataclass
 from functools import lru_cache
+
+import sympy as sp
 
 from .checks import Outcome, run_check
 from .extract import DATA_FILE
@@ -83,6 +96,12 @@ class Row:
     detail: str = ""
     curated: bool = True
     seconds: float = 0.0
+    parsed: str = ""
+    parse_note: str = ""
+    hygiene: str = ""
+    hygiene_note: str = ""
+    printed: str = ""
+    printed_note: str = ""
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -166,15 +185,60 @@ def _dims(c: Curation, forms) -> str:
     return o.detail
 
 
+def printed_of(e: dict, c: Curation | None):
+    """The :class:`~symgeom.audit.printed.Printed` record of an entry (parsed, index-checked, lowered)."""
+    from .printed import language_of, printed
+
+    if e["source"] not in ("equation", "eqnarray", "text"):
+        return None
+    rename = tuple(c.param_dict.get("notation", ())) if c is not None else ()
+    return printed(e, language_of(c), rename)
+
+
+def _printed_fields(pr) -> dict:
+    if pr is None:
+        return {}
+    if not pr.parsed:
+        return dict(parsed="not-parsed", parse_note=pr.reason)
+    h = pr.hygiene
+    return dict(parsed="parsed", hygiene="" if not h.tensor else ("ok" if h.ok else "fails"),
+                hygiene_note="; ".join(h.problems))
+
+
+def checked_forms(e: dict, c: Curation) -> tuple:
+    """The forms the entry's check runs on: the printed relations when they were lowered, else the
+    transcription."""
+    from .printed import check_forms
+
+    hand = forms_of(c)
+    pf, _, _ = check_forms(c, hand, printed_of(e, c))
+    return pf if pf is not None else hand
+
+
+def _fallback(o) -> bool:
+    """A check on the printed form that could not evaluate (undeclared dimensions, placeholders, a check
+    that raised on notation it does not take)."""
+    import re
+
+    if o.passed:
+        return False
+    if any(m in o.detail for m in ("no dimension declared", "cannot determine", "FormError", "sum of vectors")):
+        return True
+    m = re.match(r"([A-Za-z_]+(?:Error|Exception)): ", o.detail)
+    return bool(m) and m.group(1) not in ("DimensionError",)
+
+
 def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
     t0 = time.perf_counter()
     base = dict(id=e["id"], label=e["label"], section=e["section"], section_title=e["section_title"],
                 source=e["source"], line=e["line"], quote=e["quote"])
+    pr = printed_of(e, c)
+    base.update(_printed_fields(pr))
     if c is None:
         if e["source"] in ("text",):
-            return Row(**base, kind="definition", check="", status="definition", dimensions="",
-                       note="auto-classified (not individually reviewed): notation, condition or definition "
-                            "in the running text", corrected=None, curated=False)
+            from .inline import classify
+
+            return classify(e, pr, base, t0)
         return Row(**base, kind="", check="", status="not-checkable", dimensions="", note="not yet curated",
                    corrected=None, curated=False)
     forms = forms_of(c)
@@ -191,24 +255,54 @@ def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
                            seconds=time.perf_counter() - t0)
         return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
                    corrected=c.corrected, seconds=time.perf_counter() - t0)
-    out = evaluate(c, forms, thorough=thorough)
-    if out.passed:
-        status, detail = "verified", out.detail
-    elif not out.available:
-        status, detail = "not-checkable", out.detail
-    elif c.corrected_forms:
-        fixed = evaluate(c, forms_of(c, True), corrected=True, thorough=thorough)
-        status = "discrepancy"
-        detail = f"printed form fails: {out.detail} | corrected form " + (
-            f"passes: {fixed.detail}" if fixed.passed else f"ALSO FAILS: {fixed.detail}")
-    else:
-        status, detail = "discrepancy", f"printed form fails: {out.detail} (no corrected form curated)"
-    if c.check == "dimensions":
+    from .printed import check_forms
+
+    pf, comparison, pnote = check_forms(c, forms, pr)
+    corrected_text = c.corrected
+    status = detail = None
+    if comparison == "hygiene":
+        hand = evaluate(c, forms, thorough=thorough)
+        if hand.passed:
+            status = "discrepancy"
+            detail = f"printed form fails index hygiene: {pnote} | corrected form passes: {hand.detail} " \
+                     f"(the transcription)"
+            corrected_text = c.corrected or "as transcribed: " + "; ".join(
+                f"{sp.sstr(l)} = {sp.sstr(r)}" for l, r in forms[:2])[:300]
+    out = None
+    if status is None and pf is not None:
+        out = evaluate(c, pf, thorough=thorough)
+        if _fallback(out):
+            comparison, pnote = "not-lowered", f"the check cannot evaluate the printed form ({out.detail[:80]})"
+            pf = out = None
+    if status is None:
+        use = pf if pf is not None else forms
+        if out is None:
+            out = evaluate(c, use, thorough=thorough)
+        if out.passed:
+            status, detail = "verified", out.detail
+        elif not out.available:
+            status, detail = "not-checkable", out.detail
+        elif c.corrected_forms:
+            fixed = evaluate(c, forms_of(c, True), corrected=True, thorough=thorough)
+            status = "discrepancy"
+            detail = f"printed form fails: {out.detail} | corrected form " + (
+                f"passes: {fixed.detail}" if fixed.passed else f"ALSO FAILS: {fixed.detail}")
+        elif comparison == "differs":
+            hand = evaluate(c, forms, thorough=thorough)
+            status = "discrepancy"
+            detail = f"printed form fails: {out.detail} | corrected form " + (
+                f"passes: {hand.detail} (the transcription)" if hand.passed else f"ALSO FAILS: {hand.detail}")
+            corrected_text = "as transcribed: " + "; ".join(f"{sp.sstr(l)} = {sp.sstr(r)}" for l, r in forms[:2])
+        else:
+            status, detail = "discrepancy", f"printed form fails: {out.detail} (no corrected form curated)"
+    if c.check == "dimensions" and out is not None:
         dims = out.detail
-    note = c.note if status != "not-checkable" else (out.detail + (f"; {c.note}" if c.note else ""))
+    note = c.note if status != "not-checkable" else (detail + (f"; {c.note}" if c.note else ""))
+    if comparison == "differs" and status == "verified":
+        pnote = "transcription error (the check runs on the printed form, which passes): " + pnote
     return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
-               corrected=c.corrected if status == "discrepancy" else None, detail=detail,
-               seconds=time.perf_counter() - t0)
+               corrected=corrected_text if status == "discrepancy" else None, detail=detail,
+               seconds=time.perf_counter() - t0, printed=comparison, printed_note=pnote)
 
 
 def run(section: str | None = None, thorough: bool = False) -> list:

@@ -31,7 +31,8 @@ Examples
 from __future__ import annotations
 
 __all__ = ["MACROS", "GREEK", "DECORATIONS", "ROMAN_WORDS", "FUNCTIONS", "RELATIONS", "DROPPED",
-           "index_kind", "INDEX_RANGE", "SCALAR_NAMES", "FIELDS", "scalar_name"]
+           "index_kind", "INDEX_RANGE", "SCALAR_NAMES", "FIELDS", "scalar_name", "SECTION_NAMES", "NOTATION_DIMS",
+           "section_names"]
 
 #: the review's macros (preamble lines 10-31 of powers-rmp-2010.tex), name -> replacement
 MACROS = {
@@ -110,6 +111,29 @@ SCALAR_NAMES = {
 
 #: symbols that are fields: a group after them is their argument list, not a factor
 FIELDS = ("r", "f", "F", "M", "epsilon", "xi", "phi", "h", "z", "E", "x", "u", "psi", "W", "Omega")
+
+
+#: names that mean something else in a section: IV E's lambda is the growth rate, Lambda the
+#: dynamical factor (in III D lambda is the cutoff length, in III B Lambda the tension)
+SECTION_NAMES = {"IV E": {"lam": "lambda_g", "Lambda": "Lambda_dyn"}}
+
+#: dimensions of the notation's own names (densities, unit vectors), per dimension context
+NOTATION_DIMS = {
+    "rod": {"E_cal": "energy/length", "n_hat": "dimensionless", "z_hat": "dimensionless",
+            "N_hat": "dimensionless", "T_hat": "dimensionless", "B_hat": "dimensionless"},
+    "membrane": {"E_cal": "force/length", "E_cal_s": "force/length", "n_hat": "dimensionless",
+                 "z_hat": "dimensionless", "r_hat": "dimensionless", "sigma_nn": "pressure", "sigma_zz": "pressure"},
+    "scales": {"E_cal": "force/length", "n_hat": "dimensionless", "z_hat": "dimensionless"},
+}
+
+
+def section_names(section: str) -> dict:
+    """The names that mean something particular in ``section`` (:data:`SECTION_NAMES`)."""
+    out = {}
+    for sec, names in SECTION_NAMES.items():
+        if section == sec or section.startswith(sec + " "):
+            out.update(names)
+    return out
 
 
 def scalar_name(base: str, deco: tuple = (), label: str = "") -> str:

@@ -57,6 +57,21 @@ def surface_env(name: str = "monge") -> dict:
             for c in range(2):
                 env[f"Gam{c + 1}{a + 1}{b + 1}"] = S.christoffel[c][a][b]
     env["epsu12"], env["epsu21"], env["epsu11"], env["epsu22"] = S.inv_sqrt_g, -S.inv_sqrt_g, 0, 0
+    # epsilon_ab = g_ac g_bd epsilon^cd (the review's definition, App. B)
+    # (g eps g^T = det(g) eps for an antisymmetric 2x2 eps)
+    for a, b in itertools.product(range(2), repeat=2):
+        env[f"epsl{a + 1}{b + 1}"] = S.det_metric * env[f"epsu{a + 1}{b + 1}"]
+    for a in range(2):
+        # the unit tangent along xi^a (the printed \that_a), and nabla_a t_b = d_a t_b - Gamma^c_ab t_c
+        env[f"that{a + 1}"] = t[a] / sp.sqrt(g[a, a])
+        for b in range(2):
+            env[f"Dt{a + 1}{b + 1}"] = (t[b].applyfunc(lambda c: S.d(c, a))
+                                        - sum((S.christoffel[c][a][b] * t[c] for c in range(2)), sp.zeros(3, 1)))
+            for c in range(2):
+                env[f"Gamd{a + 1}{b + 1}{c + 1}"] = S.christoffel_first[a][b][c]
+    Dg = S.metric_tensor.covariant_derivative()
+    for a, b, c in itertools.product(range(2), repeat=3):
+        env[f"Dg{a + 1}{b + 1}{c + 1}"] = Dg[a, b, c]
     for fld in ("W", "U"):
         Wt = Tensor(S, [unknown(f"{fld}{a + 1}", *S.coords, real=True) for a in range(2)], "u")
         Wl = Wt.lower(0)

@@ -17,7 +17,7 @@ CURATED = [
                    note="the dual basis t^a = g^ab t_b satisfies its definition"),
     definition("eq-155", note="dual basis", context=MEMBRANE),
     chart_identity("txt-299", [("Wv", "SUM_a[Wl{a}*tu{a}]")], kind="identity"),
-    chart_identity("txt-300", [("DWu{a}{b}", "dot(tu{b}, D{a}(Wv))")], "ab"),
+    chart_identity("txt-300", [("DWu{a}{b}", "dot(tu{b}, D{a}(Wv))")], "ab", notation=(("V", "W"),)),
     chart_identity("txt-301", [("H", "Ku11 + Ku22")], kind="definition",
                    corrected=r"$H=K^{\alpha}_{\ \alpha}/2$", corrected_forms=[("H", "(Ku11 + Ku22)/2")],
                    note="Sec. IV A defines H = K^a_a/2 (txt-152; also 2H = g^ab K_ab in Sec. IV B 2); the factor 1/2 "
@@ -31,12 +31,15 @@ CURATED = [
                   kind="identity"),
     not_checkable("eq-157.3", "intermediate operator manipulation (derivatives of an off-surface extension)",
                   kind="identity"),
-    chart_identity("eq-157.4", [("(DUl12 - DUl21)/sqrtg", "(D1(Ul2) - D2(Ul1))/sqrtg")],
+    chart_identity("eq-157.4", [("(DUl12 - DUl21)/sqrtg", "(D1(Ul2) - D2(Ul1))/sqrtg")], notation=(("A", "U"),),
                    note="(1/sqrt g)(nabla_1 A_2 - nabla_2 A_1) = (1/sqrt g)(d_1 A_2 - d_2 A_1) since Gamma is "
                         "symmetric (A = the generic field U of the check)"),
     definition("eq-157.5", note="the final form of the chain (checked as the right side of eq-157.4)",
                context=MEMBRANE),
     chart_identity("eq-158", [("SUM_a[SUM_b[epsu{a}{b}*DUl{a}{b}]]*sqrtg", "D1(Ul2) - D2(Ul1)")],
+                   reading="Stokes' theorem: the integrand eps^ab nabla_a A_b sqrt(g) compared with the curl "
+                           "d_1 A_2 - d_2 A_1 of the boundary integrand",
+                   notation=(("A", "U"),),
                    note="pointwise: sqrt(g) eps^ab nabla_a A_b = d_1 A_2 - d_2 A_1, so the integral is the planar "
                         "Green theorem in coordinates"),
     registered_identity("eq-159", "green-theorem"),
@@ -45,5 +48,6 @@ CURATED = [
     definition("txt-306", note="definition of eps^ab", context=MEMBRANE),
     definition("txt-307", note="definition of eps^ab", context=MEMBRANE),
     chart_identity("txt-309", [("SUM_c[SUM_d[g1{c}*g2{d}*epsu{c}{d}]]", "sqrtg")],
+                   reading="epsilon_12 written out with its definition epsilon_ab = g_ac g_bd epsilon^cd (txt-308)",
                    note="eps_12 = g_1c g_2d eps^cd = sqrt g"),
 ]

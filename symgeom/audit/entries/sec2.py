@@ -63,6 +63,7 @@ CURATED = [
                  "normalisation is 1/L^4, not 1/L^2 (the printed sum has dimension area), and the sign is minus "
                  "(q' = -q under the Kronecker delta makes q.q' = -q^2 < 0)"),
     curated("eq-005.2", "derived", "exact", [("N", "k_BT/((2*pi)**2*kappa*q**2)")], fn="qint_sum_to_integral",
+            reading="the check compares the integrand per d^2q (the sum over q written as an integral)",
             no_dims=True, note="sum_q -> L^2 int d^2q/(2 pi)^2 applied to q^2 <|h_q|^2>/L^4 with the corrected "
                                "eq. hamp; the check compares the integrands", expect="qint"),
     curated("txt-010", "definition", "numeric", [("2*pi/l_mol", "2*pi/L")], compare="less",
@@ -171,6 +172,8 @@ CURATED = [
     curated("txt-041", "scaling estimate", "dimensions", [("f_v", "mu*v/ell")], expect="\\mu\\nabla v"),
     curated("txt-042", "definition", "dimensions", [("l_SD", "mu/eta")], expect="\\mu/\\eta"),
     curated("txt-043", "derived", "exact", [("mu*q**2*v/(eta*q*v)", "l_SD*q")], fn="substitute",
+            reading="the threshold l_SD q > 1 is the ratio of the surface viscous force mu q^2 v to the traction "
+                    "eta q v (the sentence before it)",
             subs=[("l_SD", "mu/eta")], note="ratio of surface viscous force mu q^2 v to solvent traction eta q v",
             expect="\\ell_\\mathrm{SD}q>1"),
     curated("txt-044", "numerical claim", "numeric", [("mu/eta", "1e-6*meter")],

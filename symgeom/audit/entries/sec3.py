@@ -167,6 +167,7 @@ CURATED = [
             note="dimensions; the tangential projection itself is part of the rod layer (rod-mombal-kirchhoff)",
             expect="tanmbal"),
     curated("eq-057", "derived", "exact", [("zeta_r*Omega3_t", "C*Omega3_ss + zeta_r*W")], fn="substitute",
+            reading="the derivatives as jets (Omega3_t, Omega3_ss) and W for the triple product r' x r'' . (d_t r)'",
             subs=[("Omega3_t", "omega3_s + W"), ("omega3_s", "C*Omega3_ss/zeta_r")], context=ROD, no_dims=True,
             note="combines eq. compatibility (Omega3_t = omega3_s + W, W = r' x r''.(d_t r)') with the derivative of "
                  "eq. tanmbal", expect="twisteqn"),

@@ -9,8 +9,12 @@ belong to the membrane/moving layers and are checked by their registered identit
 
 from __future__ import annotations
 
+from ...units import PRESSURE, L
 from .factories import (MEMBRANE, chart_identity, curated, definition, metric_identity, not_checkable,
                         registered_identity)
+
+#: E(q) h is a force per area: E(q) is an energy per length^4
+E_Q_DIM = PRESSURE / L
 
 CURATED = [
     # ---------------------------------------------------------------- IV A stationary surfaces
@@ -32,7 +36,9 @@ CURATED = [
     definition("eq-073", note="Lagrange function for the extreme normal curvatures", context=MEMBRANE),
     registered_identity("eq-074", "normal-curvature", kind="derived", expect="extremevalues"),
     registered_identity("txt-148", "normal-curvature", kind="derived"),
-    chart_identity("txt-150",
+    chart_identity("txt-150", reading="det(K_ab - kappa_n g_ab) = 0 read as the identity det(K_ab - lam g_ab) = "
+                                      "g (lam^2 - 2 H lam + K) in lam",
+                   forms=
                    [("((K11 - lam*g11)*(K22 - lam*g22) - (K12 - lam*g12)**2)/detg", "lam**2 - 2*H*lam + KG")],
                    note="det(K_ab - lam g_ab) = g (lam^2 - 2 H lam + K) identically in lam: its roots are the "
                         "eigenvalues of K^a_b (the principal curvatures)", kind="derived"),
@@ -44,6 +50,7 @@ CURATED = [
                    note="symgeom's convention (docs/conventions.md)"),
     chart_identity("txt-153", [("KG", "Ku11*Ku22 - Ku12*Ku21")], kind="definition"),
     curated("txt-154", "identity", "exact", [("circumference", "2*pi*R*(1 - K*R**2/6)")], fn="geodesic_circle",
+            notation=(("C", "circumference"),),
             context=MEMBRANE, note="on a sphere of radius rho (K = 1/rho^2) the geodesic circle of radius R has "
                                    "C = 2 pi rho sin(R/rho); expanded to O(R^3)"),
     curated("clm-05", "identity", "exact", [("H_cyl", "1/(2*a)"), ("H_sph", "1/R")], fn="chart_mean_curvatures",
@@ -94,8 +101,9 @@ CURATED = [
     chart_identity("eq-089.2", [("DK{a}{b}{c}", "DK{b}{a}{c}")], "abc", expect="codazzi"),
     chart_identity("eq-090.1", [("DDW121 - DDW211", "KG*Wl2")], expect="simpleGC"),
     chart_identity("eq-090.2", [("DDW122 - DDW212", "-KG*Wl1")], expect="simpleGC2"),
-    chart_identity("eq-091", [("SUM_a[DWu{a}{a}]", "1/sqrtg*SUM_a[D{a}(sqrtg*W{a})]")]),
+    chart_identity("eq-091", [("SUM_a[DWu{a}{a}]", "1/sqrtg*SUM_a[D{a}(sqrtg*W{a})]")], notation=(("V", "W"),)),
     chart_identity("eq-092", [("SUM_a[W{a}*D{a}(f)]", "-SUM_a[DWu{a}{a}]*f + 1/sqrtg*SUM_a[D{a}(sqrtg*W{a}*f)]")],
+                   notation=(("V", "W"),),
                    note="pointwise identity of the integrands (nabla_a(V^a f) = (1/sqrt g) d_a(sqrt g V^a f))",
                    expect="intbyparts"),
     registered_identity("eq-093", "green-theorem", expect="greentext"),
@@ -132,7 +140,8 @@ CURATED = [
                          "derivative"),
     registered_identity("eq-108", "f-bend-stress", kind="derived"),
     registered_identity("eq-109", "soap-film", kind="derived", expect="soapstress"),
-    chart_identity("eq-110", [("1/sqrtg*SUM_a[D{a}(sqrtg*gamma*SUM_b[gu{a}{b}*t{b}])]",
+    chart_identity("eq-110", reading="the printed left side f_film is nabla_a F^a_film of eq. soapstress: the check "
+                                     "derives it", forms=[("1/sqrtg*SUM_a[D{a}(sqrtg*gamma*SUM_b[gu{a}{b}*t{b}])]",
                                "2*gamma*H*n + SUM_a[SUM_b[D{a}(gamma)*gu{a}{b}*t{b}]]")], kind="derived",
                    note="nabla_a F^a of eq. soapstress for a non-uniform gamma(x, y) on the Monge chart",
                    expect="fsoap"),
@@ -163,6 +172,7 @@ CURATED = [
                         "equation cannot hold); with p_2d(x, y) (f in the check) the force is nabla_a(-p_2d g^ab t_b)"),
     metric_identity("txt-205", [("p_2d_linear", "k*phi_1/phi_0")], kind="derived"),
     curated("eq-116", "derived", "exact", [("F_s", "-(k*phi_1/phi_0)*G_t"), ("F_s", "-gamma*G_t")], fn="substitute",
+            reading="G_t stands for g^ab t_b: the check substitutes the scalar coefficients",
             subs=[("F_s", "-p_2d*G_t"), ("p_2d", "k*phi_1/phi_0"), ("gamma", "-p_2d"), ("p_2d", "k*phi_1/phi_0")],
             context=MEMBRANE, no_dims=True,
             corrected=r"\mathbf{F}^\alpha_\mathrm{s}=- \left(k\phi_1/\phi_0\right)g^{\alpha\beta}\bt_\beta "
@@ -174,15 +184,17 @@ CURATED = [
     definition("txt-210", [("gamma", "kappa/2*(2*H)**2")], context=MEMBRANE, note="energy density of the tubule"),
     definition("txt-211", note="K = 0 on the cylinder (symgeom: gaussian_curvature of the cylinder chart is 0; tested)",
                context=MEMBRANE),
-    chart_identity("txt-212", [("H", "-1/(2*a)")], chart="cylinder", kind="derived",
+    chart_identity("txt-212", [("H", "-1/(2*a)")], chart="cylinder", kind="derived", notation=(("R", "a"),),
                    note="outward normal; the chart's radius is a (R in the text)"),
     curated("eq-117", "derived", "exact", [("-gamma/R + kappa/(2*R**3)", "0")], fn="cylinder_balance", solve="normal",
             context=MEMBRANE, note="normal component of f_film + f_bend (eqs. fsoap, fmembrane) on the cylinder"),
     curated("txt-214", "derived", "exact", [("R", "sqrt(kappa/(2*gamma))")], fn="solve",
             equation=("-gamma/R + kappa/(2*R**3)", "0"), unknown="R", context=MEMBRANE),
     chart_identity("txt-218", [("g11", "a**2"), ("g22", "1")], chart="cylinder", kind="derived",
+                   reading="the line element ds^2 = R^2 dphi^2 + dz^2 read as its metric components",
                    note="g_12 = 0 is tested separately (a zero is not mutation-testable)"),
     chart_identity("txt-219", [("K11", "-a")], chart="cylinder", kind="derived",
+                   reading="the second fundamental form -R dphi^2 read as its component K_phiphi",
                    note="outward normal (K_zz = K_phiz = 0)"),
     curated("txt-220", "derived", "exact", [("Fz", "2*gamma*zhat")], fn="tubule_stress", equilibrium=True,
             context=MEMBRANE, no_dims=True,
@@ -203,6 +215,7 @@ CURATED = [
     registered_identity("txt-186", "soap-film", kind="derived"),
     registered_identity("txt-187", "soap-film", kind="derived"),
     chart_identity("txt-191", [("(SUM_a[SUM_b[gu{a}{b}*K{a}{b}]])**2", "(2*H)**2")], kind="definition",
+                   reading="E = (kappa/2)(g^ab K_ab)^2 read as (g^ab K_ab)^2 = (2H)^2",
                    note="g^ab K_ab = 2H, so this is (kappa/2)(2H)^2 of eq. helf-can"),
     registered_identity("txt-200", "stretching-force", kind="derived"),
     # ---------------------------------------------------------------- IV C moving surfaces
@@ -293,12 +306,13 @@ CURATED = [
             no_dims=True),
     registered_identity("eq-145", "tube-normal-force", note="linearised normal forces (stability layer)"),
     curated("txt-271", "derived", "dimensions", [("kappa/a**4", "kappa*(q**4*a**2 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
-            context=MEMBRANE, corrected=r"\mathcal{E}(q)=\kappa(q^4a^4+\bar{p}q^2a^2+1-\bar{p})/a^4",
+            notation=(("E_cal", "E_q"),), dims={"E_q": E_Q_DIM}, context=MEMBRANE, corrected=r"\mathcal{E}(q)=\kappa(q^4a^4+\bar{p}q^2a^2+1-\bar{p})/a^4",
             corrected_forms=[("kappa/a**4", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
             note="q^4 a^2 is an inverse area while the other terms in the bracket are pure numbers; the later "
                  "statement (txt-283, eq. polygrowth) has q^4 a^4. (E(q) h is a force per area, E(q) itself an energy/"
                  "length^4; the check compares the terms of the bracket)"),
     curated("txt-283", "derived", "exact", [("E_q", "kappa*(q**4*a**4 + pbar*q**2*a**2 + 1 - pbar)/a**4")],
+            notation=(("E_cal", "E_q"),),
             fn="tube_E", context=MEMBRANE, no_dims=True,
             note="E(q) derived from eqs. fmembrane, fsoap on the perturbed tube (symgeom.problems.tube.linear)"),
     curated("txt-272", "definition", "dimensions", [("pbar", "p*a**3/kappa")], context=MEMBRANE),
@@ -310,6 +324,7 @@ CURATED = [
     curated("eq-146", "quoted from literature", "exact",
             [("Lambda_dyn", "-a/2*(q*a*(I0**2 - I1**2) - 2*I0*I1)*(q*a*(K0**2 - K1**2) + 2*K0*K1)"
                             "/(I1*K1 + I0*K0 + q*a*(I1*K0 - I0*K1))")], fn="tube_dynamical_factor", context=MEMBRANE,
+            notation=(("I_0", "I0"), ("I_1", "I1"), ("K_0", "K0"), ("K_1", "K1")),
             no_dims=True,
             note="against the axisymmetric Stokes solution of symgeom.problems.tube.stokes (Stokes stream "
                  "function; the review's u = curl(psi z_hat) is planar notation, the result agrees)"),
@@ -317,6 +332,7 @@ CURATED = [
                                                         "/(2 + (a/Lambda_dyn)*(a/l_SD))")],
             fn="tube_growth", context=MEMBRANE, no_dims=True, expect="polygrowth"),
     curated("txt-284", "derived", "exact", [("p_c", "kappa/a**3")], fn="pearling_threshold", context=MEMBRANE,
+            notation=(("p", "p_c"),),
             no_dims=True),
     curated("txt-285", "derived", "numeric", [("q**4*a**4 + pbar*q**2*a**2 + 1 - pbar", "0")], compare="greater",
             corrected_compare="less", values={"a": "1e-6*meter", "q": "1e5/meter", "pbar": 2},
@@ -330,13 +346,14 @@ CURATED = [
             note="with the corrected eq. gispk (gamma = p a + kappa/(2a^2)) at p = kappa/a^3; 3 kappa/(2a^3) is not a "
                  "tension (dimensions)"),
     definition("txt-288", note="parameter of Fig. pearling", context=MEMBRANE),
-    curated("txt-292", "derived", "exact", [("p_c", "-2*(1 + sqrt(2))*kappa/a**3"), ("pbar_c", "-4.828")],
+    curated("txt-292", "derived", "exact", [("p_c", "-2*(1 + sqrt(2))*kappa/a**3"), ("p_c", "-4.828*kappa/a**3")],
+            notation=(("p", "p_c"),),
             fn="buckling_threshold", quantity="p", context=MEMBRANE, no_dims=True,
             note="the double root of x^2 + pbar x + 1 - pbar at x = (qa)^2 > 0: pbar^2 + 4 pbar - 4 = 0, pbar = "
                  "-2(1 + sqrt 2) = -4.828"),
-    curated("txt-293", "derived", "exact", [("qa", "1 + sqrt(2)")], fn="buckling_threshold", quantity="qa",
+    curated("txt-293", "derived", "exact", [("q_star*a", "1 + sqrt(2)")], fn="buckling_threshold", quantity="qa",
             context=MEMBRANE, no_dims=True, corrected=r"q^*a=\sqrt{1+\sqrt{2}}\approx1.554",
-            corrected_forms=[("qa", "sqrt(1 + sqrt(2))")],
+            corrected_forms=[("q_star*a", "sqrt(1 + sqrt(2))")],
             note="the minimum of P(x) = x^2 + pbar x + 1 - pbar is at x* = (q* a)^2 = -pbar/2 = 1 + sqrt 2, so "
                  "q* a = sqrt(1 + sqrt 2) = 1.554; 1 + sqrt 2 is (q* a)^2"),
     curated("fig-07", "definition", "dimensions", [("N", "lambda_g*mu*a**2/kappa")], context=MEMBRANE,

@@ -120,7 +120,22 @@ class Figure:
 
 @dataclass(frozen=True)
 class Numeric:
-    """Outcome of a numerical check: ``error`` must be <= ``tol``."""
+    """Outcome of a numerical check: ``error`` must be <= ``tol``.
+
+    Parameters
+    ----------
+    error : float
+        The error measured.
+    tol : float
+        The largest error that passes.
+    method : str
+        How the error was measured (shown in reports).
+
+    Examples
+    --------
+    >>> Numeric(1e-12, 1e-10, "mpmath, 30 digits").ok
+    True
+    """
 
     error: float
     tol: float
@@ -128,6 +143,7 @@ class Numeric:
 
     @property
     def ok(self) -> bool:
+        """Whether ``error <= tol``."""
         return bool(self.error <= self.tol)
 
 
@@ -160,7 +176,15 @@ class Identity:
 
 @dataclass(frozen=True)
 class Computed:
-    """A computed value with an optional note (why it differs, how it was obtained)."""
+    """A computed value with an optional note (why it differs, how it was obtained).
+
+    Parameters
+    ----------
+    value : object
+        The value a reproduce row computed.
+    note : str, optional
+        Why it differs from the review's value, or how it was obtained.
+    """
 
     value: object
     note: str = ""
@@ -220,6 +244,13 @@ def _status(row: Row, value):
 
 def evaluate(row: Row, ctx: dict) -> dict:
     """Run one row; never raises: a failure is reported as status ``error`` with the reason.
+
+    Parameters
+    ----------
+    row : Row
+        The reproduce row.
+    ctx : dict
+        Shared state of one reproduce run, passed to ``row.compute`` (a row may cache in it).
 
     Returns
     -------
@@ -323,55 +354,140 @@ class Problem:
                 raise RegistryError(f"problem {self.id!r}: {name} must be a non-empty string")
 
     def kernel_list(self) -> tuple:
-        """The kernels (a callable ``kernels`` is called)."""
+        """The kernels (a callable ``kernels`` is called).
+
+        Returns
+        -------
+        tuple of Kernel
+
+        Raises
+        ------
+        RegistryError
+            When an item is not a :class:`Kernel`.
+        """
         return _tuple_of(self.kernels, Kernel, f"problem {self.id!r}: kernels")
 
     def row_list(self) -> tuple:
-        """The reproduce rows (a callable ``rows`` is called)."""
+        """The reproduce rows (a callable ``rows`` is called).
+
+        Returns
+        -------
+        tuple of Row
+
+        Raises
+        ------
+        RegistryError
+            When an item is not a :class:`Row`.
+        """
         return _tuple_of(self.rows, Row, f"problem {self.id!r}: rows")
 
     def model_list(self) -> tuple:
-        """The scene models."""
+        """The scene models.
+
+        Returns
+        -------
+        tuple of symgeom.scenemodel.Model
+        """
         return tuple(self.models() if callable(self.models) else self.models)
 
     def identity_list(self) -> tuple:
-        """The identities (:class:`Identity`)."""
+        """The identities (:class:`Identity`).
+
+        Returns
+        -------
+        tuple of Identity
+
+        Raises
+        ------
+        RegistryError
+            When an item is not a :class:`Identity`.
+        """
         return _tuple_of(self.identities, Identity, f"problem {self.id!r}: identities")
 
     def scene_files(self) -> tuple:
-        """The paths of the scene files it ships."""
+        """The paths of the scene files it ships.
+
+        Returns
+        -------
+        tuple of str
+        """
         return tuple(str(p) for p in (self.scenes() if callable(self.scenes) else self.scenes))
 
     def scene_object_list(self) -> tuple:
-        """The scene objects."""
+        """The scene objects.
+
+        Returns
+        -------
+        tuple of symgeom.sceneobject.SceneObject
+        """
         return tuple(self.scene_objects() if callable(self.scene_objects) else self.scene_objects)
 
     def model_ids(self) -> tuple:
-        """The ids of the scene models."""
+        """The ids of the scene models.
+
+        Returns
+        -------
+        tuple of str
+        """
         return tuple(m if isinstance(m, str) else m.id for m in self.model_list())
 
     def check_map(self) -> Mapping:
-        """Ledger checks by name."""
+        """Ledger checks by name.
+
+        Returns
+        -------
+        Mapping
+            check name -> check function (a callable ``checks`` is called).
+        """
         return dict(self.checks() if callable(self.checks) else self.checks)
 
     def figure_list(self) -> tuple:
-        """The figures (:class:`Figure`; a callable ``figures`` is called)."""
+        """The figures (:class:`Figure`; a callable ``figures`` is called).
+
+        Returns
+        -------
+        tuple of Figure
+
+        Raises
+        ------
+        RegistryError
+            When an item is not a :class:`Figure`.
+        """
         return _tuple_of(self.figures, Figure, f"problem {self.id!r}: figures")
 
     def benchmark_list(self) -> tuple:
-        """The benchmarks (:class:`Benchmark`; a callable ``benchmarks`` is called)."""
+        """The benchmarks (:class:`Benchmark`; a callable ``benchmarks`` is called).
+
+        Returns
+        -------
+        tuple of Benchmark
+
+        Raises
+        ------
+        RegistryError
+            When an item is not a :class:`Benchmark`.
+        """
         return _tuple_of(self.benchmarks, Benchmark, f"problem {self.id!r}: benchmarks")
 
 
 @dataclass(frozen=True)
 class LoadReport:
-    """What :func:`load` found: the problems (sorted by ``order``, then id) and the failures."""
+    """What :func:`load` found: the problems (sorted by ``order``, then id) and the failures.
+
+    Parameters
+    ----------
+    problems : tuple of Problem
+        The problems that loaded, sorted by ``order``, then id.
+    failures : tuple of str
+        One message per entry point that failed to load, naming it and the error.
+    """
 
     problems: tuple
     failures: tuple
 
     @property
     def ok(self) -> bool:
+        """Whether every entry point loaded."""
         return not self.failures
 
 
@@ -442,12 +558,23 @@ def reload(entries=None) -> LoadReport:
 
 
 def generation() -> int:
-    """A number that changes whenever :func:`reload` replaced the registered problems."""
+    """A number that changes whenever :func:`reload` replaced the registered problems.
+
+    Returns
+    -------
+    int
+        Compare it with a saved value to know whether a table built from the problems is stale.
+    """
     return _CACHE["generation"]
 
 
 def report() -> LoadReport:
-    """The current :class:`LoadReport` (problems and failures), loading the installed problems on first use."""
+    """The current :class:`LoadReport` (problems and failures), loading the installed problems on first use.
+
+    Returns
+    -------
+    LoadReport
+    """
     if "report" not in _CACHE:
         _CACHE["report"] = load()
     return _CACHE["report"]
@@ -455,6 +582,17 @@ def report() -> LoadReport:
 
 def problems() -> tuple:
     """The registered problems (loaded once per process).
+
+    Returns
+    -------
+    tuple of Problem
+        Sorted by ``order``, then id.
+
+    Examples
+    --------
+    >>> from symgeom import registry
+    >>> "tube" in [p.id for p in registry.problems()]
+    True
 
     Raises
     ------
@@ -518,7 +656,27 @@ def table(key: str, items: Callable, kind: type, name_of: Callable, what: str) -
 
 
 def get(problem_id: str) -> Problem:
-    """The registered problem ``problem_id``."""
+    """The registered problem ``problem_id``.
+
+    Parameters
+    ----------
+    problem_id : str
+        Its id (``tube``).
+
+    Returns
+    -------
+    Problem
+
+    Raises
+    ------
+    RegistryError
+        No problem has that id (the message lists the registered ones and a close match).
+
+    Examples
+    --------
+    >>> get("tube").reference
+    'Sec. IV E'
+    """
     for p in problems():
         if p.id == problem_id:
             return p
@@ -531,7 +689,17 @@ def get(problem_id: str) -> Problem:
 
 
 def all_rows() -> tuple:
-    """The reproduce rows of every registered problem, in registry order; ids unique."""
+    """The reproduce rows of every registered problem, in registry order; ids unique.
+
+    Returns
+    -------
+    tuple of Row
+
+    Raises
+    ------
+    RegistryError
+        Two rows have the same id.
+    """
     out, seen = [], {}
     for p in problems():
         for r in p.row_list():
@@ -543,7 +711,17 @@ def all_rows() -> tuple:
 
 
 def all_figures() -> tuple:
-    """``(problem, figure)`` pairs of every registered problem; figure names unique."""
+    """``(problem, figure)`` pairs of every registered problem; figure names unique.
+
+    Returns
+    -------
+    tuple of (Problem, Figure)
+
+    Raises
+    ------
+    RegistryError
+        Two problems draw a figure of the same name.
+    """
     out, seen = [], {}
     for p in problems():
         for f in p.figure_list():
@@ -555,7 +733,22 @@ def all_figures() -> tuple:
 
 
 def all_kernels(shipped: bool | None = None) -> tuple:
-    """``(problem, kernel)`` pairs of every registered problem (``shipped`` filters)."""
+    """``(problem, kernel)`` pairs of every registered problem.
+
+    Parameters
+    ----------
+    shipped : bool or None, optional
+        Only the kernels shipped in ``generated/`` (True), only the others (False), or all (None).
+
+    Returns
+    -------
+    tuple of (Problem, Kernel)
+
+    Raises
+    ------
+    RegistryError
+        Two problems own a kernel of the same name.
+    """
     out, seen = [], {}
     for p in problems():
         for k in p.kernel_list():
@@ -568,7 +761,17 @@ def all_kernels(shipped: bool | None = None) -> tuple:
 
 
 def all_benchmarks() -> tuple:
-    """``(problem, benchmark)`` pairs of every registered problem; benchmark names unique."""
+    """``(problem, benchmark)`` pairs of every registered problem; benchmark names unique.
+
+    Returns
+    -------
+    tuple of (Problem, Benchmark)
+
+    Raises
+    ------
+    RegistryError
+        Two problems own a benchmark of the same name.
+    """
     out, seen = [], {}
     for p in problems():
         for b in p.benchmark_list():

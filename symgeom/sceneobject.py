@@ -60,16 +60,46 @@ COMMON_PARAMETERS = MappingProxyType({
 
 
 def format_ratio(x) -> str:
-    """A number as printed in a term's reason (3 significant digits)."""
+    """A number as printed in a term's reason (3 significant digits).
+
+    Parameters
+    ----------
+    x : float
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> format_ratio(1.23456e-7)
+    '1.23e-07'
+    """
     return f"{x:.3g}"
 
 
 def dropped_term(name, ratio, what, *, threshold=DROP):
     """A drop decision for a ratio below ``threshold`` (flagged near it).
 
+    Parameters
+    ----------
+    name : str
+        The term (``inertia``).
+    ratio : float
+        The number that justifies dropping it.
+    what : str
+        How the ratio is written in the reason (``Re``).
+    threshold : float, optional
+        Below it the term is dropped; within a factor ``FLAG`` of it the decision is flagged.
+
     Returns
     -------
     Term
+
+    Examples
+    --------
+    >>> dropped_term("inertia", 1e-6, "Re").reason
+    'Re = 1e-06 < 0.1 -> dropped'
     """
     return Term(name, "dropped", f"{what} = {format_ratio(ratio)} < {threshold:g} -> dropped", ratio,
                 flagged=ratio >= threshold / FLAG)
@@ -109,6 +139,13 @@ class Term:
             raise SceneError(f"term {self.name!r}: status {self.status!r} not in {STATUSES}")
 
     def to_dict(self) -> dict:
+        """The term as JSON-ready data (``symgeom scene plan --json``).
+
+        Returns
+        -------
+        dict
+            name, status, reason, ratio, flagged.
+        """
         return {"name": self.name, "status": self.status, "reason": self.reason, "ratio": self.ratio,
                 "flagged": self.flagged}
 
@@ -117,6 +154,21 @@ class Term:
 class Scale:
     """A characteristic scale: name, symbol, SI value, unit and the formula it comes from.
 
+    Parameters
+    ----------
+    name : str
+        What it is (``bend relaxation time``).
+    symbol : str
+        How reports write it (``tau_b``).
+    value : float
+        The value in SI units.
+    unit : str
+        The SI unit (``s``; ``""`` for a number).
+    formula : str
+        The formula it comes from, as reports print it.
+
+    Examples
+    --------
     >>> Scale("bend relaxation time", "tau_b", 1.0, "s", "zeta_perp L^4/A").symbol
     'tau_b'
     """
@@ -128,12 +180,31 @@ class Scale:
     formula: str
 
     def to_dict(self) -> dict:
+        """The scale as JSON-ready data.
+
+        Returns
+        -------
+        dict
+            name, symbol, value, unit, formula.
+        """
         return {"name": self.name, "symbol": self.symbol, "value": self.value, "unit": self.unit,
                 "formula": self.formula}
 
 
 class ReadRecorder(dict):
-    """A dict that records the keys read by ``[]`` and ``get`` (not by ``in``): what the analysis used."""
+    """A dict that records the keys read by ``[]`` and ``get`` (not by ``in``): what the analysis used.
+
+    Parameters
+    ----------
+    *a, **k
+        As for :class:`dict`.
+
+    Examples
+    --------
+    >>> d = ReadRecorder(a=1, b=2)
+    >>> "b" in d, d["a"], sorted(d.read)
+    (True, 1, ['a'])
+    """
 
     def __init__(self, *a, **k):
         super().__init__(*a, **k)
@@ -144,6 +215,7 @@ class ReadRecorder(dict):
         return super().__getitem__(key)
 
     def get(self, key, default=None):
+        """``dict.get``, recording ``key`` as read when it is present."""
         if key in self:
             self.read.add(key)
         return super().get(key, default)
@@ -156,6 +228,7 @@ class PlanContext:
     Parameters
     ----------
     scene : symgeom.scenes.scene.Scene
+        The scene being planned.
     keep_all : bool
         Keep every term a model can carry (the benchmark's reference).
     """
@@ -171,20 +244,57 @@ class PlanContext:
         return tuple(sorted(self.p.read | self.o.read))
 
     def has(self, *names):
-        """Whether every parameter in ``names`` is given or derived."""
+        """Whether every parameter in ``names`` is given or derived.
+
+        Parameters
+        ----------
+        *names : str
+
+        Returns
+        -------
+        bool
+        """
         return all(n in self.p for n in names)
 
     def scale(self, name, symbol, value, unit, formula):
-        """Record a characteristic scale (:class:`Scale`) and return its value."""
+        """Record a characteristic scale (:class:`Scale`) and return its value.
+
+        Parameters
+        ----------
+        name, symbol, value, unit, formula
+            As for :class:`Scale`.
+
+        Returns
+        -------
+        float
+            ``value``.
+        """
         self.scales.append(Scale(name, symbol, float(value), unit, formula))
         return float(value)
 
     def term(self, *a, **k):
-        """Record a term decision (:class:`Term`)."""
+        """Record a term decision.
+
+        Parameters
+        ----------
+        *a, **k
+            As for :class:`Term`.
+        """
         self.terms.append(Term(*a, **k))
 
     def require(self, model):
-        """The parameters model ``model`` needs before the analysis goes on (SceneError naming the missing ones)."""
+        """The parameters model ``model`` needs before the analysis goes on.
+
+        Parameters
+        ----------
+        model : str
+            A registered scene model's id.
+
+        Raises
+        ------
+        SceneError
+            Naming the parameters the scene lacks.
+        """
         from .scenemodel import model_table
         declared = model_table()[model]
         need = declared.plan_requires + tuple(k for k in declared.required if k not in declared.plan_requires)
@@ -194,7 +304,18 @@ class PlanContext:
 
     # -- common terms
     def inertia(self, *cases):
-        """Reynolds number rho l^2/(eta tau) for each (l, tau, label); the largest decides."""
+        """Reynolds number rho l^2/(eta tau) for each (l, tau, label); the largest decides.
+
+        Parameters
+        ----------
+        *cases : tuple of (float, float, str)
+            A length (m), a time (s) and what they are; cases with a zero time are skipped.
+
+        Raises
+        ------
+        SceneError
+            Re >= 1: no scene model carries inertia (the review assumes low Reynolds number).
+        """
         rho = self.p.get("rho", WATER_DENSITY)
         eta = self.p.get("eta", self.p.get("zeta_perp"))
         cases = [cs for cs in cases if cs[1] > 0]
@@ -213,7 +334,17 @@ class PlanContext:
             self.term("inertia", "dropped", f"Re = {format_ratio(Re)} < 1 but >= {DROP:g}: no model carries inertia", Re, True)
 
     def thermal(self, L, lp, what):
-        """Thermal fluctuations: L/l_p against DROP (flagged above: the models are deterministic)."""
+        """Thermal fluctuations: L/l_p against DROP (flagged above: the models are deterministic).
+
+        Parameters
+        ----------
+        L : float
+            The object's length (m).
+        lp : float
+            Its persistence length (m).
+        what : str
+            What the ratio is of, for the report.
+        """
         r = self.scale("length over persistence length", "L/l_p", L / lp, "", f"L/l_p, {what}")
         if r < DROP:
             self.terms.append(dropped_term("thermal-fluctuations", r, "L/l_p"))

@@ -37,13 +37,36 @@ TIME_OPTIONS = ("t_end", "dt", "steps")
 
 
 class NullProgress:
-    """A progress bar that draws nothing (the interface of :class:`symgeom.scenes.progress.Progress`)."""
+    """A progress bar that draws nothing (the interface of :class:`symgeom.scenes.progress.Progress`).
+
+    Parameters
+    ----------
+    total : int, optional
+        Steps to do.
+    label : str, optional
+        What is done (unused).
+
+    Examples
+    --------
+    >>> with NullProgress(3, "steps") as bar:
+    ...     bar.advance(2)
+    >>> bar.done
+    2
+    """
 
     def __init__(self, total: int = 0, label: str = "", **_):
         self.total, self.label, self.done = int(total), label, 0
 
     def advance(self, k: int = 1, note: str = "") -> None:
-        """Count ``k`` steps done."""
+        """Count ``k`` steps done.
+
+        Parameters
+        ----------
+        k : int, optional
+            Steps done since the last call.
+        note : str, optional
+            A note a drawing bar would show (unused).
+        """
         self.done += k
 
     def close(self) -> None:
@@ -59,8 +82,17 @@ class NullProgress:
 
 @dataclass(frozen=True)
 class ModelOutput:
-    """What a runner returns: ``summary`` (JSON scalars/lists), ``arrays`` (name -> ndarray) and
-    ``figures`` (callables ``f(plt) -> (stem, matplotlib Figure)``)."""
+    """What a runner returns.
+
+    Parameters
+    ----------
+    summary : mapping
+        The results as JSON scalars and lists (``symgeom scene run --json``).
+    arrays : mapping, optional
+        name -> ndarray, written with ``--out``.
+    figures : tuple of callable, optional
+        ``f(plt) -> (stem, matplotlib Figure)``, drawn when matplotlib is installed.
+    """
 
     summary: Mapping
     arrays: Mapping = field(default_factory=dict)
@@ -69,15 +101,35 @@ class ModelOutput:
 
 @dataclass(frozen=True)
 class RunContext:
-    """Services a runner may use: the kernel ``cache`` (:class:`~symgeom.codegen.cache.KernelCache`)
-    and ``progress`` (a factory ``(total, label) -> bar``); ``show_progress`` is passed on to the
-    solvers that draw their own bar."""
+    """Services a runner may use.
+
+    Parameters
+    ----------
+    cache : symgeom.codegen.cache.KernelCache
+        Where the generated modules a model needs are built or loaded.
+    progress : callable, optional
+        A factory ``(total, label) -> bar`` of progress bars (default: :class:`NullProgress`).
+    show_progress : bool, optional
+        Passed on to the solvers that draw their own bar.
+    """
 
     cache: object
     progress: Callable = None
     show_progress: bool = False
 
     def bar(self, total: int, label: str):
+        """A progress bar of ``total`` steps labelled ``label`` (one that draws nothing by default).
+
+        Parameters
+        ----------
+        total : int
+        label : str
+
+        Returns
+        -------
+        object
+            A bar with ``advance(k)`` and ``close()``, usable as a context manager.
+        """
         return (self.progress or NullProgress)(total, label)
 
 
@@ -142,7 +194,16 @@ class Model:
     ratio_axes: tuple = ()
 
     def modules(self, plan) -> tuple:
-        """The generated-module recipes (:mod:`symgeom.codegen.cache`) this model needs for ``plan``."""
+        """The generated-module recipes (:mod:`symgeom.codegen.cache`) this model needs for ``plan``.
+
+        Parameters
+        ----------
+        plan : symgeom.scenes.plan.Plan
+
+        Returns
+        -------
+        tuple of symgeom.codegen.cache.Recipe
+        """
         return tuple(self.recipes(plan)) if self.recipes is not None else ()
 
     @property
@@ -152,7 +213,20 @@ class Model:
 
 
 def check_declared(plan, name, kind):
-    """The runner reads ``name``: it must be declared by the plan's model (or resolved by the plan)."""
+    """The runner reads ``name``: it must be declared by the plan's model (or resolved by the plan).
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+        The parameter or option read.
+    kind : {"parameter", "option"}
+
+    Raises
+    ------
+    SymgeomError
+        The model does not declare ``name``.
+    """
     m = model_table().get(plan.model)
     if m is None:
         return
@@ -163,7 +237,25 @@ def check_declared(plan, name, kind):
 
 
 def parameter(plan, name, default=None):
-    """An SI parameter of the scene, as a float (``default`` when absent; SceneError when absent without one)."""
+    """An SI parameter of the scene, as a float.
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+        A parameter the plan's model declares.
+    default : float, optional
+        Its value when the scene does not give it.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    SceneError
+        Absent, with no default.
+    """
     check_declared(plan, name, "parameter")
     p = plan.scene.parameters
     if name in p:
@@ -174,7 +266,20 @@ def parameter(plan, name, default=None):
 
 
 def option(plan, name, default=None):
-    """A run option: the plan's options first, then the scene's [question] options."""
+    """A run option: the plan's options first, then the scene's [question] options.
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+        An option the plan's model declares.
+    default : object, optional
+        Its value when neither gives it.
+
+    Returns
+    -------
+    object
+    """
     check_declared(plan, name, "option")
     if name in plan.options:
         return plan.options[name]
@@ -182,7 +287,27 @@ def option(plan, name, default=None):
 
 
 def number_option(plan, name, default, kind=float, positive=True):
-    """A numeric option (:func:`option`) converted by ``kind``, positive and finite unless ``positive=False``."""
+    """A numeric option (:func:`option`) converted by ``kind``, positive and finite unless ``positive=False``.
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+    default : float or int
+    kind : type, optional
+        ``float`` or ``int`` (an ``int`` option must be a whole number).
+    positive : bool, optional
+        Require a positive, finite value.
+
+    Returns
+    -------
+    float or int
+
+    Raises
+    ------
+    SceneError
+        Not a number, not whole (``kind=int``), or not positive and finite.
+    """
     v = option(plan, name, default)
     try:
         x = kind(v)
@@ -196,14 +321,38 @@ def number_option(plan, name, default, kind=float, positive=True):
 
 
 def twist_kept(plan) -> bool:
-    """Whether the plan keeps the twist (an explicit ``twist`` option wins)."""
+    """Whether the plan keeps the twist (an explicit ``twist`` option wins).
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+
+    Returns
+    -------
+    bool
+    """
     if "twist" in plan.options:
         return bool(plan.options["twist"])
     return "twist" in plan.kept()
 
 
 def json_values(**kw):
-    """JSON-able floats (nan/inf -> strings)."""
+    """JSON-able floats (nan/inf -> strings).
+
+    Parameters
+    ----------
+    **kw
+        name -> value; NumPy scalars become Python numbers.
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> json_values(a=np.float64(0.5), b=float("inf"), n=np.int64(3))
+    {'a': 0.5, 'b': 'inf', 'n': 3}
+    """
     out = {}
     for k, v in kw.items():
         if isinstance(v, (float, np.floating)):
@@ -217,12 +366,39 @@ def json_values(**kw):
 
 
 def relative_difference(a, b):
-    """|a/b - 1| (inf when b = 0)."""
+    """|a/b - 1| (inf when b = 0).
+
+    Parameters
+    ----------
+    a, b : float
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> relative_difference(1.01, 1.0) < 0.0101, relative_difference(1.0, 0.0)
+    (True, inf)
+    """
     return abs(a / b - 1.0) if b else float("inf")
 
 
 def boundary_value(plan, name, default):
-    """An end condition: the plan's resolved option (e.g. motor -> clamped) or the scene's boundary."""
+    """An end condition: the plan's resolved option (e.g. motor -> clamped) or the scene's boundary.
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+    name : str
+        The end (``base``, ``tip``).
+    default : str
+        The condition when neither gives one.
+
+    Returns
+    -------
+    str
+    """
     if name in plan.options:
         return str(plan.options[name])
     return str(plan.scene.boundary.get(name, default))

@@ -21,13 +21,13 @@ import difflib
 from functools import lru_cache
 
 from .. import registry
-from . import exact_checks, membrane_checks, rod_checks, surface_checks
+from . import claim_checks, exact_checks, membrane_checks, rod_checks, surface_checks
 from .forms import AuditError
 
 __all__ = ["GENERIC_MODULES", "generic_checks", "problem_checks", "find_check", "check_owner", "all_check_names"]
 
 #: the audit's modules of generic checks, each with a ``CHECKS`` table (name -> function)
-GENERIC_MODULES = (exact_checks, rod_checks, surface_checks, membrane_checks)
+GENERIC_MODULES = (exact_checks, rod_checks, surface_checks, membrane_checks, claim_checks)
 
 
 @lru_cache(maxsize=1)

@@ -10,7 +10,8 @@ Entries, in source order:
 * every line of every ``eqnarray`` environment, split at top-level ``\\\\`` (id ``eq-NNN.k``);
 * every figure caption containing mathematics (id ``fig-NN``);
 * every sentence making a checkable verbal claim (an order of magnitude, "describes a circle",
-  "mean curvature equal to ...", id ``clm-NN``);
+  "mean curvature equal to ...", id ``clm-NN``), and the sentences comparing, ordering or naming in
+  words (an order of magnitude, which parameter, which sign, which side is unstable; id ``vcl-NN``);
 * every sentence stating the units or dimensions of a quantity (id ``unit-NN``);
 * in the running text, every inline formula ``$...$`` stating a relation (``=``, ``\\sim``,
   ``\\approx``, ``\\ll``, ``<`` ...; id ``txt-NNN``) and every sentence quoting a number with a
@@ -42,6 +43,14 @@ _NUMBER_UNIT = re.compile(
 _CLAIM = re.compile(r"is of order \$|mean curvature equal to|product of the two principal curvatures|"
                     r"twice what it would be|describes a (rod|helix)|is an arc of a circle")
 _UNITS = re.compile(r"(units|dimensions) of (?!the)|units of \$")
+#: verbal claims with a checkable content: an order of magnitude or a comparison in words, which
+#: parameter a formula uses, which sign or side, what a length is (id ``vcl-NN``)
+_VERBAL = re.compile(
+    r"of the same order of magnitude as|analogous to the buckling|persistence length \$|depending on whether \$"
+    r"|is the filament (diameter|radius)|rod of radius|differentiate .{0,60}with respect to|If we include the \$"
+    r"|difference in the pressure|relaxation time is much (smaller|larger)|relax(es)? much faster|diffusion constant \$"
+    r"|is comparable to|scales? as \$|is unstable|becomes unstable|is also unstable|(increases|decreases) the tension"
+    r"|is a length|become dominant when")
 
 
 def _strip_comments(text: str) -> str:
@@ -189,7 +198,7 @@ def extract(tex: str) -> list:
     def outside(pos):
         return all(not (a <= pos < b) for a, b in spans)
 
-    ntxt = nnum = nunit = nclm = 0
+    ntxt = nnum = nunit = nclm = nvcl = 0
     doc_end = text.find("\\end{document}")
     for m in re.finditer(r"(?<!\\)\$([^$]+)\$", text[body_start:doc_end]):
         pos = body_start + m.start()
@@ -219,6 +228,13 @@ def extract(tex: str) -> list:
                 nclm += 1
                 secname, title = section_at(sp_ if sp_ >= 0 else p)
                 entries.append(dict(id=f"clm-{nclm:02d}", label=None, source="claim", quote=st, section=secname,
+                                    section_title=title, line=_line_of(text, sp_ if sp_ >= 0 else p)))
+            if _VERBAL.search(s) and not _CLAIM.search(s):
+                st = s.strip()
+                sp_ = text.find(st[:40], p)
+                nvcl += 1
+                secname, title = section_at(sp_ if sp_ >= 0 else p)
+                entries.append(dict(id=f"vcl-{nvcl:02d}", label=None, source="claim", quote=st, section=secname,
                                     section_title=title, line=_line_of(text, sp_ if sp_ >= 0 else p)))
             if _UNITS.search(s):
                 st = s.strip()

@@ -206,12 +206,14 @@ def _printed_fields(pr) -> dict:
 
 
 def checked_forms(e: dict, c: Curation) -> tuple:
-    """The forms the entry's check runs on: the printed relations when they were lowered, else the
-    transcription."""
-    from .printed import check_forms
+    """The forms the entry's check runs on: the printed relations when they were lowered (a claim's
+    relations read from its sentence), else the transcription."""
+    from .printed import check_forms, claim_forms
 
     hand = forms_of(c)
-    pf, _, _ = check_forms(c, hand, printed_of(e, c))
+    pf, comparison, _ = check_forms(c, hand, printed_of(e, c))
+    if comparison == "claim":
+        pf, _ = claim_forms(c, e)
     return pf if pf is not None else hand
 
 
@@ -255,9 +257,21 @@ def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
                            seconds=time.perf_counter() - t0)
         return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
                    corrected=c.corrected, seconds=time.perf_counter() - t0)
-    from .printed import check_forms
+    from .printed import check_forms, claim_forms
 
     pf, comparison, pnote = check_forms(c, forms, pr)
+    if comparison == "claim":
+        from .latex import LatexError
+        from .lowering import LoweringError
+
+        try:
+            pf, pnote = claim_forms(c, e)
+            base.update(parsed="parsed")
+        except (LatexError, LoweringError) as err:
+            pf, comparison, pnote = None, "not-parsed", str(err)
+            base.update(parsed="not-parsed", parse_note=str(err))
+        if not forms:
+            forms = pf or ()
     corrected_text = c.corrected
     status = detail = None
     if comparison == "hygiene":
@@ -282,8 +296,9 @@ def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
             status, detail = "verified", out.detail
         elif not out.available:
             status, detail = "not-checkable", out.detail
-        elif c.corrected_forms:
-            fixed = evaluate(c, forms_of(c, True), corrected=True, thorough=thorough)
+        elif c.corrected_forms or (comparison == "claim" and "corrected_claim" in c.param_dict):
+            corr = forms_of(c, True) if c.corrected_forms else claim_forms(c, e, corrected=True)[0]
+            fixed = evaluate(c, corr, corrected=True, thorough=thorough)
             status = "discrepancy"
             detail = f"printed form fails: {out.detail} | corrected form " + (
                 f"passes: {fixed.detail}" if fixed.passed else f"ALSO FAILS: {fixed.detail}")

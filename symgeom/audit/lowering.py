@@ -495,8 +495,8 @@ class _Lowerer:
             v = sp.sqrt(self._farg(base.children[0], env))
         else:
             raise LoweringError(f"{base.kind} is not a value here")
-        for _ in range(primes):
-            v = sp.Derivative(v, self.symbol("s"), evaluate=False) if isinstance(v, sp.Expr) and not v.is_number else v
+        if primes and isinstance(v, sp.Expr) and not v.is_number:
+            v = sp.Derivative(v, (self.symbol("s"), primes), evaluate=False)
         for p in powers:
             v = v ** self._power(p, env)
         return v

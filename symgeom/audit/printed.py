@@ -299,6 +299,8 @@ def check_forms(curation, hand, pr: Printed):
     hand transcription compares with them (``matched``, ``differs``, ``reading``, ``printed``,
     ``not-lowered``, ``not-parsed``, ``hygiene``, ``no-forms``) and why."""
     p = curation.param_dict
+    if "claim" in p:
+        return None, "claim", ""  # the forms of a claim in words: :func:`claim_forms`
     if pr is None or not pr.parsed:
         return None, "not-parsed", pr.reason if pr else ""
     if pr.hygiene is not None and pr.hygiene.tensor and not pr.hygiene.ok:
@@ -324,3 +326,56 @@ def check_forms(curation, hand, pr: Printed):
     shown = "; ".join(f"transcribed {sp.sstr(hand[k][0])} = {sp.sstr(hand[k][1])}"[:120] + " vs printed "
                       + f"{sp.sstr(pairs[k][0])} = {sp.sstr(pairs[k][1])}"[:120] for k in differs[:2])
     return tuple(pairs), "differs", shown
+
+
+# ------------------------------------------------------------------ claims in words
+def sentence_formulas(quote: str) -> list:
+    """The inline ``$...$`` formulas of a sentence, in order (their LaTeX)."""
+    return re.findall(r"(?<!\\)\$([^$]+)\$", quote)
+
+
+def _lowered_members(latex: str, section: str, rename: tuple):
+    f = parse(latex)
+    chains = lower(f, "scalar", section, dict(rename))
+    return chains[0]
+
+
+def claim_forms(curation, entry: dict, corrected: bool = False):
+    """The forms of a claim in words: ``params['claim']`` pairs ``(lhs, rhs)``, each side an ``int`` k
+    (the k-th inline formula of the sentence, parsed; ``"k.m"``: member m of its relation), an
+    ``"entry-id:m"`` (member m of that entry's printed relation) or a name the words give (a ledger
+    form).  Returns ``(forms, note)``.
+
+    Raises
+    ------
+    LatexError, LoweringError
+        When a referenced printed formula cannot be read.
+    """
+    from .forms import parse_text_form
+    from .ledger import raw_entries
+
+    p = curation.param_dict
+    rename = tuple(p.get("notation", ()))
+    formulas = sentence_formulas(entry["quote"])
+    by_id = {e["id"]: e for e in raw_entries()}
+    sources = []
+
+    def side(ref):
+        if isinstance(ref, int) or (isinstance(ref, str) and re.fullmatch(r"\d+(\.\d+)?", ref)):
+            k, _, m = str(ref).partition(".")
+            members = _lowered_members(formulas[int(k)], entry["section"], rename)
+            sources.append(f"${formulas[int(k)]}$ of the sentence")
+            return members[int(m) if m else (0 if len(members) == 1 else -1)]
+        m = re.fullmatch(r"((?:eq|txt|fig)-[\d.]+):(\d+)", ref)
+        if m:
+            other = by_id[m.group(1)]
+            text, _, _ = formula_text(other)
+            members = _lowered_members(text, other["section"], rename)
+            sources.append(f"the printed {m.group(1)}")
+            return members[int(m.group(2))]
+        sources.append(f"{ref} (named in words)")
+        return parse_text_form(ref)
+
+    refs = p["corrected_claim"] if corrected and "corrected_claim" in p else p["claim"]
+    forms = tuple((side(a), side(b)) for a, b in refs)
+    return forms, "claim read from " + ", ".join(dict.fromkeys(sources))

@@ -242,12 +242,16 @@ def first_variation_ds(forms, params):
 def rotating_cylinder(forms, params):
     """Torque per length on a cylinder of radius a rotating at omega in a fluid at rest: the Stokes
     solution u_theta = omega a^2/r, sigma_{r theta} = eta r d(u_theta/r)/dr; torque = 2 pi a^2 |sigma|.
-    The form is ``zeta_r = expr`` (torque per length = zeta_r omega)."""
+    The form is ``zeta_r = expr`` (torque per length = zeta_r omega); ``params['a_is']``: what the
+    form's a is, ``'radius'`` (default) or ``'diameter'`` (then the radius is a/2)."""
     r, a, eta, om = sp.Symbol("r", positive=True), sym("a"), sym("eta"), sym("omega")
     u = om * a ** 2 / r
     sig = eta * r * sp.diff(u / r, r)
     torque = -sig.subs(r, a) * 2 * sp.pi * a * a
-    return [sp.simplify(torque / om - forms[0][1])]
+    form = forms[0][1]
+    if params.get("a_is", "radius") == "diameter":
+        form = form.subs(a, 2 * a)  # the form in terms of the radius
+    return [sp.simplify(torque / om - form)]
 
 
 def rft_inverse(forms, params):

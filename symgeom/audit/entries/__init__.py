@@ -8,6 +8,7 @@ k_B T, ``zeta_perp``, ``l_p``, ``lam`` for lambda; see :mod:`symgeom.units` for 
 
 from __future__ import annotations
 
-from . import appendix, sec2, sec3, sec4
+from . import appendix, claims, sec2, sec3, sec4
 
-ALL = tuple(sec2.CURATED) + tuple(sec3.CURATED) + tuple(sec4.CURATED) + tuple(appendix.CURATED)
+ALL = (tuple(sec2.CURATED) + tuple(sec3.CURATED) + tuple(sec4.CURATED) + tuple(appendix.CURATED)
+       + tuple(claims.CURATED))

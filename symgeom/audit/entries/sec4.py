@@ -253,9 +253,11 @@ CURATED = [
     registered_identity("txt-240", "viscous-force"),
     not_checkable("txt-241", "a term of the literature the review rejects (Buzza 2002); no equation to check",
                   kind="quoted from literature"),
-    not_checkable("txt-242",
-                  "a physical conclusion (frame invariance); typo: the transverse viscosity was introduced as mu_2, "
-                  "so mu_1 = 0 should read mu_2 = 0", kind="derived"),
+    curated("txt-242", "claim", "exact", fn="coefficient_is", claim=(("txt-242:0", "txt-241:1"),),
+            others=("mu", "mu_1", "mu_2"), corrected_claim=(("mu_2", "txt-241:1"),), context=MEMBRANE, no_dims=True,
+            mutations=("power",), corrected="$\\mu_2=0$",
+            note="the coefficient set to zero is the one of the rejected term F_n = mu_2 n nabla V_n (txt-241, as "
+                 "printed): mu_2, not mu_1 (no mu_1 appears in the review)"),
     definition("eq-136", note="dissipation", context=MEMBRANE),
     definition("eq-137", note="Newtonian stress", context=MEMBRANE),
     definition("eq-138", note="force balance", context=MEMBRANE),

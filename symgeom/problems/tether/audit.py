@@ -16,7 +16,7 @@ import sympy as sp
 from ...geometry import charts
 from ...ledger_forms import sym, vec_eval
 
-__all__ = ["cylinder_balance", "tubule_stress", "CHECKS"]
+__all__ = ["cylinder_balance", "tubule_stress", "tension_threshold", "CHECKS"]
 
 
 @lru_cache(maxsize=1)
@@ -76,5 +76,21 @@ def tubule_stress(forms, params):
     return out
 
 
+def tension_threshold(forms, params):
+    """The pressure at which the tension of the cylinder changes sign: the form ``(p, p*)`` (the printed
+    threshold, e.g. the sentence's p > 0) against the p* where gamma(p) of the normal balance
+    (:func:`cylinder_balance`) vanishes; the cylinder is stretched (gamma > 0) above it."""
+    S, a = _cylinder()
+    H, K = S.mean_curvature, S.gaussian_curvature
+    kappa, gamma, p = sym("kappa"), sym("gamma"), sym("p")
+    normal = 2 * gamma * H - 2 * kappa * (S.laplace_beltrami(H) + 2 * H ** 3 - 2 * H * K)
+    g_of_p = sp.solve(sp.Eq(p + normal, 0), gamma)[0]
+    pstar = sp.solve(g_of_p, p)[0]
+    out = [sp.simplify(forms[0][1].subs(sym("a"), a) - pstar)]
+    if not sp.diff(g_of_p, p).is_positive:  # stretched above p*: the tension grows with p
+        out.append(sp.S(1))
+    return out
+
+
 #: the ledger checks of the tether by name
-CHECKS = {"cylinder_balance": cylinder_balance, "tubule_stress": tubule_stress}
+CHECKS = {"cylinder_balance": cylinder_balance, "tubule_stress": tubule_stress, "tension_threshold": tension_threshold}

@@ -54,7 +54,20 @@ class EvpError(SymgeomError, ValueError):
 
 @dataclass(frozen=True)
 class BoundaryCondition:
-    """f^(order)(point) = 0 with point 0 or 1."""
+    """f^(order)(point) = 0 with point 0 or 1.
+
+    Parameters
+    ----------
+    point : {0, 1}
+        The end u = 0 or u = 1.
+    order : int
+        The derivative order (0: f itself).
+
+    Examples
+    --------
+    >>> BoundaryCondition(0, 2)            # f''(0) = 0
+    BoundaryCondition(point=0, order=2)
+    """
 
     point: int
     order: int
@@ -77,21 +90,51 @@ def _u_to_x(coeffs_u) -> np.ndarray:
 class Discretisation:
     """The bordered ultraspherical pencil of a :class:`PolyOdeEvp` at n Chebyshev coefficients.
 
-    ``A``, ``B``: n x n; rows 0..K-1 are the boundary rows (B zero there), the rest are the first
-    n - K rows of the operators in C^(K) coefficients.
+    Parameters
+    ----------
+    A, B : numpy.ndarray
+        n x n; rows 0..K-1 are the boundary rows (B zero there), the rest are the first n - K rows
+        of the operators in C^(K) coefficients.
     """
 
     A: np.ndarray
     B: np.ndarray
 
     def mu_matrix(self, A=None) -> np.ndarray:
-        """A^-1 B (eigenvalues mu = 1/sigma)."""
+        """A^-1 B (eigenvalues mu = 1/sigma).
+
+        Parameters
+        ----------
+        A : numpy.ndarray, optional
+            A replacement for ``self.A`` (a shifted operator).
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         lu = sla.lu_factor(self.A if A is None else A, check_finite=False)
         return sla.lu_solve(lu, self.B, check_finite=False)
 
 
 def sigma_from_mu(mu: np.ndarray, sigma_max: float) -> np.ndarray:
-    """sigma = 1/mu for |mu| > 1/sigma_max, sorted by imaginary part."""
+    """sigma = 1/mu for |mu| > 1/sigma_max, sorted by imaginary part.
+
+    Parameters
+    ----------
+    mu : numpy.ndarray
+        Eigenvalues of A^-1 B.
+    sigma_max : float
+        The largest |sigma| kept (the spurious infinite eigenvalues have mu ~ 0).
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Examples
+    --------
+    >>> sigma_from_mu(np.array([0.5, 1e-12, 0.25j]), 1e8)
+    array([0.-4.j, 2.+0.j])
+    """
     keep = np.abs(mu) * sigma_max > 1.0
     ev = 1.0 / mu[keep]
     return ev[np.argsort(ev.imag)]
@@ -124,6 +167,7 @@ class PolyOdeEvp:
 
     @property
     def order(self) -> int:
+        """The order of the operator: the highest derivative with a non-zero left-hand coefficient."""
         ks = [k for k, c in enumerate(self.lhs) if any(np.asarray(c) != 0)]
         return max(ks) if ks else 0
 
@@ -139,13 +183,39 @@ class PolyOdeEvp:
         return out
 
     def boundary_matrix(self, n: int) -> np.ndarray:
-        """Rows T_j^(m)(x_b) of the boundary conditions (x_b = -1 for u = 0, +1 for u = 1), normalised."""
+        """Rows T_j^(m)(x_b) of the boundary conditions (x_b = -1 for u = 0, +1 for u = 1), normalised.
+
+        Parameters
+        ----------
+        n : int
+            Number of Chebyshev coefficients.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (len(bcs), n).
+        """
         rows = [sp_.boundary_row(n, bc.order, 1 if bc.point == 1 else -1) for bc in self.bcs]
         R = np.array(rows)
         return R / np.linalg.norm(R, axis=1, keepdims=True)
 
     def discretise(self, n: int) -> Discretisation:
-        """The bordered ultraspherical pencil (see module doc)."""
+        """The bordered ultraspherical pencil (see the module docstring).
+
+        Parameters
+        ----------
+        n : int
+            Number of Chebyshev coefficients (more than order + 1).
+
+        Returns
+        -------
+        Discretisation
+
+        Raises
+        ------
+        EvpError
+            ``n`` too small for the order.
+        """
         K = self.order
         if n <= K + 1:
             raise EvpError(f"need more than {K + 1} coefficients, got n = {n}")
@@ -154,12 +224,37 @@ class PolyOdeEvp:
         return Discretisation(A, B)
 
     def eigenvalues(self, n: int, sigma_max: float = 1e8) -> np.ndarray:
-        """Eigenvalues with |sigma| < sigma_max of the ultraspherical pencil, sorted by Im."""
+        """Eigenvalues with |sigma| < sigma_max of the ultraspherical pencil, sorted by Im.
+
+        Parameters
+        ----------
+        n : int
+            Number of Chebyshev coefficients.
+        sigma_max : float, optional
+            The largest |sigma| kept.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         mu = sla.eigvals(self.discretise(n).mu_matrix(), check_finite=False, overwrite_a=True)
         return sigma_from_mu(mu, sigma_max)
 
     def eigenpairs(self, n: int, sigma_max: float = 1e8):
-        """(eigenvalues, Chebyshev coefficient vectors as columns), sorted by Im."""
+        """(eigenvalues, Chebyshev coefficient vectors as columns), sorted by Im.
+
+        Parameters
+        ----------
+        n : int
+            Number of Chebyshev coefficients.
+        sigma_max : float, optional
+            The largest |sigma| kept.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            The eigenvalues and the (n, m) matrix of eigenvectors (evaluate with :meth:`evaluate`).
+        """
         mu, V = sla.eig(self.discretise(n).mu_matrix(), check_finite=False)
         keep = np.abs(mu) * sigma_max > 1.0
         ev, V = 1.0 / mu[keep], V[:, keep]
@@ -168,7 +263,21 @@ class PolyOdeEvp:
 
     @staticmethod
     def evaluate(coeffs, u, derivative: int = 0):
-        """Evaluate the Chebyshev series (coefficients in x = 2u - 1) or its u-derivative at u."""
+        """Evaluate the Chebyshev series (coefficients in x = 2u - 1) or its u-derivative at u.
+
+        Parameters
+        ----------
+        coeffs : array_like
+            Chebyshev-T coefficients in x = 2u - 1.
+        u : float or array_like
+            Points of [0, 1].
+        derivative : int, optional
+            The order of the u-derivative.
+
+        Returns
+        -------
+        numpy.ndarray or scalar
+        """
         c = np.asarray(coeffs)
         if derivative:
             c = cheb.chebder(c, derivative) * 2.0**derivative
@@ -176,7 +285,19 @@ class PolyOdeEvp:
 
     # ------------------------------------------------------------------ collocation baseline
     def collocation_eigenvalues(self, n: int) -> np.ndarray:
-        """Finite eigenvalues by plain Chebyshev collocation (boundary rows replace equations)."""
+        """Finite eigenvalues by plain Chebyshev collocation (boundary rows replace equations): the
+        baseline the ultraspherical method is compared with.
+
+        Parameters
+        ----------
+        n : int
+            Number of collocation points.
+
+        Returns
+        -------
+        numpy.ndarray
+            Sorted by imaginary part.
+        """
         x = sp_.chebyshev_points(n)
         u = (x + 1) / 2
         D = sp_.chebyshev_differentiation(n) * 2.0       # d/du
@@ -208,6 +329,18 @@ class PolyOdeEvp:
         """det of the right boundary conditions applied to the solutions satisfying the left ones.
 
         Requires rhs of order 0 (sigma r_0(u) f) and p_K != 0 on [0, 1].
+
+        Parameters
+        ----------
+        sigma : complex
+            The trial eigenvalue.
+        rtol, atol : float, optional
+            Tolerances of the integration (scipy's ``solve_ivp``, DOP853).
+
+        Returns
+        -------
+        complex
+            Zero exactly at an eigenvalue.
         """
         from scipy.integrate import solve_ivp
 

@@ -38,6 +38,20 @@ def expand_atoms(expr):
     """Replace every RootSymbol ``w`` by ``sqrt(w.square)`` and InverseSymbol ``u`` by ``1/u.of``.
 
     Works on scalars and matrices; repeated until no such atom is left.
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+
+    Returns
+    -------
+    sympy expression or Matrix
+        With no RootSymbol or InverseSymbol left.
+
+    Raises
+    ------
+    PerturbationError
+        The atoms nest more than eight deep.
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(expand_atoms)
@@ -59,6 +73,28 @@ def taylor_coefficients(expr, eps: sp.Symbol, order: int, *, normalise=sp.cancel
     """The Taylor coefficients [F_0, ..., F_order] of ``expr`` in ``eps`` at eps = 0.
 
     F_k = (d^k F / d eps^k)(0) / k!, each normalised with ``normalise`` (default ``cancel``).
+
+    Parameters
+    ----------
+    expr : sympy expression
+    eps : sympy.Symbol
+        The expansion parameter.
+    order : int
+        The highest order kept (>= 0).
+    normalise : callable or None, optional
+        Applied to each coefficient.
+
+    Returns
+    -------
+    list
+        [F_0, ..., F_order].
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> e = sp.Symbol('e')
+    >>> taylor_coefficients(1 / (1 - e), e, 3)
+    [1, 1, 1, 1]
     """
     if order < 0:
         raise PerturbationError(f"order must be >= 0, got {order}")
@@ -93,7 +129,25 @@ class Perturbation:
             raise PerturbationError("a perturbation needs at least one unknown function")
 
     def scale(self, expr):
-        """``expr`` with root/inverse atoms expanded and each perturbation jet ``u_J -> eps u_J``."""
+        """``expr`` with root/inverse atoms expanded and each perturbation jet ``u_J -> eps u_J``.
+
+        Parameters
+        ----------
+        expr : sympy expression or Matrix
+
+        Returns
+        -------
+        sympy expression or Matrix
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgeom.jets import unknown
+        >>> x = sp.Symbol('x'); h = unknown('h', x)
+        >>> P = Perturbation(('h',))
+        >>> P.scale(h.shift(x) ** 2 + x) == P.eps ** 2 * h.shift(x) ** 2 + x
+        True
+        """
         if isinstance(expr, sp.MatrixBase):
             return expr.applyfunc(self.scale)
         e = expand_atoms(expr)
@@ -105,6 +159,28 @@ class Perturbation:
         """(F_0, F_1, ..., F_order): the base value and the perturbation orders of ``expr``.
 
         ``expr`` may already contain ``eps`` explicitly (e.g. Omega = Omega_0 + eps Omega_1).
+
+        Parameters
+        ----------
+        expr : sympy expression or Matrix
+        order : int, optional
+            The highest order kept.
+        normalise : callable or None, optional
+            Applied to each order.
+
+        Returns
+        -------
+        tuple
+            (F_0, ..., F_order); matrices for a matrix ``expr``.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgeom.jets import unknown
+        >>> x = sp.Symbol('x'); h = unknown('h', x)
+        >>> P = Perturbation(('h',))
+        >>> P.orders((1 + h) ** 2, 2)
+        (1, 2*h, h**2)
         """
         if isinstance(expr, sp.MatrixBase):
             parts = [self.orders(e, order, normalise=normalise) for e in expr]
@@ -116,7 +192,17 @@ class Perturbation:
 
     def base_values(self, expr) -> dict:
         """The base-state substitution: every perturbation jet -> 0, eps -> 0, and each root or
-        inverse atom -> its value at the base state (sqrt(square_0), 1/of_0)."""
+        inverse atom -> its value at the base state (sqrt(square_0), 1/of_0).
+
+        Parameters
+        ----------
+        expr : sympy expression
+
+        Returns
+        -------
+        dict
+            symbol -> base value, for ``xreplace``.
+        """
         e = to_sympy(expr)
         syms = set(e.free_symbols)
         for a in self._atoms(e):
@@ -148,6 +234,18 @@ class Perturbation:
 
         Neither expands the atoms nor forms a series in eps.  The coefficient of each jet is
         normalised with ``normalise`` (default ``cancel``), then the sum.
+
+        Parameters
+        ----------
+        expr : sympy expression or Matrix
+        normalise : callable or None, optional
+            Applied to each jet's coefficient and to the sum.
+        method : {"terms", "derivatives"}, optional
+            How the first order is taken (same result).
+
+        Returns
+        -------
+        sympy expression or Matrix
 
         Examples
         --------
@@ -264,13 +362,51 @@ class Perturbation:
         return {key: sp.Add(*cs) for key, cs in acc.items()}
 
     def base(self, expr, *, normalise=sp.cancel):
-        """The O(1) part (base-state value) of ``expr``."""
+        """The O(1) part (base-state value) of ``expr``.
+
+        Parameters
+        ----------
+        expr : sympy expression or Matrix
+        normalise : callable or None, optional
+            Applied to the result.
+
+        Returns
+        -------
+        sympy expression or Matrix
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgeom.jets import unknown
+        >>> x = sp.Symbol('x'); h = unknown('h', x)
+        >>> P = Perturbation(('h',))
+        >>> P.base((1 + h) ** 2 + x)
+        x + 1
+        """
         if isinstance(expr, sp.MatrixBase):
             return sp.ImmutableMatrix(expr.rows, expr.cols, [self.base(e, normalise=normalise) for e in expr])
         c = to_sympy(expr).xreplace(self.base_values(expr))
         return normalise(c) if normalise else c
 
     def is_linear(self, expr) -> bool:
-        """True if ``expr`` is homogeneous of degree one in the perturbation jets."""
+        """True if ``expr`` is homogeneous of degree one in the perturbation jets.
+
+        Parameters
+        ----------
+        expr : sympy expression
+
+        Returns
+        -------
+        bool
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgeom.jets import unknown
+        >>> x = sp.Symbol('x'); h = unknown('h', x)
+        >>> P = Perturbation(('h',))
+        >>> P.is_linear(x * h.shift(x)), P.is_linear(h ** 2)
+        (True, False)
+        """
         e = self.scale(expr)
         return sp.cancel(sp.diff(e, self.eps, 2)) == 0 and sp.cancel(e.subs(self.eps, 0)) == 0

@@ -1,8 +1,10 @@
-"""Documentation tooling behind ``symgeom docs``: the API reference, the review's figures and
+"""Documentation tooling behind ``symgeom docs``: the documentation site, the review's figures and
 the checks that keep the Markdown documentation honest.
 
-* :mod:`~symgeom.doctools.api` -- ``symgeom docs api [--check]``: Markdown pages generated from the
-  numpydoc docstrings of every public module (symgeom's own generator, no extra dependency);
+* :mod:`~symgeom.doctools.site` -- ``symgeom docs build``: the MkDocs site (navigation from
+  docs/index.md, the notebooks executed, the API reference generated from the numpydoc docstrings
+  at build time), with its hooks (:mod:`~symgeom.doctools.hooks`) and the reading of the
+  reStructuredText docstrings as Markdown (:mod:`~symgeom.doctools.docstrings`);
 * :mod:`~symgeom.doctools.figures` -- ``symgeom docs figures [--out DIR]``: the figures labelled
   circlehelix, fig:pearling and fig:buckling, and the twirling eigenfunction (needs the ``plot``
   extra);

@@ -381,8 +381,9 @@ def rewrite_links(text: str, page_repo_path: str, site_files: set[str]) -> str:
 # --------------------------------------------------------------------------- executing notebooks
 def sources_key(root) -> str:
     """A digest of everything a notebook's outputs depend on besides its own text: the package's
-    sources (``symgeom/``, ``generated/``: .py, .toml, .json, .j2) and the versions of Python and
-    of the libraries the notebooks use."""
+    sources (``symgeom/``, ``generated/``: .py, .toml, .json, .j2; not the documentation tooling
+    ``symgeom/doctools/``, which no notebook imports) and the versions of Python and of the
+    libraries the notebooks use."""
     import importlib.metadata
     import sys
     h = hashlib.sha256(sys.version.encode())
@@ -394,7 +395,8 @@ def sources_key(root) -> str:
     root = Path(root)
     for top in (PACKAGE, "generated"):
         for path in sorted((root / top).rglob("*")):
-            if path.suffix in (".py", ".toml", ".json", ".j2") and "__pycache__" not in path.parts:
+            if (path.suffix in (".py", ".toml", ".json", ".j2") and "__pycache__" not in path.parts
+                    and path.parent.name != "doctools"):
                 h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()
 

@@ -348,6 +348,12 @@ def _options(obj, question, table, env) -> dict:
             if not isinstance(v, bool):
                 raise SceneError(f"{where}: expected true or false, got {v!r}")
             out[key] = v
+        elif kind.startswith("choice:"):          # one of the listed words (choice:rft,sbt)
+            out[key] = _expect_str("question", key, v, tuple(kind.split(":", 1)[1].split(",")))
+        elif kind == "number":                    # a positive dimensionless number (a tolerance)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
+                raise SceneError(f"{where}: expected a positive number, got {v!r}")
+            out[key] = float(v)
         elif kind in ("time", "length"):
             want = _T if kind == "time" else _L
             (val,) = _range("question", key, v, want, env) if not isinstance(v, (list, dict)) else (None,)

@@ -78,8 +78,16 @@ def analyse_filament(c: PlanContext) -> str:
         c.term("stretching", "constraint", f"tau_s/tau_b = (a/L)^2 = {format_ratio(r)} << 1 -> inextensible constraint "
                f"(tension Lambda as multiplier)", r, r >= DROP / FLAG)
         rft = c.scale("RFT error estimate", "1/ln(L/a)", 1 / math.log(L / p["a"]), "", "slender-body correction")
-        c.term("hydrodynamic-interactions", "dropped", f"resistive force theory: error ~ 1/ln(L/a) = {format_ratio(rft)}"
-               + (f" >= {RFT_FLAG:g}: RFT is rough here" if rft >= RFT_FLAG else ""), rft, rft >= RFT_FLAG)
+        if "hydrodynamics" in c.o or "tolerance" in c.o:    # the scene asks: RFT or slender-body theory
+            from ..sbt_filament.scene import choose_hydrodynamics
+            model = choose_hydrodynamics(c, model)
+        else:
+            c.term("hydrodynamic-interactions", "dropped", f"resistive force theory: error ~ 1/ln(L/a) = "
+                   f"{format_ratio(rft)}" + (f" >= {RFT_FLAG:g}: RFT is rough here" if rft >= RFT_FLAG else ""), rft,
+                   rft >= RFT_FLAG)
+    elif "hydrodynamics" in c.o or "tolerance" in c.o:
+        raise SceneError("question.hydrodynamics/tolerance: the RFT error estimate 1/ln(L/a) needs the radius a "
+                         "(geometry.a)")
     else:
         c.term("stretching", "constraint", "a not given: slender filament assumed (a/L << 1), inextensible "
                "constraint (Sec. II B)", None, False)
@@ -166,8 +174,10 @@ def analyse_filament(c: PlanContext) -> str:
                                 f"the force is compared with", eps, True))
         tau_fast = min(tau_b, 1 / p["omega"])
         c.options["Sp"] = Sp
-    c.term("viscous-drag", "kept", "resistive force theory, eq. sbhf"
-           + (f", zeta_par/zeta_perp = {format_ratio(p['zeta_par'] / zp)}" if "zeta_par" in p else ""),
+    c.term("viscous-drag", "kept", ("slender-body theory (local operator + nonlocal integral)"
+                                    if c.options.get("hydrodynamics") == "sbt" else "resistive force theory, eq. sbhf")
+           + (f", zeta_par/zeta_perp = {format_ratio(p['zeta_par'] / zp)}"
+              if "zeta_par" in p and c.options.get("hydrodynamics") != "sbt" else ""),
            p["zeta_par"] / zp if "zeta_par" in p else None, False)
     cases = [(L, tau_fast, "l = L, tau = " + (("1/rate (flow)" if model == "filament.flow" else "1/omega (driving)")
                                               if tau_fast < tau_b else "tau_b"))]
@@ -212,7 +222,8 @@ FILAMENT = SceneObject(
     energy_requires={"twist": "C", "stretching": "a"},
     options={"stability": {"n": "int", "points": "int"}, "dynamics": {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
                                "mode": "int", "twist": "bool", "periods": "int", "steps_per_period": "int",
-                               "shape": "profile:s"}, "equilibrium": {}},
+                               "shape": "profile:s", "hydrodynamics": "choice:rft,sbt", "tolerance": "number"},
+             "equilibrium": {}},
     boundary={"base": ("clamped", "free", "hinged", "motor", "driven"), "tip": ("free", "clamped", "hinged")},
     boundary_defaults={"base": "clamped", "tip": "free"},
     base_states=("straight",),

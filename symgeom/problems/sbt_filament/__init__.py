@@ -9,10 +9,29 @@ spheroids are checked against Chwang & Wu's exact resistances (:mod:`.spheroid`,
 ``sbt.spheroid.*``).
 """
 
-from ...registry import Kernel, Problem
+from ...registry import Benchmark, Kernel, Problem
 from .kernels import sbt_spec
 from .rows import ROWS
 
+
+def _scene_models():
+    from .scene import MODELS
+    return MODELS
+
+
+def _run_benchmark(quick):
+    from .bench import run
+    return run(quick=quick)
+
+
+def _run_whirling_benchmark(quick):
+    from .bench import run_whirling
+    return run_whirling(quick=quick)
+
 PROBLEM = Problem(id="sbt_filament", title="slender-body theory of inextensible elastic filaments", order=25,
                   reference="Sec. III D; Keller & Rubinow 1976, Johnson 1980, Tornberg & Shelley 2004",
-                  rows=ROWS, kernels=(Kernel("filament_sbt", sbt_spec, shipped=True),))
+                  rows=ROWS, models=_scene_models, kernels=(Kernel("filament_sbt", sbt_spec, shipped=True),),
+                  benchmarks=(Benchmark("sbt", _run_benchmark, "SBT error against wall time (spheroids, quadrature, "
+                                        "relaxation) next to RFT; one step vs RFT; cost per step vs M filaments"),
+                              Benchmark("sbt_whirling", _run_whirling_benchmark, "the whirling state above onset with "
+                                        "SBT, converged in n and dt (minutes)")))

@@ -10,7 +10,7 @@ multithreaded BLAS makes small dense solves erratic):
    and by RFT with SBT's local drag, with their wall times;
 3. one SBDF2 step at n = 32, SBT against RFT, same dt (the ratio; target <= 3);
 4. cost per step of M free filaments (n = 16) with the direct pair sum and, when installed,
-   fmm3dpy, up to M = 1000 (M = 100 with ``--quick``; the direct sum above M = 300 only without it).
+   fmm3dpy, up to M = 1000 (M = 100 with ``--quick``; the direct sum up to M = 300).
 """
 
 from __future__ import annotations
@@ -57,17 +57,17 @@ for n in (9, 17, 33):
 def decay(n, sbt, dt=1e-3, steps=20):
     p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
     rod = SBTFilament(p, base=End("clamped"), tip=End("free")) if sbt else Filament(p.rft_params(), base=End("clamped"), tip=End("free"), twist=False)
-    h, _ = linear_beam_mode(("clamped", "free"), rod.s, 1.0)
-    r0 = graph_state(p.rft_params(), 1e-4 * h)
+    s = rod.s
+    r0 = graph_state(p.rft_params(), 0.3 * s**2 * (1.5 - s) + 0.05 * np.sin(6 * s) * s**2)
     res = rod.solve(r0, None, dt * steps, dt, order=3)
-    return -math.log(res.r[-1, 0, -1] / res.r[0, 0, -1]) / res.t[-1]
+    return float(res.r[-1, 0, -1])
 refs = {True: decay(40, True), False: decay(40, False)}
 for sbt in (True, False):
     for n in (12, 16, 24, 32):
         v, t = best(lambda: decay(n, sbt), reps=2)
-        out.append({"part": "relaxation", "model": "SBT" if sbt else "RFT", "n": n, "rate": v,
+        out.append({"part": "relaxation", "model": "SBT" if sbt else "RFT", "n": n, "tip": v,
                     "error": abs(v - refs[sbt]) / refs[sbt], "seconds": t})
-out.append({"part": "relaxation-gap", "rate_sbt": refs[True], "rate_rft": refs[False]})
+out.append({"part": "relaxation-gap", "tip_sbt": refs[True], "tip_rft": refs[False]})
 def step_time(sbt, n=32, steps=40):
     p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
     rod = SBTFilament(p, base=End("clamped"), tip=End("free")) if sbt else Filament(p.rft_params(), base=End("clamped"), tip=End("free"), twist=False)
@@ -83,10 +83,10 @@ for M in ((1, 10, 30, 100) if quick else (1, 10, 30, 100, 300, 1000)):
     base = straight_state(p.rft_params()) - np.array([[0.0], [0.0], [0.5]])
     r0s = [base + 1.5 * np.array([[k % side], [(k // side) % side], [k // side ** 2]]) for k in range(M)]
     for fmm in ((False, True) if have_fmm() else (False,)):
-        if M > 300 and not fmm and quick:
+        if M > 300 and not fmm:
             continue
         sus = SBTSuspension(p, M, gravity=(1.0, 0.0, 0.0), fmm=fmm)
-        t = time.perf_counter(); sus.solve(r0s, 2e-3, 1e-3); sec = (time.perf_counter() - t) / 2
+        t = time.perf_counter(); sus.solve(r0s, 2e-3, 1e-3, order=1); sec = (time.perf_counter() - t) / 2
         out.append({"part": "many", "M": M, "method": "fmm3dpy" if fmm else "direct", "seconds_per_step": sec})
 print(json.dumps(out))
 """
@@ -108,19 +108,56 @@ def run(quick: bool = False) -> dict:
         elif r["part"] == "quadrature":
             lines.append(f"| quadrature, helix | {r['n']} | {r['error']:.1e} | {1e3 * r['seconds']:.2f} |")
     gap = next(r for r in rows if r["part"] == "relaxation-gap")
-    lines += ["", "**Flexible relaxation** (clamped-free mode 1, a/L = 0.01, SBDF3, dt = 1e-3, 20 steps; error vs "
-              "n = 40 of the same model; SBT's rate %.6f vs RFT's %.6f with SBT's local drag: %.1f %% slower):"
-              % (gap["rate_sbt"], gap["rate_rft"], 100 * (1 - gap["rate_sbt"] / gap["rate_rft"])), "",
-              "| model | n | rate | rel. error | s |", "|---|---|---|---|---|"]
+    lines += ["", "**Flexible relaxation** (clamped-free, large amplitude: tip at 0.15 L, a/L = 0.01, SBDF3, "
+              "dt = 1e-3, 20 steps; error of the tip displacement vs n = 40 of the same model; SBT's %.6f vs RFT's "
+              "%.6f with SBT's local drag):" % (gap["tip_sbt"], gap["tip_rft"]), "",
+              "| model | n | tip x / L | rel. error | s |", "|---|---|---|---|---|"]
     for r in rows:
         if r["part"] == "relaxation":
-            lines.append(f"| {r['model']} | {r['n']} | {r['rate']:.8f} | {r['error']:.1e} | {r['seconds']:.3f} |")
+            lines.append(f"| {r['model']} | {r['n']} | {r['tip']:.10f} | {r['error']:.1e} | {r['seconds']:.3f} |")
     st = next(r for r in rows if r["part"] == "step")
     lines += ["", f"**One step** at n = 32, same dt (SBDF2, amplitude 0.1 L): SBT {1e3 * st['sbt_seconds']:.2f} ms, "
               f"RFT {1e3 * st['rft_seconds']:.2f} ms: ratio {st['ratio']:.2f} (target <= 3).", "",
-              "**Cost per step vs M** filaments of n = 16 (2 steps, SBDF2):", "",
+              "**Cost per step vs M** filaments of n = 16 (2 steps of SBDF1, each with two passes for the "
+              "interactions; the direct sum only up to M = 300):", "",
               "| M | method | s per step |", "|---|---|---|"]
     for r in rows:
         if r["part"] == "many":
             lines.append(f"| {r['M']} | {r['method']} | {r['seconds_per_step']:.3g} |")
     return {"title": "sbt", "rows": rows, "text": "\n".join(lines)}
+
+
+_WHIRL_WORKER = r"""
+import json, sys
+from symgeom.problems.sbt_filament.whirling import whirling_run
+quick = sys.argv[1] == "1"
+cases = ([(1.05, 2e-3, 16, True, 2.0)] if quick else
+         [(f, dt, n, nl, 14.0) for f in (1.02, 1.05) for dt, n, nl in ((2e-3, 20, True), (1e-3, 20, True),
+                                                                       (2e-3, 28, True), (2e-3, 20, False))])
+out = []
+for frac, dt, n, nl, t_end in cases:
+    r = whirling_run(frac, dt=dt, n=n, nonlocal_part=nl, t_end=t_end)
+    r.pop("t"); r.pop("tip_amplitude")
+    out.append(r)
+print(json.dumps(out))
+"""
+
+
+def run_whirling(quick: bool = False) -> dict:
+    """``symgeom bench sbt_whirling``: the whirling state above onset with SBT, converged in n and dt
+    (1.02 and 1.05 omega_c of the SBT onset; SBDF3, t_end = 14; the same runs without the nonlocal
+    part).  Minutes per run; ``--quick`` runs one short case."""
+    from ...benchmarking import run_worker
+
+    rows = run_worker(_WHIRL_WORKER, "1" if quick else "0", name="bench sbt_whirling")
+    lines = ["## The whirling state with slender-body theory (`symgeom bench sbt_whirling`)", "",
+             "a/L = 0.01, A = C = L = zeta_r = 1, SBT's local zeta_perp = 1; start: straight rod with the motor "
+             "twist and a clamped-free mode of 1e-2 L; SBDF3; amplitude = mean tip distance from the axis over the "
+             "last quarter.", "",
+             "| omega_0/omega_c | nonlocal | n | dt | t_end | amplitude / L | change over last quarter | whirl frequency "
+             "| max abs(abs(r') - 1) | s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['omega_over_omega_c']} | {'SBT' if r['nonlocal'] else 'local only'} | {r['n']} | "
+                     f"{r['dt']:g} | {r['t_end']:g} | {r['amplitude']:.5f} | {r['amplitude_change_last_quarter']:+.1e} | "
+                     f"{r['frequency']:.4f} | {r['max_drift']:.1e} | {r['seconds']:.0f} |")
+    return {"title": "sbt_whirling", "rows": rows, "text": "\n".join(lines)}

@@ -28,8 +28,24 @@ def _spheroid(motion, aspect_ratio):
     return compute
 
 
+def _whirling_onset(ctx):
+    from .whirling import RFT_OMEGA_C, onset
+    o = onset(n=32)
+    o24 = onset(n=24)
+    rft = onset(n=32, nonlocal_part=False)
+    return Computed(o.omega_c, f"clamped base, free tip, a/L = 0.01 (spheroidal profile), zeta_r = 1, SBT's local "
+                               f"zeta_perp = 1 (units A/(zeta_r L^2)); collocation n = 32 (n = 24: {o24.omega_c:.9f}); "
+                               f"whirl rate chi = {o.chi:.4f} A/(zeta_perp L^4); without the nonlocal part "
+                               f"{rft.omega_c:.6f} (RFT's {RFT_OMEGA_C}; chi {rft.chi:.4f}): nonlocal hydrodynamics "
+                               f"lowers the onset by {100 * (1 - o.omega_c / rft.omega_c):.2f} %. The whirling amplitude "
+                               f"rows sbt.whirling.amplitude.* are not computed here (one converged run takes minutes: "
+                               f"`symgeom bench sbt_whirling`)")
+
+
 ROWS = tuple(
     Row(f"sbt.spheroid.{motion}.ar{ar}", ("T/(mu Omega a b^2)" if motion == "rotation" else "F/(mu U a)")
         + f", prolate spheroid a/b = {ar}, {'rotating about' if motion == 'rotation' else 'moving ' + ('along' if motion == 'axial' else 'across')} its axis",
         None, _spheroid(motion, ar), "symgeom.problems.sbt_filament.spheroid")
-    for motion in ("axial", "transverse", "rotation") for ar in (10, 100, 1000))
+    for motion in ("axial", "transverse", "rotation") for ar in (10, 100, 1000)) + (
+    Row("sbt.whirling.omega_c", "omega_c zeta_r L^2/A, whirling onset with slender-body hydrodynamics (a/L = 0.01)",
+        None, _whirling_onset, "symgeom.problems.sbt_filament.whirling"),)

@@ -1,0 +1,195 @@
+"""Scenes that escalate to slender-body theory: the RFT error estimate, the choice of hydrodynamics,
+and the scene model ``filament.relaxation.sbt``.
+
+RFT keeps only the leading term of slender-body theory's expansion in 1/ln(l/a), where l is the
+length over which the filament looks like a straight line to itself: its length L, the radius of
+curvature 1/kappa of its shape, or the distance d to another filament or a wall, whichever is
+shortest.  The plan estimates RFT's relative error as
+
+    err_RFT ~ 1/ln(l/a),   l = min(L, 1/kappa_max, d),
+
+(the first neglected order; for a clamped-free relaxation at a/L = 0.01 the measured SBT/RFT
+difference is 9.2 % against the estimate 1/ln(100) = 22 %, so the estimate is conservative) and,
+when ``question.tolerance`` is given and err_RFT exceeds it, chooses slender-body theory;
+``question.hydrodynamics = "rft" | "sbt"`` overrides (with RFT forced above the tolerance the term
+is flagged).  An aspect ratio a/L > 0.05 is flagged: there SBT's own error, O((a/L)^2 ln), is no
+longer small (the spheroid rows: 2 % at a/L = 0.05 for the axial torque).
+
+Examples
+--------
+>>> round(rft_error(1.0, 0.01)[0], 4), rft_error(1.0, 0.01, curvature=4.0)[1]
+(0.2171, 'the radius of curvature 1/kappa = 0.25')
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...errors import SceneError
+from ...scenemodel import (Model, ModelOutput, TIME_OPTIONS, boundary_value, json_values, number_option, parameter,
+                           relative_difference)
+
+__all__ = ["rft_error", "choose_hydrodynamics", "MODELS", "SBT_FLAG", "HYDRODYNAMICS"]
+
+#: a/L above which SBT itself is rough (its error ~ (a/L)^2 ln(L/a))
+SBT_FLAG = 0.05
+HYDRODYNAMICS = ("rft", "sbt")
+_SBT_MODELS = {"filament.relaxation": "filament.relaxation.sbt"}
+_ENDS = tuple((b, t) for b in ("free", "clamped", "hinged") for t in ("free", "clamped", "hinged")
+              if not (b in ("clamped", "hinged") and t in ("clamped", "hinged")))
+
+
+def rft_error(L: float, a: float, curvature: float | None = None, distance: float | None = None) -> tuple:
+    """(err_RFT, what sets l): err_RFT = 1/ln(l/a) with l = min(L, 1/curvature, distance).
+
+    Parameters
+    ----------
+    L, a : float
+        Length and radius.
+    curvature : float, optional
+        Largest curvature of the shape.
+    distance : float, optional
+        Distance to the nearest other filament or wall.
+
+    Returns
+    -------
+    tuple of (float, str)
+    """
+    candidates = [(L, f"the length L = {L:.3g}")]
+    if curvature:
+        candidates.append((1.0 / curvature, f"the radius of curvature 1/kappa = {1.0 / curvature:.3g}"))
+    if distance:
+        candidates.append((distance, f"the distance to a neighbour d = {distance:.3g}"))
+    ell, what = min(candidates)
+    if not ell > a:
+        raise SceneError(f"geometry.a: the radius a = {a:.3g} is not small against {what}: neither RFT nor "
+                         f"slender-body theory applies")
+    return 1.0 / math.log(ell / a), what
+
+
+def _relaxation_curvature(c, L, model) -> float | None:
+    """kappa_max of a relaxation's initial shape (amplitude x the mode's max |h''|), None if unknown."""
+    if model != "filament.relaxation" or "amplitude" not in c.p or "shape" in c.o:
+        return None
+    from ..rft_filament.rodgrid import chebyshev_grid, linear_beam_mode
+    mode = int(c.o.get("mode", 1))
+    ends = (c.scene.boundary.get("base", "clamped"), c.scene.boundary.get("tip", "free"))
+    s, D1 = chebyshev_grid(48, 1.0)
+    h, _ = linear_beam_mode(ends, s, 1.0, mode)
+    return float(c.p["amplitude"] / L**2 * np.max(np.abs(D1 @ (D1 @ h))))
+
+
+def choose_hydrodynamics(c, model: str) -> str:
+    """Record the RFT error estimate and choose RFT or SBT for the filament scene (module docstring).
+
+    Parameters
+    ----------
+    c : symgeom.sceneobject.PlanContext
+        Needs the parameters L and a.
+    model : str
+        The RFT model the analysis chose.
+
+    Returns
+    -------
+    str
+        The model to run (``model`` itself, or its SBT variant).
+
+    Raises
+    ------
+    SceneError
+        SBT asked for (or needed for the tolerance) where no SBT model answers the question.
+    """
+    from ...sceneobject import format_ratio
+    p = c.p
+    L, a = p["L"], p["a"]
+    kappa = _relaxation_curvature(c, L, model)
+    err, what = rft_error(L, a, kappa)
+    c.scale("RFT error estimate", "err_RFT", err, "", f"1/ln(l/a), l = min(L, 1/kappa, d): {what}")
+    forced = c.o.get("hydrodynamics")
+    tolerance = c.o.get("tolerance")
+    need = tolerance is not None and err > tolerance
+    if forced == "rft" or (forced is None and not need):
+        why = f"resistive force theory: error ~ 1/ln(l/a) = {format_ratio(err)} ({what})"
+        if tolerance is not None:
+            why += f", {'above' if need else 'within'} the tolerance {format_ratio(tolerance)}"
+        if forced == "rft":
+            why += "; question.hydrodynamics = rft"
+        c.term("hydrodynamic-interactions", "dropped", why, err, bool(need or err >= 0.2))
+        return model
+    sbt = _SBT_MODELS.get(model)
+    reason = "question.hydrodynamics = sbt" if forced == "sbt" else \
+        f"RFT's error ~ {format_ratio(err)} exceeds the tolerance {format_ratio(tolerance)}"
+    if sbt is None:
+        raise SceneError(f"question.hydrodynamics: {reason}, but slender-body theory answers only "
+                         f"{', '.join(_SBT_MODELS)} scenes, not {model} (use RFT: hydrodynamics = \"rft\")")
+    flagged = a / L > SBT_FLAG
+    c.term("hydrodynamic-interactions", "kept", f"slender-body theory (nonlocal, spheroidal profile): {reason}"
+           + (f"; a/L = {format_ratio(a / L)} > {SBT_FLAG:g}: SBT's own error ~ (a/L)^2 ln(L/a) is not small"
+              if flagged else ""), err, flagged)
+    c.options["hydrodynamics"] = "sbt"
+    c.require(sbt)
+    return sbt
+
+
+# ------------------------------------------------------------------ the model
+def _setup(plan):
+    from ..rft_filament.scene import FilamentUnits, grid_points, initial_amplitude, initial_deflection, solve_times
+    L, A, a, eta = (parameter(plan, k) for k in ("L", "A", "a", "eta"))
+    units = FilamentUnits(L, A, eta)                 # time eta L^4/A: the solver's mu = 1
+    tau = units.tau
+    ends = (boundary_value(plan, "base", "clamped"), boundary_value(plan, "tip", "free"))
+    mode = number_option(plan, "mode", 1, int)
+    n = grid_points(plan, 24)
+    if n < 8 * mode:
+        raise SceneError(f"question.n: bending mode {mode} needs n >= {8 * mode} Chebyshev points, got {n}")
+    if not a < L / 2:
+        raise SceneError(f"geometry.a: slender-body theory needs a < L/2, got a = {a:g} m, L = {L:g} m")
+    amp = initial_amplitude(plan, units)
+    s, h, beta, r0 = initial_deflection(plan, ends, mode, n, amp)
+    zeta_perp = parameter(plan, "zeta_perp")
+    T, dt = solve_times(plan, units, zeta_perp * L**4 / A / beta**4, 200)
+    return L, A, a, eta, tau, ends, mode, n, amp, s, h, beta, r0, T, dt, zeta_perp
+
+
+def _check(plan):
+    _setup(plan)
+    return ()
+
+
+def run_relaxation_sbt(plan, ctx) -> ModelOutput:
+    """Relaxation of a bending mode with slender-body hydrodynamics (:class:`~.solver.SBTFilament`).
+
+    Units L = A = eta = 1 (time eta L^4/A), spheroidal radius profile of largest radius a.  Returns
+    the measured decay rate (SI), RFT's linear rate (beta L)^4 A/(zeta_perp L^4) with the scene's
+    zeta_perp and their relative difference (the error RFT would have made).
+    """
+    from .mobility import SBTParams
+    from .solver import End, SBTFilament
+    L, A, a, eta, tau, ends, mode, n, amp, s, h, beta, r0, T, dt, zeta_perp = _setup(plan)
+    params = SBTParams(A=1.0, mu=1.0, radius=a / L, L=1.0, n=n)
+    rod = SBTFilament(params, base=End(ends[0]), tip=End(ends[1]), twist=False)
+    res = rod.solve(r0, None, T, dt, save_every=max(1, int(round(T / dt / 20))),
+                    progress=ctx.show_progress)
+    w = rod.weights
+    proj = np.array([w @ (r[0] * h) for r in res.r]) / float(w @ (h * h))
+    measured = -np.log(proj[-1] / proj[0]) / res.t[-1] / tau
+    rft_rate = beta**4 * A / (zeta_perp * L**4)
+    summary = json_values(decay_rate=measured, rft_decay_rate=rft_rate, rft_rel_error=relative_difference(rft_rate, measured),
+                          hydrodynamics="sbt", mode=mode, ends="-".join(ends), n=n, steps=res.nsteps, dt=dt * tau,
+                          t_end=T * tau, amplitude=amp * L, aspect=a / L, max_length_drift=float(res.length_drift.max()),
+                          note="slender-body theory (Tornberg-Shelley form, spheroidal radius profile); rft_rel_error: "
+                               "|RFT's linear rate - the SBT rate| / the SBT rate")
+    arrays = {"t": res.t * tau, "mode_amplitude": proj * L, "r": res.r * L, "s": rod.s * L}
+    return ModelOutput(summary, arrays)
+
+
+MODELS = (
+    Model("filament.relaxation.sbt", ("L", "A", "a", "eta", "zeta_perp"), ("amplitude", "zeta_par", "C", "zeta_r"),
+          run_relaxation_sbt, "relaxation of a bending mode with slender-body hydrodynamics (the plan escalates to it)",
+          options=("n", "mode", "hydrodynamics", "tolerance") + TIME_OPTIONS, boundaries=_ENDS, check=_check,
+          plan_requires=("L", "A", "a", "eta"),
+          boundary_note="slender-body theory has no sliding end: both ends pinned is not supported",
+          diagram_metric=(("decay_rate", "1/s"),)),
+)

@@ -94,7 +94,23 @@ class CheckpointOptions:
         object.__setattr__(self, "times", tuple(sorted(times)))
 
     def due(self, step: int, t_before: float, t_after: float, dt: float, last_step: int | None) -> bool:
-        """Whether the step from ``t_before`` to ``t_after`` (number ``step``) takes a snapshot."""
+        """Whether the step from ``t_before`` to ``t_after`` (number ``step``) takes a snapshot.
+
+        Parameters
+        ----------
+        step : int
+            The number of the step just taken.
+        t_before, t_after : float
+            The times before and after it.
+        dt : float
+            The step size (sets the tolerance on a requested time).
+        last_step : int or None
+            The run's final step, when known.
+
+        Returns
+        -------
+        bool
+        """
         if self.every is not None and step % self.every == 0:
             return True
         if self.final and last_step is not None and step == last_step:
@@ -133,7 +149,15 @@ class StepperOptions:
 
 @dataclass(frozen=True)
 class Snapshot:
-    """The state after step ``step`` (0: the initial state) at time ``t``."""
+    """The state after step ``step`` (0: the initial state) at time ``t``.
+
+    Parameters
+    ----------
+    step : int
+    t : float
+    state : object
+        The solver's state (an array or a tree of arrays).
+    """
 
     step: int
     t: float
@@ -142,7 +166,19 @@ class Snapshot:
 
 @dataclass(frozen=True)
 class StepReport:
-    """What a progress callback is told after each accepted step."""
+    """What a progress callback is told after each accepted step.
+
+    Parameters
+    ----------
+    step : int
+        Steps done.
+    total : int or None
+        The run's steps, when known.
+    t : float
+        The time reached.
+    t_end : float or None
+        The run's final time, when known.
+    """
 
     step: int
     total: int | None
@@ -158,9 +194,20 @@ ProgressCallback = Callable[[StepReport], None]
 class ImexStage:
     """One history entry of an IMEX multistep scheme, evaluated at an accepted state.
 
-    ``values`` enter the BDF sum, ``explicit`` is N at the state, ``frozen`` the coefficients of the
-    implicit operator at the state (extrapolated with the same weights as N).  Each is an array, a
-    (named) tuple of them, or None (a part a solver does not evolve)."""
+    Parameters
+    ----------
+    state : object
+        The accepted state.
+    values : object
+        What enters the BDF sum.
+    explicit : object
+        N at the state.
+    frozen : object, optional
+        The coefficients of the implicit operator at the state (extrapolated with the same weights
+        as N).
+
+    Each is an array, a (named) tuple of them, or None (a part a solver does not evolve).
+    """
 
     state: Any
     values: Any
@@ -182,7 +229,13 @@ class ImexSplitting(Protocol):
 @dataclass(frozen=True)
 class PhiFunctions:
     """e^{hL}, phi_1(hL) = (e^{hL} - 1)/(hL) and phi_2(hL) = (e^{hL} - 1 - hL)/(hL)^2, applied
-    elementwise (a diagonal L, e.g. in a Fourier basis)."""
+    elementwise (a diagonal L, e.g. in a Fourier basis).
+
+    Parameters
+    ----------
+    exp, phi1, phi2 : numpy.ndarray
+        The three functions of h L (:func:`diagonal_phi_functions` computes them).
+    """
 
     exp: Any
     phi1: Any
@@ -205,6 +258,17 @@ def diagonal_phi_functions(rate, h: float) -> PhiFunctions:
     Near z = h rate = 0 (|z| < 1e-4) phi_1 and phi_2 are their Taylor series to z^2 (error ~ z^3),
     elsewhere expm1 keeps them free of cancellation in e^z - 1.
 
+    Parameters
+    ----------
+    rate : array_like
+        The eigenvalues of the linear part.
+    h : float
+        The step.
+
+    Returns
+    -------
+    PhiFunctions
+
     Examples
     --------
     >>> import numpy as np
@@ -224,6 +288,17 @@ def diagonal_phi_functions(rate, h: float) -> PhiFunctions:
 
 def linear_combination(coefficients, trees):
     """sum_j c_j x_j leaf by leaf over equally shaped trees (arrays, (named) tuples, lists, None).
+
+    Parameters
+    ----------
+    coefficients : sequence of float
+    trees : sequence
+        As many trees as coefficients, all of the same shape.
+
+    Returns
+    -------
+    object
+        A tree of that shape (None where the trees hold None).
 
     Examples
     --------
@@ -268,6 +343,24 @@ def _non_finite(state) -> str | None:
 
 def uniform_steps(t_end: float, dt: float, *, at_least_one: bool = False) -> tuple[int, float]:
     """(number of steps, step) covering [0, t_end] uniformly with a step no larger than ``dt``.
+
+    Parameters
+    ----------
+    t_end : float
+        The final time (>= 0).
+    dt : float
+        The largest step allowed (> 0).
+    at_least_one : bool, optional
+        Take one step even when ``t_end`` is 0.
+
+    Returns
+    -------
+    tuple of (int, float)
+
+    Raises
+    ------
+    DynamicsError
+        ``dt`` not positive or a time not finite.
 
     Examples
     --------
@@ -362,7 +455,23 @@ class Integrator:
         return new
 
     def run(self, steps: int):
-        """Take ``steps`` steps (the last of them is the run's final step); returns the final state."""
+        """Take ``steps`` steps (the last of them is the run's final step).
+
+        Parameters
+        ----------
+        steps : int
+            Non-negative.
+
+        Returns
+        -------
+        object
+            The final state.
+
+        Raises
+        ------
+        DynamicsError
+            A state became non-finite (the error holds the last good state).
+        """
         if int(steps) != steps or steps < 0:
             raise DynamicsError(f"{self.options.label}: the number of steps must be a non-negative integer, "
                                 f"got {steps!r}")
@@ -384,7 +493,14 @@ class Integrator:
 
 @dataclass(frozen=True)
 class MultistepCoefficients:
-    """(implicit u^{n+1} + sum_j history[j] u^{n-j})/dt = L u^{n+1} + sum_j extrapolation[j] N^{n-j}."""
+    """(implicit u^{n+1} + sum_j history[j] u^{n-j})/dt = L u^{n+1} + sum_j extrapolation[j] N^{n-j}.
+
+    Parameters
+    ----------
+    implicit : float
+    history : tuple of float
+    extrapolation : tuple of float
+    """
 
     implicit: float
     history: tuple
@@ -476,10 +592,20 @@ class Etdrk2Integrator(Integrator):
 class Scheme:
     """A time-stepping scheme registered by name.
 
-    family : "imex-multistep" (needs an :class:`ImexSplitting`) or "exponential" (an
-    :class:`ExponentialSplitting`); order : global order of accuracy; integrator : its
-    :class:`Integrator` subclass; start_substeps : default substeps of the first interval
-    (multistep only)."""
+    Parameters
+    ----------
+    name : str
+        The registry key (``sbdf2``).
+    family : {"imex-multistep", "exponential"}
+        What the solver supplies: an :class:`ImexSplitting` or an :class:`ExponentialSplitting`.
+    order : int
+        Global order of accuracy.
+    integrator : type
+        Its :class:`Integrator` subclass.
+    start_substeps : int, optional
+        Default substeps of the first interval (multistep only).
+    description : str, optional
+    """
 
     name: str
     family: str
@@ -499,7 +625,19 @@ _SCHEMES: dict[str, Scheme] = {}
 
 
 def register_scheme(scheme: Scheme, *, replace: bool = False) -> Scheme:
-    """Add ``scheme`` to the registry under ``scheme.name`` (an existing name needs ``replace``)."""
+    """Add ``scheme`` to the registry under ``scheme.name`` (an existing name needs ``replace``).
+
+    Parameters
+    ----------
+    scheme : Scheme
+    replace : bool, optional
+        Replace a scheme of the same name.
+
+    Returns
+    -------
+    Scheme
+        ``scheme``.
+    """
     if not isinstance(scheme, Scheme):
         raise SymgeomError(f"register_scheme needs a Scheme, got {type(scheme).__name__}")
     if scheme.name in _SCHEMES and not replace:
@@ -509,7 +647,26 @@ def register_scheme(scheme: Scheme, *, replace: bool = False) -> Scheme:
 
 
 def get_scheme(name: str) -> Scheme:
-    """The registered scheme ``name``; an unknown name raises SymgeomError listing the known ones."""
+    """The registered scheme ``name``.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    Scheme
+
+    Raises
+    ------
+    SymgeomError
+        An unknown name (the message lists the registered ones).
+
+    Examples
+    --------
+    >>> get_scheme("sbdf2").order
+    2
+    """
     try:
         return _SCHEMES[name]
     except KeyError:
@@ -518,6 +675,10 @@ def get_scheme(name: str) -> Scheme:
 
 def scheme_names() -> tuple:
     """Names of the registered schemes, sorted.
+
+    Returns
+    -------
+    tuple of str
 
     Examples
     --------
@@ -528,8 +689,25 @@ def scheme_names() -> tuple:
 
 
 def make_integrator(name: str, splitting, state, *, dt: float, **kw) -> Integrator:
-    """An integrator of the registered scheme ``name`` over ``splitting`` from ``state``
-    (keywords as for :class:`Integrator`)."""
+    """An integrator of the registered scheme ``name`` over ``splitting`` from ``state``.
+
+    Parameters
+    ----------
+    name : str
+        A registered scheme (:func:`scheme_names`).
+    splitting : ImexSplitting or ExponentialSplitting
+        As the scheme's family needs.
+    state : object
+        The initial state.
+    dt : float
+        The step.
+    **kw
+        As for :class:`Integrator` (``t0``, ``options``, ``progress``, ...).
+
+    Returns
+    -------
+    Integrator
+    """
     scheme = get_scheme(name)
     return scheme.integrator(splitting, state, scheme=scheme, dt=dt, **kw)
 
@@ -557,6 +735,16 @@ class TextProgress:
     """
 
     def __init__(self, stream=None, width: int = 40, updates: int = 50):
+        """
+        Parameters
+        ----------
+        stream : file-like, optional
+            Where the bar is drawn (default: stderr at each report).
+        width : int, optional
+            Characters of the bar.
+        updates : int, optional
+            About how many times per run it is redrawn.
+        """
         self.stream = stream
         self.width, self.updates = int(width), int(updates)
 
@@ -576,8 +764,18 @@ class TextProgress:
 
 
 def progress_from_bar(bar) -> ProgressCallback:
-    """A progress callback advancing ``bar`` (anything with ``advance(k, note)``, e.g. the bar of
-    :mod:`symgeom.scenes.progress`) by one per step, with the time as its note."""
+    """A progress callback advancing ``bar`` by one per step, with the time as its note.
+
+    Parameters
+    ----------
+    bar : object
+        Anything with ``advance(k, note)``, e.g. the bar of :mod:`symgeom.scenes.progress`.
+
+    Returns
+    -------
+    callable
+        ``report(StepReport) -> None``.
+    """
     def report(r: StepReport) -> None:
         bar.advance(1, note=f"t = {r.t:.4g}")
     return report

@@ -99,6 +99,10 @@ def generated_dir() -> Path:
     In a checkout (editable install) this is the repository's ``generated/``; in a wheel install,
     ``site-packages/symgeom/generated``.
 
+    Returns
+    -------
+    pathlib.Path
+
     Raises
     ------
     SymgeomError
@@ -115,6 +119,10 @@ def user_generated_dir() -> Path:
     :func:`symgeom.codegen.cache.default_cache_dir`), else
     ``platformdirs.user_cache_dir("symgeom")/generated`` (``~/.cache/symgeom/generated`` on Linux,
     honouring ``$XDG_CACHE_HOME``).
+
+    Returns
+    -------
+    pathlib.Path
     """
     env = os.environ.get("SYMGEOM_CACHE")
     if env:
@@ -146,6 +154,10 @@ def checkout_root() -> Path | None:
 
     A checkout is recognised by a ``pyproject.toml`` naming the project ``symgeom`` next to the
     ``generated/`` directory, outside every site-packages directory.
+
+    Returns
+    -------
+    pathlib.Path or None
     """
     d = generated_dir()
     root = d.parent
@@ -166,7 +178,17 @@ def checkout_root() -> Path | None:
 def installed_location(path) -> Path | None:
     """The installed location containing ``path`` (a site-packages directory, or the directory
     of the installed ``symgeom`` package outside a checkout), or None: generated modules are never
-    written there."""
+    written there.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A directory ``symgeom generate`` was asked to write to.
+
+    Returns
+    -------
+    pathlib.Path or None
+    """
     p = Path(path).expanduser().resolve()
     roots = _site_dirs()
     if checkout_root() is None:

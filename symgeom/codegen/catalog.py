@@ -24,7 +24,17 @@ __all__ = ["Entry", "entries", "get"]
 
 @dataclass(frozen=True)
 class Entry:
-    """A catalogue entry: the module's file stem, the function building its spec, and its problem."""
+    """A catalogue entry: the module's file stem, the function building its spec, and its problem.
+
+    Parameters
+    ----------
+    name : str
+        The module's file stem in ``generated/`` (``tube``).
+    build : callable
+        ``build() -> ModuleSpec``.
+    problem : str, optional
+        The id of the registered problem that owns it.
+    """
 
     name: str
     build: Callable[[], ModuleSpec]
@@ -44,6 +54,20 @@ def entries() -> tuple:
 
 def get(name: str) -> Entry:
     """The catalogue entry called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        A shipped module's file stem.
+
+    Returns
+    -------
+    Entry
+
+    Examples
+    --------
+    >>> get("tube").problem
+    'tube'
 
     Raises
     ------

@@ -62,7 +62,10 @@ def test_every_discrepancy_has_a_passing_correction(rows):
 
 @pytest.mark.parametrize("eid", ["txt-004", "eq-004", "eq-022", "eq-027", "eq-049.1", "fig-05", "eq-116",
                                  "eq-140.1", "eq-140.3", "eq-142", "txt-265", "txt-271", "txt-286", "txt-293",
-                                 "txt-301", "clm-07", "unit-05"])
+                                 "txt-301", "clm-07", "unit-05",
+                                 # found on the printed form (issue 21): an index typo, a hat-t, claims in words
+                                 "eq-080", "eq-077", "vcl-10", "vcl-11", "vcl-13", "vcl-19", "vcl-20", "vcl-21",
+                                 "vcl-22", "vcl-24", "txt-242"])
 def test_known_errata(rows, eid):
     assert rows[eid].status == "discrepancy", (eid, rows[eid].detail)
 
@@ -87,6 +90,27 @@ def test_summary_coverage(rows):
     assert sum(c.values()) == s["entries"]
 
 
+def test_the_index_typo_is_found_on_the_printed_form(rows):
+    """eq-080 (eq. Christoffel) prints g^{gamma delta}(d_alpha g_{gamma beta} + ...): the index hygiene of
+    the printed form finds the free delta; the transcription (which had silently written delta) passes."""
+    r = rows["eq-080"]
+    assert r.hygiene == "fails" and "^delta" in r.hygiene_note and r.printed == "hygiene"
+    assert r.status == "discrepancy" and "corrected form passes" in r.detail
+
+
+def test_summary_reports_the_printed_forms(rows):
+    s = ledger.summary(list(rows.values()))["printed"]
+    d = s["display"]
+    assert d["entries"] == 191 and d["parsed"] >= 0.9 * 191
+    assert set(d["not_parsed_ids"]) == {r.id for r in rows.values() if r.source in ("equation", "eqnarray")
+                                        and r.parsed != "parsed"}
+    assert all(d["not_parsed_ids"].values())  # each with its reason
+    assert set(s["hygiene"]["fails"]) == {"eq-080", "txt-202"}
+    assert s["claims"]["entries"] >= 20 and s["claims"]["discrepancy"] >= 8
+    assert s["inline_auto"]["remaining_definitions"] < 178
+    assert sum(v["entries"] for v in s["inline_auto"]["classes"].values()) == s["inline_auto"]["entries"]
+
+
 def _mutation_cases():
     out = []
     for _e, c in ledger.load():
@@ -94,6 +118,10 @@ def _mutation_cases():
             continue
         out.append(c.id)
     return out
+
+
+def _entry(eid):
+    return next(e for e, _ in ledger.load() if e["id"] == eid)
 
 
 @pytest.mark.slow
@@ -104,13 +132,18 @@ def test_mutants_fail(rows, eid):
     scaling checks: numerical factors are outside a scaling law), scale by 10 (numeric claims); shape
     claims of rods exclude sign flips (a mirror image of a circle or helix is one too)."""
     c = ledger.curations()[eid]
+    e = _entry(eid)
     if rows[eid].status == "discrepancy":  # the printed form fails, the corrected one passes
-        assert not ledger.evaluate(c, ledger.forms_of(c)).passed
-        assert ledger.evaluate(c, ledger.forms_of(c, True), corrected=True).passed
+        if rows[eid].printed == "hygiene":
+            assert rows[eid].hygiene == "fails"
+        else:
+            assert not ledger.evaluate(c, ledger.checked_forms(e, c)).passed
+        if c.corrected_forms:
+            assert ledger.evaluate(c, ledger.forms_of(c, True), corrected=True).passed
         return
     if rows[eid].status != "verified":
         pytest.skip(f"{eid} is {rows[eid].status}")
-    forms = ledger.forms_of(c)
+    forms = ledger.checked_forms(e, c)  # the printed relations (or the transcription where none was lowered)
     kind = c.check
     muts = checks.mutants(forms, kind, families=c.param_dict.get("mutations"))
     assert muts, f"{eid}: no mutant could be built"

@@ -23,7 +23,7 @@ Examples
 True
 >>> r = hygiene(parse(r"\\Gamma^\\gamma_{\\alpha\\beta}=\\frac{g^{\\gamma\\delta}}{2}\\partial_\\alpha g_{\\gamma\\beta}"), "IV A")
 >>> r.ok, r.problems[0]
-(False, 'member 1 has free indices ^delta _alpha _beta, member 0 has ^gamma _alpha _beta')
+(False, 'member 1 has free indices _alpha _beta ^delta, member 0 has _alpha _beta ^gamma')
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ by the readers of the tree (:mod:`symgeom.audit.lowering`), so that ``(\\nabla_1
 Examples
 --------
 >>> f = parse(r"\\tau_\\mathrm{b}\\sim\\frac{\\eta L^4}{A}")
->>> f.relations, f.members[0].kind, f.members[0].children[0].value.base
+>>> f.relations, f.members[0].kind, f.members[0].children[0].children[0].value.base
 (('sim',), 'product', 'tau')
 >>> parse(r"\\bar T^{\\alpha\\dots}")
 Traceback (most recent call last):
@@ -554,6 +554,8 @@ def parse(latex: str) -> Formula:
             k = int(tok)
             shown = " ".join(str(v if v is not None else t) for t, v in toks[max(0, k - 3):k + 1])
             msg = f"the grammar stops at {tok.type} (after: {shown})"
+            if tok.type in ("RPAR", "RBRK", "RBRACE", "RSET", "RANG", "RBAR"):
+                msg = f"crossed or unbalanced delimiters: {msg}"
         elif tok is not None:
             msg = "the formula ends where the grammar expects more"
         raise LatexError(msg) from None

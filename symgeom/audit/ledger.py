@@ -334,6 +334,47 @@ def is_pending(row: Row) -> bool:
     return row.status == "not-checkable" and any(p in row.note for p in PENDING_PREFIXES)
 
 
+def printed_summary(rows) -> dict:
+    """How the printed forms fared: parsed / not-parsed (display equations and inline formulas), index
+    hygiene of the tensor formulas, how the transcriptions compare, the claims and the classes of the
+    inline formulas no curation reviews."""
+    display = [r for r in rows if r.source in ("equation", "eqnarray")]
+    inline = [r for r in rows if r.source == "text"]
+
+    def parse_counts(rs):
+        parsed = sum(1 for r in rs if r.parsed == "parsed")
+        return {"entries": len(rs), "parsed": parsed, "not_parsed": len(rs) - parsed,
+                "fraction": round(parsed / len(rs), 4) if rs else None,
+                "not_parsed_ids": {r.id: r.parse_note for r in rs if r.parsed != "parsed"}}
+
+    tensor = [r for r in rows if r.hygiene]
+    comparison = {}
+    for r in rows:
+        if r.printed:
+            comparison[r.printed] = comparison.get(r.printed, 0) + 1
+    claims = [r for r in rows if r.kind == "claim"]
+    classes = {}
+    for r in inline:
+        if not r.curated:
+            cls = r.note.split(":")[0].replace("inline class ", "")
+            classes.setdefault(cls, {"entries": 0, "definition": 0})
+            classes[cls]["entries"] += 1
+            classes[cls]["definition"] += r.status == "definition"
+    return {
+        "display": parse_counts(display),
+        "inline": parse_counts(inline),
+        "hygiene": {"tensor_formulas": len(tensor), "ok": sum(1 for r in tensor if r.hygiene == "ok"),
+                    "fails": {r.id: r.hygiene_note for r in tensor if r.hygiene == "fails"}},
+        "comparison": dict(sorted(comparison.items())),
+        "transcription_errors": sorted(r.id for r in rows if r.printed == "differs" and r.status == "verified"),
+        "printed_discrepancies": sorted(r.id for r in rows if r.status == "discrepancy" and r.printed in
+                                        ("differs", "hygiene")),
+        "claims": {"entries": len(claims), **{s: sum(1 for r in claims if r.status == s) for s in STATUSES}},
+        "inline_auto": {"entries": sum(1 for r in inline if not r.curated), "classes": classes,
+                        "remaining_definitions": sum(1 for r in inline if not r.curated and r.status == "definition")},
+    }
+
+
 def summary(rows) -> dict:
     counts = {s: 0 for s in STATUSES}
     for r in rows:
@@ -351,6 +392,7 @@ def summary(rows) -> dict:
             verified_by[k] = verified_by.get(k, 0) + 1
     return {
         "entries": len(rows),
+        "printed": printed_summary(rows),
         "verified_by": verified_by,
         "by_source": by_source,
         "counts": counts,

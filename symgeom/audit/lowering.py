@@ -26,7 +26,7 @@ Examples
 >>> lower(parse(r"\\tau_\\mathrm{b}\\sim\\frac{\\eta L^4}{A}"), "scalar")
 [[tau_b, L**4*eta/A]]
 >>> lower(parse(r"g^{\\alpha\\gamma}g_{\\gamma\\beta}=\\delta^\\alpha_{\\ \\beta}"), "chart")[1]
-[g11*gu21 + g21*gu22, 0]
+[g12*gu11 + g22*gu12, delta12]
 """
 
 from __future__ import annotations
@@ -559,7 +559,8 @@ class _Lowerer:
         if base.kind == "frac":
             return self._frac(base, env)
         if base.kind == "sqrt":
-            return sp.sqrt(self._farg(base.children[0], env))
+            inner = self._farg(base.children[0], env)
+            return self.symbol("sqrtg") if inner == self.symbol("detg") else sp.sqrt(inner)
         if base.kind == "abs":
             v = self._group(base, env)
             return sp.sqrt(sp.Function("dot")(v, v))

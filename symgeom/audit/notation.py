@@ -23,7 +23,7 @@ declared here, once:
 Examples
 --------
 >>> MACROS["\\\\nhat"]
-'\\\\hat{\\\\mathbf{n}}'
+'\\\\hat {\\\\mathbf n}'
 >>> index_kind("alpha", "IV A"), index_kind("a", "III B"), index_kind("x", "IV D")
 ('surface', 'director', None)
 """

@@ -32,9 +32,47 @@ def _summary_lines(summary: dict, seconds: float | None) -> list:
         f"- curated by hand: {summary['curated']}; auto-classified inline notation/definitions (not individually "
         f"reviewed): {summary['auto_classified']}; display entries not yet curated: {summary['not_curated']}",
     ]
+    lines.extend(_printed_lines(summary.get("printed")))
     if seconds is not None:
         lines.append(f"- total time: {seconds:.1f} s")
     return lines
+
+
+def _printed_lines(p) -> list:
+    if not p:
+        return []
+    d, i, h, c = p["display"], p["inline"], p["hygiene"], p["claims"]
+    cls = p["inline_auto"]["classes"]
+    out = [
+        f"- **printed forms parsed** (symgeom.audit.latex): display equations {d['parsed']}/{d['entries']} "
+        f"({d['fraction']:.1%}), inline formulas {i['parsed']}/{i['entries']}; not parsed: "
+        + (", ".join(f"{k} ({v})" for k, v in d["not_parsed_ids"].items()) or "none"),
+        f"- **index hygiene** on the printed form of {h['tensor_formulas']} tensor formulas: {h['ok']} ok, "
+        f"{len(h['fails'])} fail: " + ("; ".join(f"{k}: {v}" for k, v in h["fails"].items()) or "none"),
+        "- transcriptions against the printed relations: " + ", ".join(f"{k} {v}" for k, v in p["comparison"].items())
+        + "; printed-form discrepancies (the transcription had silently corrected them): "
+        + (", ".join(p["printed_discrepancies"]) or "none")
+        + "; transcription errors (the printed form passes): " + (", ".join(p["transcription_errors"]) or "none"),
+        f"- **claims** (kind claim): {c['entries']} -- verified {c['verified']}, discrepancy {c['discrepancy']}, "
+        f"not-checkable {c['not-checkable']}",
+        f"- inline formulas no curation reviews: {p['inline_auto']['entries']}, classified from their printed form: "
+        + ", ".join(f"{k} {v['entries']}" for k, v in cls.items())
+        + f"; still classified as definitions: {p['inline_auto']['remaining_definitions']}",
+    ]
+    return out
+
+
+def printed_cell(r) -> str:
+    """What became of the row's printed form: parsed or not, its index hygiene, the comparison."""
+    parts = []
+    if getattr(r, "parsed", ""):
+        parts.append(r.parsed if r.parsed == "parsed" else f"not-parsed ({one_line(r.parse_note, 60)})")
+    if getattr(r, "hygiene", ""):
+        parts.append("indices ok" if r.hygiene == "ok" else f"indices FAIL ({one_line(r.hygiene_note, 80)})")
+    if getattr(r, "printed", "") and r.printed not in ("not-parsed", "hygiene"):
+        note = f" ({one_line(r.printed_note, 70)})" if r.printed in ("differs", "not-lowered", "reading") else ""
+        parts.append(r.printed + note)
+    return "; ".join(parts)
 
 
 def text_table(rows, summary: dict, seconds: float | None = None) -> str:
@@ -54,6 +92,14 @@ def markdown(rows, summary: dict, seconds: float | None = None) -> str:
            "quoted exactly from the source. Statuses: **verified** (a symgeom check passes on the transcribed "
            "equation, and fails on mutated copies -- tested), **discrepancy** (the check fails on the printed "
            "form and passes on the corrected one), definition, quoted, not-checkable (with the reason).", "",
+           "The printed form is the input: every formula is parsed from its LaTeX (a lark grammar for the review's "
+           "notation, symgeom/audit/latex.py), its indices are checked (free indices once per term, dummies twice, "
+           "one up one down), and it is lowered to the language of its check (symgeom/audit/lowering.py); the "
+           "check runs on the printed relations, and the hand transcription is compared with them (column "
+           "*printed form*: matched, differs -- a transcription error when the printed form passes, a discrepancy "
+           "when it fails --, reading -- a declared reading such as a numerical claim --, not-lowered with the "
+           "reason, no-forms for another layer's identity). Claims in words (kind claim) are checked on the printed "
+           "formulas their sentence quotes or refers to.", "",
            "Check kinds: `exact:<fn>` exact residuals proved zero (symgeom.algebra.prove_zero) or a stated "
            "numerical tolerance (`rod_shape`, `logdet`); `registry:<identity>` another layer's identity of "
            "`symgeom verify` (run here on its cheapest subject; `--thorough` runs all); `reproduce` a row of "
@@ -77,10 +123,11 @@ def markdown(rows, summary: dict, seconds: float | None = None) -> str:
             sections.append(r.section)
     for s in sections:
         rs = [r for r in rows if r.section == s]
-        out += ["", f"## {s} {rs[0].section_title}", "", "| id | label | kind | status | check | dimensions | quote | note |",
-                "|---|---|---|---|---|---|---|---|"]
+        out += ["", f"## {s} {rs[0].section_title}", "",
+                "| id | label | kind | status | check | printed form | dimensions | quote | note |",
+                "|---|---|---|---|---|---|---|---|---|"]
         for r in rs:
             note = r.note if r.status != "verified" else (r.note or r.detail)
-            out.append(f"| {r.id} | {r.label or ''} | {r.kind} | {r.status} | {_md(r.check)} | {_md(r.dimensions)} | "
-                       f"`{_md(one_line(r.quote, 160))}` | {_md(one_line(note, 200))} |")
+            out.append(f"| {r.id} | {r.label or ''} | {r.kind} | {r.status} | {_md(r.check)} | {_md(printed_cell(r))} | "
+                       f"{_md(r.dimensions)} | `{_md(one_line(r.quote, 160))}` | {_md(one_line(note, 200))} |")
     return "\n".join(out) + "\n"

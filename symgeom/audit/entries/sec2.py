@@ -76,7 +76,7 @@ CURATED = [
             values={"l_mol": "1e-9*meter", "L": "1e-6*meter"},
             corrected=r"q_\mathrm{min}\approx 2\pi/L", corrected_forms=[("2*pi/L", "2*pi/l_mol")],
             note="see txt-010: the long-distance cutoff is q_min", expect="q_\\mathrm{max}"),
-    curated("txt-012", "derived", "exact", [("N", "k_BT/(2*pi*kappa)*log(L/l_mol)")], fn="disc_integral",
+    curated("txt-012", "derived", "exact", [("delta_n**2", "k_BT/(2*pi*kappa)*log(L/l_mol)")], fn="disc_integral",
             note="int_{2pi/L}^{2pi/l_mol} 2 pi q dq/(2pi)^2 k_B T/(kappa q^2)", expect="\\log\\left(L"),
     definition("txt-013", note="definition of l_p", expect="L=\\ell"),
     definition("txt-014", note="criterion defining l_p", expect="\\approx1$"),

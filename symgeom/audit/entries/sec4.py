@@ -22,7 +22,7 @@ CURATED = [
     chart_identity("eq-065", [("g{a}{b}", "dot(D{a}(r), D{b}(r))")], "ab", kind="definition",
                    note="the chart's metric is this definition"),
     definition("eq-066", note="unit normal (symgeom's convention)", context=MEMBRANE),
-    chart_identity("eq-067", [("dot(n, cross(t1, t2))", "sqrtg")], note="n . (t_1 x t_2) = sqrt(g)"),
+    chart_identity("eq-067", [("dot(n, cross(t1*dxi1, t2*dxi2))", "sqrtg*dxi1*dxi2")], note="n . (t_1 x t_2) = sqrt(g)"),
     chart_identity("eq-068", [("(dot(D{a}(n), t{b}) + dot(D{b}(n), t{a}))/2", "-K{a}{b}")], "ab",
                    note="symmetric part of dn.dr = -K_ab dxi^a dxi^b"),
     chart_identity("eq-069", [("K{a}{b}", "-dot(D{a}(n), t{b})")], "ab", kind="definition",
@@ -110,7 +110,7 @@ CURATED = [
     definition("txt-172", note="area element", context=MEMBRANE),
     definition("txt-173", note="conormal", context=MEMBRANE),
     chart_identity("txt-165", [("dot(Uv, Wv)", "SUM_a[Ul{a}*W{a}]")]),
-    chart_identity("txt-168", [("D{a}(Wv)", "SUM_b[DWu{a}{b}*t{b}] + SUM_b[W{b}*K{a}{b}]*n")], "a"),
+    chart_identity("txt-168", [("D{a}(Wv)", "SUM_b[DWu{a}{b}*t{b}] + SUM_b[W{b}*Dt{a}{b}]")], "a"),
     # ---------------------------------------------------------------- IV B energies and forces
     definition("eq-094", [("E", "kappa/2*Integral((2*H)**2, dS) + kappabar*Integral(K, dS)")], context=MEMBRANE,
                expect="helf-can"),

@@ -116,6 +116,18 @@ def _wrap(text: str, indent: int, first: int | None = None, width: int = 96) -> 
 
 
 def flops_of(lines, results) -> dict:
+    """Floating-point operations of a function's printed lines and results, by kind.
+
+    Parameters
+    ----------
+    lines, results : iterable of (str, sympy expression)
+        The named intermediate lines and the outputs.
+
+    Returns
+    -------
+    dict
+        kind -> count (:func:`symgeom.codegen.printer.count_flops`), summed.
+    """
     total = {}
     for _, e in list(lines) + list(results):
         for k, v in count_flops(e).items():
@@ -124,7 +136,19 @@ def flops_of(lines, results) -> dict:
 
 
 def function_context(f: FunctionSpec, *, fast: bool = True) -> dict:
-    """Everything the template needs for one function (printed lines, docs, example)."""
+    """Everything the template needs for one function (printed lines, docs, example).
+
+    Parameters
+    ----------
+    f : FunctionSpec
+    fast : bool, optional
+        Also emit the loop of the fast (numba) variant.
+
+    Returns
+    -------
+    dict
+        The template's variables for the function.
+    """
     printer = NumPyCodePrinter()
     P = f.prepared
     reps, reduced = drop_aliases(*cse(P.outputs), P.reduce_powers)
@@ -249,7 +273,22 @@ def _imports(m: ModuleSpec) -> list:
 
 
 def render_module(m: ModuleSpec) -> str:
-    """The text of generated module ``m`` (memoised: rendering is a pure function of the spec)."""
+    """The text of generated module ``m`` (memoised: rendering is a pure function of the spec).
+
+    Parameters
+    ----------
+    m : ModuleSpec
+
+    Returns
+    -------
+    str
+        The module's source, provenance header included.
+
+    Raises
+    ------
+    TypeError
+        ``m`` is not a ModuleSpec.
+    """
     if not isinstance(m, ModuleSpec):
         raise TypeError(f"render_module needs a ModuleSpec, got {type(m).__name__}")
     return _render(m)
@@ -284,7 +323,12 @@ def _render(m: ModuleSpec) -> str:
 
 def render_runtime() -> str:
     """``generated/runtime.py``: the shared runtime ``symgeom.generated.runtime``, the text of
-    ``symgeom/codegen/runtime.py`` below the provenance header."""
+    ``symgeom/codegen/runtime.py`` below the provenance header.
+
+    Returns
+    -------
+    str
+    """
     src = runtime_source()
     return _environment().get_template("runtime.j2").render(
         symgeom_version=__version__, sympy_version=sp.__version__, template="runtime.j2",
@@ -298,7 +342,17 @@ def _runtime_summary() -> str:
 
 def render_package_init(modules) -> str:
     """``generated/__init__.py``: the package ``symgeom.generated`` (its docstring lists the
-    runtime and ``modules``)."""
+    runtime and ``modules``).
+
+    Parameters
+    ----------
+    modules : iterable of ModuleSpec
+        The shipped modules, in catalogue order.
+
+    Returns
+    -------
+    str
+    """
     env = _environment()
     return env.get_template("package_init.j2").render(
         symgeom_version=__version__, sympy_version=sp.__version__, template="package_init.j2",
@@ -316,6 +370,19 @@ def _resolve_target(root, relname) -> tuple[Path, Path]:
 
 def write_atomic(root, relname: str, text: str) -> Path:
     """Write ``text`` to ``root/relname`` through a temporary file and ``os.replace``.
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The target directory (created if missing).
+    relname : str
+        The file's path relative to ``root``.
+    text : str
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
 
     Raises
     ------
@@ -355,6 +422,17 @@ class Outcome:
     signature, :func:`content_signature`); they are also in ``unchanged`` or ``stale``.  An
     ``__init__.py`` or ``runtime.py`` from another SymPy version is compared by its text without
     the provenance line (SymPy prints nothing in them).
+
+    Parameters
+    ----------
+    out_dir : str
+        The directory generated into (or checked).
+    written, unchanged, stale, by_signature : tuple of str
+        File names, as described above.
+    recorded_sympy : tuple of str
+        The SymPy versions recorded by the modules compared by signature.
+    sympy : str
+        The SymPy version of this run.
     """
 
     out_dir: str
@@ -449,6 +527,15 @@ def content_signature(m: ModuleSpec) -> str:
     ``sympy.srepr`` (printer term order), so a SymPy release that prints the same trees
     differently leaves it unchanged.
 
+    Parameters
+    ----------
+    m : ModuleSpec
+
+    Returns
+    -------
+    str
+        64 hex digits.
+
     Examples
     --------
     >>> import sympy as sp
@@ -515,6 +602,17 @@ def provenance(text: str) -> dict:
     """The header of a generated file: ``symgeom``, ``sympy`` and ``template`` of the provenance
     line and the ``spec signature`` / ``content signature`` it records (keys absent if missing).
 
+    Parameters
+    ----------
+    text : str
+        A generated file's text (its first six lines are read).
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
     >>> provenance("# generated\\n# provenance: symgeom 0.1.0, SymPy 1.14.0, template t.j2\\n")
     {'symgeom': '0.1.0', 'sympy': '1.14.0', 'template': 't.j2'}
     """
@@ -539,6 +637,10 @@ def default_out_dir() -> Path:
     The checkout's ``generated/`` when ``symgeom.generated`` lives in a writable source checkout
     (:func:`symgeom.codegen.checkout_root`), else the user cache
     (:func:`symgeom.codegen.user_generated_dir`), never site-packages.
+
+    Returns
+    -------
+    pathlib.Path
     """
     from . import checkout_root, generated_dir, user_generated_dir
 

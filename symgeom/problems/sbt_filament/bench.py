@@ -57,13 +57,13 @@ for n in (9, 17, 33):
 def decay(n, sbt, dt=1e-3, steps=20):
     p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n)
     rod = SBTFilament(p, base=End("clamped"), tip=End("free")) if sbt else Filament(p.rft_params(), base=End("clamped"), tip=End("free"), twist=False)
-    s = rod.s
-    r0 = graph_state(p.rft_params(), 0.3 * s**2 * (1.5 - s) + 0.05 * np.sin(6 * s) * s**2)
+    h, _ = linear_beam_mode(("clamped", "free"), rod.s, 1.0)
+    r0 = graph_state(p.rft_params(), 0.2 * h)
     res = rod.solve(r0, None, dt * steps, dt, order=3)
     return float(res.r[-1, 0, -1])
 refs = {True: decay(40, True), False: decay(40, False)}
 for sbt in (True, False):
-    for n in (12, 16, 24, 32):
+    for n in (16, 20, 24, 32):
         v, t = best(lambda: decay(n, sbt), reps=2)
         out.append({"part": "relaxation", "model": "SBT" if sbt else "RFT", "n": n, "tip": v,
                     "error": abs(v - refs[sbt]) / refs[sbt], "seconds": t})
@@ -108,7 +108,7 @@ def run(quick: bool = False) -> dict:
         elif r["part"] == "quadrature":
             lines.append(f"| quadrature, helix | {r['n']} | {r['error']:.1e} | {1e3 * r['seconds']:.2f} |")
     gap = next(r for r in rows if r["part"] == "relaxation-gap")
-    lines += ["", "**Flexible relaxation** (clamped-free, large amplitude: tip at 0.15 L, a/L = 0.01, SBDF3, "
+    lines += ["", "**Flexible relaxation** (clamped-free mode 1 at amplitude 0.2 L, a/L = 0.01, SBDF3, "
               "dt = 1e-3, 20 steps; error of the tip displacement vs n = 40 of the same model; SBT's %.6f vs RFT's "
               "%.6f with SBT's local drag):" % (gap["tip_sbt"], gap["tip_rft"]), "",
               "| model | n | tip x / L | rel. error | s |", "|---|---|---|---|---|"]

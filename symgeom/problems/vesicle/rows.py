@@ -33,7 +33,30 @@ def _relaxation(l, sigma_bar):
     return compute
 
 
+#: Seifert, Berndl & Lipowsky, PRA 44, 1182 (1991), c0 = 0 (as quoted, three decimals)
+SBL_TRANSITIONS = {"prolate_oblate": 0.652, "oblate_stomatocyte": 0.592}
+
+
+def _transition(pair):
+    def compute(ctx):
+        from .shapes import ShapeOptions
+        from .transitions import TRANSITION_BRACKETS, energy_crossing
+        a, b = pair.split("_")
+        c = energy_crossing(a, b, TRANSITION_BRACKETS[(a, b)], ShapeOptions(tol=1e-5), xtol=1e-6)
+        return Computed(c.v, f"equal bending energy E/(8 pi kappa) = {c.energy:.6f} of the {a} and {b} branches "
+                             f"(derived shape equation, Chebyshev collocation, {c.evaluations} energy differences)")
+    return compute
+
+
+_TRANSITION_NOTE = ("the derived branches are checked independently (dE/dv = p/6 from the volume multiplier to "
+                    "~1e-8, E/(8 pi kappa) -> 1 + 2(1 - v) at the sphere, two discretizations agreeing to 1e-12); "
+                    "SBL quote 0.652 and 0.592; the derived crossings are 0.6511 and 0.5912")
+
 ROWS = tuple(
     Row(f"vesicle.relaxation.l{l}.s{s}", f"omega_{l} eta R^3/kappa of a quasi-spherical vesicle, sigma_bar = {s}, "
         "eta_in = eta_out", None, _relaxation(l, s), provider="symgeom.problems.vesicle.rows")
-    for l in (2, 3, 5, 10) for s in (0, 10))
+    for l in (2, 3, 5, 10) for s in (0, 10)) + tuple(
+    Row(f"vesicle.transition.{pair}", f"reduced volume v of the {pair.replace('_', '-')} transition at c0 = 0 "
+        "(equal bending energies)", SBL_TRANSITIONS[pair], _transition(pair), provider="symgeom.problems.vesicle.rows",
+        decimals=3, differs_note=_TRANSITION_NOTE)
+    for pair in ("prolate_oblate", "oblate_stomatocyte"))

@@ -1,0 +1,540 @@
+"""Axisymmetric vesicle shapes: the derived shape equation as a boundary-value problem in arc length.
+
+Units: the area is fixed to 4 pi R_0^2 and R_0 = kappa = 1; the reduced volume is
+v = V / (4 pi R_0^3 / 3) = 6 sqrt(pi) V / A^{3/2}.  The contour is traced from the lower pole
+(psi = 0, r = 0) to the upper one (psi = pi, r = 0) over the unknown length L: with t = s/L in
+[0, 1] the unknowns are psi, m, r, gamma (the first-order system of
+:mod:`symgeom.problems.vesicle.shape_equation`, sin(psi)/r replaced by its pole limit
+psi' = (m + c0)/2 where r vanishes) and the parameters L, sigma, p; the conditions are
+psi(0) = r(0) = gamma(0) = 0, psi(1) = pi, r(1) = 0, the area L int r dt = 2 (A = 2 pi int r ds) and
+the volume L int r^2 sin(psi) dt = 4 v/3 (V = pi int r^2 sin psi ds).  Chebyshev collocation
+(:mod:`symgeom.numerics.spectral`) with Clenshaw-Curtis quadrature, Newton's method, and the
+number of points doubled until the Chebyshev tail is below ``tol``: the shapes are analytic, so
+the energy E/(8 pi kappa) = (L/8) int r m^2 dt converges exponentially (``symgeom bench vesicle``).
+
+Examples
+--------
+>>> shape = solve_shape(0.95, "prolate")
+>>> round(shape.energy, 6), shape.branch
+(1.015946, 'prolate')
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from ...errors import SymgeomError
+
+__all__ = ["ShapeOptions", "VesicleShape", "ShapeError", "BranchResult", "solve_shape", "continue_branch",
+           "initial_guess", "BRANCHES", "check_reduced_volume", "self_intersects"]
+
+BRANCHES = ("prolate", "oblate", "stomatocyte")
+
+
+class ShapeError(SymgeomError, ValueError):
+    """A vesicle shape cannot be computed: reduced volume outside (0, 1], a boundary-value problem
+    that does not converge, or a contour that self-intersects."""
+
+
+@dataclass(frozen=True)
+class ShapeOptions:
+    """Options of the shape solver.
+
+    Parameters
+    ----------
+    tol : float
+        Resolution: the last Chebyshev coefficients of psi and r relative to the largest.
+    nodes : int
+        Initial number of Chebyshev points.
+    max_nodes : int
+        Largest number of points (doubling 65 -> 129 -> 257 -> 513).
+    c0 : float
+        Spontaneous curvature c0 R_0 (convention: m = 2/R - c0 on a sphere of radius R).
+    """
+
+    tol: float = 1e-10
+    nodes: int = 65
+    max_nodes: int = 513
+    c0: float = 0.0
+
+
+@dataclass(frozen=True)
+class VesicleShape:
+    """One equilibrium shape (arrays on the final mesh t = s/L in [0, 1])."""
+
+    v: float
+    branch: str
+    c0: float
+    t: np.ndarray = field(repr=False)
+    y: np.ndarray = field(repr=False)
+    length: float = 0.0
+    sigma: float = 0.0
+    pressure: float = 0.0
+    energy: float = 0.0
+    nodes: int = 0
+
+    @property
+    def r(self) -> np.ndarray:
+        return self.y[2]
+
+    @property
+    def z(self) -> np.ndarray:
+        return self.y[4] - 0.5 * (self.y[4].max() + self.y[4].min())
+
+    @property
+    def psi(self) -> np.ndarray:
+        return self.y[0]
+
+
+@dataclass(frozen=True)
+class BranchResult:
+    """A continuation along v: the shapes found (in order) and, if it stopped early, why."""
+
+    branch: str
+    shapes: tuple
+    stopped: str = ""
+
+    @property
+    def v(self) -> np.ndarray:
+        return np.array([s.v for s in self.shapes])
+
+    @property
+    def energy(self) -> np.ndarray:
+        return np.array([s.energy for s in self.shapes])
+
+
+def check_reduced_volume(v) -> float:
+    """The reduced volume as a float, or :class:`ShapeError` if it is not in (0, 1]."""
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        raise ShapeError(f"reduced volume must be a number in (0, 1], got {v!r}") from None
+    if not (0.0 < x <= 1.0) or not math.isfinite(x):
+        raise ShapeError(f"reduced volume v = {v!r} is outside (0, 1]: v = 6 sqrt(pi) V / A^(3/2) <= 1, "
+                         "with v = 1 only for the sphere")
+    return x
+
+
+@lru_cache(maxsize=4)
+def _system(c0: float):
+    """The derived first-order system, lambdified with q = sin(psi)/r as its own variable."""
+    import sympy as sp
+
+    from .shape_equation import shape_equation
+    E = shape_equation()
+    F = E.first_order_system
+    psi, r, g, m = sp.Symbol("psi"), sp.Symbol("r"), sp.Symbol("gamma"), E.m
+    q = sp.Symbol("q")
+    out = []
+    for k in ("psi", "m", "r", "gamma"):
+        e = sp.expand(F[k]).xreplace({E.kappa: 1, E.c0: sp.Float(c0)})
+        e = sp.expand(e.xreplace({sp.sin(psi): q * r})).xreplace({q * r: sp.sin(psi)})
+        e = sp.cancel(e)
+        if sp.denom(e).has(r):
+            raise ShapeError(f"shape equation for {k}' is singular at the poles after regularization: {e}")
+        out.append(sp.lambdify((psi, m, r, g, q, E.sigma, E.p), e, "numpy"))
+    return tuple(out)
+
+
+def _clenshaw_curtis(n):
+    """Weights of int_0^1 f dt on the points t_j = (1 - cos(pi j/(n - 1)))/2 (Clenshaw-Curtis)."""
+    N = n - 1
+    theta = np.pi * np.arange(n) / N
+    w = np.zeros(n)
+    v = np.ones(N - 1)
+    if N % 2 == 0:
+        w[0] = w[N] = 1.0 / (N**2 - 1)
+        for k in range(1, N // 2):
+            v -= 2 * np.cos(2 * k * theta[1:-1]) / (4 * k * k - 1)
+        v -= np.cos(N * theta[1:-1]) / (N**2 - 1)
+    else:
+        w[0] = w[N] = 1.0 / N**2
+        for k in range(1, (N - 1) // 2 + 1):
+            v -= 2 * np.cos(2 * k * theta[1:-1]) / (4 * k * k - 1)
+    w[1:-1] = 2 * v / N
+    return w / 2.0
+
+
+@lru_cache(maxsize=8)
+def _grid(n):
+    """(t, d/dt, quadrature weights) on n Chebyshev points mapped to t = (1 - x)/2 in [0, 1]."""
+    from ...numerics.spectral import chebyshev_differentiation, chebyshev_points
+    x = chebyshev_points(n)
+    return (1 - x) / 2, -2.0 * chebyshev_differentiation(n), _clenshaw_curtis(n)
+
+
+def _rates(c0):
+    """f(Y, sigma, p) of the four ODE states (psi, m, r, gamma) per unit arc length, pole-regular."""
+    f_psi, f_m, f_r, f_g = _system(c0)
+
+    def rates(Y, sigma, p, pole=None):
+        psi, m, r, g = Y
+        if pole is None:
+            pole = np.abs(r) < 1e-13
+        q = np.where(pole, 0.5 * (m + c0), np.sin(psi) / np.where(pole, 1.0, r))
+        ones = np.ones_like(psi)
+        return np.array([f(psi, m, r, g, q, sigma, p) * ones for f in (f_psi, f_m, f_r, f_g)])
+    return rates
+
+
+def _residual(X, n, v, rates):
+    t, D, w = _grid(n)
+    Y = X[:4 * n].reshape(4, n)
+    L, sigma, p = X[4 * n:]
+    F = D @ Y.T - L * rates(Y, sigma, p).T          # n x 4
+    psi, m, r, g = Y
+    res = [F[1:, 0], F[:-1, 1], F[1:, 2], F[1:, 3],
+           [psi[0], r[0], g[0], psi[-1] - np.pi, r[-1],
+            L * (w @ r) - 2.0, L * (w @ (r**2 * np.sin(psi))) - 4.0 * v / 3.0]]
+    return np.concatenate([np.ravel(x) for x in res])
+
+
+def _jacobian(X, n, v, rates):
+    """Jacobian of :func:`_residual`: the collocation rows are d/dt - L diag(df/dy) (pointwise
+    derivatives by central differences, the f at a node depends on that node only)."""
+    t, D, w = _grid(n)
+    Y = X[:4 * n].reshape(4, n)
+    L, sigma, p = X[4 * n:]
+    N = 4 * n + 3
+    J = np.zeros((4 * n, N))
+    pole = np.abs(Y[2]) < 1e-13              # the pole limit is kept on the perturbed states
+    f0 = rates(Y, sigma, p, pole)
+    for k in range(4):
+        h = 1e-7 * (1 + np.abs(Y[k]))
+        Yp, Ym = Y.copy(), Y.copy()
+        Yp[k] += h
+        Ym[k] -= h
+        dfk = (rates(Yp, sigma, p, pole) - rates(Ym, sigma, p, pole)) / (2 * h)     # 4 x n: d f_i / d y_k
+        for i in range(4):
+            J[i * n:(i + 1) * n, k * n:(k + 1) * n] -= L * np.diag(dfk[i])
+    for i in range(4):
+        J[i * n:(i + 1) * n, i * n:(i + 1) * n] += D
+    J[:, 4 * n] = -f0.ravel()
+    for j, (sg, pp) in enumerate(((1, 0), (0, 1))):
+        h = 1e-7
+        d = (rates(Y, sigma + h * sg, p + h * pp, pole) - rates(Y, sigma - h * sg, p - h * pp, pole)) / (2 * h)
+        J[:, 4 * n + 1 + j] = -L * d.ravel()
+    keep = np.concatenate([np.arange(1, n), n + np.arange(0, n - 1), 2 * n + np.arange(1, n),
+                           3 * n + np.arange(1, n)])
+    B = np.zeros((7, N))
+    psi, m, r, g = Y
+    B[0, 0] = 1.0
+    B[1, 2 * n] = 1.0
+    B[2, 3 * n] = 1.0
+    B[3, n - 1] = 1.0
+    B[4, 3 * n - 1] = 1.0
+    B[5, 2 * n:3 * n] = L * w
+    B[5, 4 * n] = w @ r
+    B[6, 0:n] = L * w * r**2 * np.cos(psi)
+    B[6, 2 * n:3 * n] = L * w * 2 * r * np.sin(psi)
+    B[6, 4 * n] = w @ (r**2 * np.sin(psi))
+    return np.vstack([J[keep], B])
+
+
+def _blas_single_thread():
+    """A context limiting BLAS to one thread (threadpoolctl, optional extra ``fast``), else a no-op.
+
+    The Newton systems are dense and small (4 n + 3 unknowns, n <= 513): on a shared machine a
+    multi-threaded BLAS spends more time synchronizing than computing (measured: a 263 x 263 solve
+    takes ~1.7 ms on one thread and 36-146 ms with OpenBLAS threads on two loaded cores).
+    """
+    import contextlib
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return contextlib.nullcontext()
+    return threadpool_limits(1, user_api="blas")
+
+
+def _newton(X, n, v, c0, *, tol=1e-11, iterations=40):
+    """Damped Newton iteration on the collocation equations; returns (X, residual norm, converged).
+
+    The step is damped by Deuflhard's natural monotonicity test (the simplified Newton correction
+    J^-1 R(X + lam dX) must be smaller than dX), which does not depend on the very different
+    scales of the collocation, boundary and constraint rows.  The residual tolerance grows as n^2
+    (the norm of the collocation derivative, times round-off).
+    """
+    from scipy.linalg import lu_factor, lu_solve
+    rates = _rates(c0)
+    tol = tol * max(1.0, (n / 65.0) ** 2)
+    with np.errstate(all="ignore"):
+        R = _residual(X, n, v, rates)
+        nr = np.linalg.norm(R, np.inf)
+        for _ in range(iterations):
+            if not np.isfinite(nr):
+                return X, nr, False
+            if nr < tol:
+                return X, nr, True
+            try:
+                lu = lu_factor(_jacobian(X, n, v, rates), check_finite=True)
+            except (ValueError, np.linalg.LinAlgError):
+                return X, nr, False
+            dX = lu_solve(lu, -R)
+            size = np.linalg.norm(dX)
+            lam = 1.0
+            while lam > 1e-4:
+                Xn = X + lam * dX
+                Rn = _residual(Xn, n, v, rates)
+                if np.all(np.isfinite(Rn)) and np.linalg.norm(lu_solve(lu, -Rn)) <= (1 - lam / 4) * size:
+                    break
+                lam /= 2
+            else:
+                return X, nr, False
+            X, R = Xn, Rn
+            nr = np.linalg.norm(R, np.inf)
+            if size < 1e-13 * (1 + np.linalg.norm(X)):
+                return X, nr, nr < 1e3 * tol
+    return X, nr, nr < tol
+
+
+def _resample(t_old, Y_old, t_new):
+    """States on t_new: barycentric interpolation when t_old are the Chebyshev points, else linear."""
+    from scipy.interpolate import BarycentricInterpolator
+    if np.allclose(t_old, _grid(len(t_old))[0]):
+        return np.array([BarycentricInterpolator(t_old, y)(t_new) for y in Y_old])
+    return np.array([np.interp(t_new, t_old, y) for y in Y_old])
+
+
+def _contour_state(r, z, c0):
+    """State arrays of a closed contour given by points (r, z) from pole to pole, scaled to area 4 pi."""
+    ds = np.hypot(np.diff(r), np.diff(z))
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    area = 2 * np.pi * np.sum(0.5 * (r[1:] + r[:-1]) * ds)
+    k = math.sqrt(4 * np.pi / area)
+    r, z, s = r * k, z * k, s * k
+    L = s[-1]
+    t = s / L
+    psi = np.unwrap(np.arctan2(np.gradient(z, s), np.gradient(r, s)))
+    psi = psi - psi[0]
+    dpsi = np.gradient(psi, s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = np.where(r > 1e-9, np.sin(psi) / np.where(r > 1e-9, r, 1.0), dpsi)
+    m = dpsi + q - c0
+    y = np.zeros((8, len(t)))
+    y[0], y[1], y[2] = psi, m, r
+    y[4] = np.concatenate([[0.0], np.cumsum(0.5 * (r[1:] + r[:-1]) * np.diff(s))])
+    y[5] = np.concatenate([[0.0], np.cumsum(0.5 * ((r**2 * np.sin(psi))[1:] + (r**2 * np.sin(psi))[:-1]) * np.diff(s))])
+    y[6] = np.concatenate([[0.0], np.cumsum(0.5 * ((r * m**2)[1:] + (r * m**2)[:-1]) * np.diff(s) / 8)])
+    y[7] = z - z[0]
+    return t, y, L
+
+
+def _spheroid(aspect, n):
+    th = np.linspace(0.0, np.pi, n)
+    return np.sin(th), -aspect * np.cos(th)
+
+
+def _reduced_volume(r, z):
+    ds = np.hypot(np.diff(r), np.diff(z))
+    area = 2 * np.pi * np.sum(0.5 * (r[1:] + r[:-1]) * ds)
+    vol = np.pi * np.sum(0.5 * (r[1:] ** 2 + r[:-1] ** 2) * np.diff(z))
+    return 6 * math.sqrt(math.pi) * vol / area**1.5
+
+
+def _cup(rho, n, theta1=np.pi - 0.3, rho_neck=0.2):
+    """A cup of curvature pieces: an outer arc (radius 1, angle theta1), a neck (radius rho_neck) and an
+    inner sphere (radius rho) closing on the axis: psi(s) piecewise linear, r and z integrated."""
+    r_start = math.sin(theta1) * (1 - rho_neck) / (1 + rho_neck / rho)
+    theta2 = np.pi - math.asin(min(r_start / rho, 1.0))
+    turn = np.pi - theta1 + theta2
+    lengths = np.array([theta1, rho_neck * turn, rho * theta2])
+    s = np.linspace(0.0, lengths.sum(), n)
+    k1, k2 = lengths[0], lengths[0] + lengths[1]
+    psi = np.where(s <= k1, s, np.where(s <= k2, theta1 + (s - k1) / rho_neck, theta1 + turn - (s - k2) / rho))
+    ds = np.diff(s)
+    r = np.concatenate([[0.0], np.cumsum(0.5 * (np.cos(psi[1:]) + np.cos(psi[:-1])) * ds)])
+    z = np.concatenate([[0.0], np.cumsum(0.5 * (np.sin(psi[1:]) + np.sin(psi[:-1])) * ds)])
+    r[-1] = 0.0
+    return np.maximum(r, 0.0), z
+
+
+def _stomatocyte(v, n):
+    """A cup (:func:`_cup`) whose inner radius gives the reduced volume v."""
+    from scipy.optimize import brentq
+    f = lambda rho: _reduced_volume(*_cup(rho, 4001)) - v
+    if f(0.05) < 0 or f(0.85) > 0:
+        raise ShapeError(f"no stomatocyte guess for v = {v:.6g} (the cup family spans v({0.85}) = "
+                         f"{f(0.85) + v:.3f} ... v({0.05}) = {f(0.05) + v:.3f})")
+    rho = brentq(f, 0.05, 0.85, xtol=1e-8)
+    return _cup(rho, n)
+
+
+def initial_guess(v, branch, options: ShapeOptions = ShapeOptions()):
+    """(t, y, [L, sigma, p]) of a rough shape of reduced volume ~v on ``branch``.
+
+    Prolate and oblate: a spheroid of that reduced volume; stomatocyte: a sphere with an inner
+    sphere joined at a small neck.
+    """
+    from scipy.optimize import brentq
+
+    v = check_reduced_volume(v)
+    n = options.nodes
+    if branch in ("prolate", "oblate"):
+        if v >= 1.0:
+            r, z = _spheroid(1.0, n)
+        else:
+            lo, hi = (1.0, 20.0) if branch == "prolate" else (0.02, 1.0)
+            aspect = brentq(lambda c: _reduced_volume(*_spheroid(c, 4001)) - v, lo, hi, xtol=1e-10)
+            r, z = _spheroid(aspect, n)
+    elif branch == "stomatocyte":
+        r, z = _stomatocyte(v, max(n, 2001))
+    else:
+        raise ShapeError(f"unknown branch {branch!r}; known: {', '.join(BRANCHES)}")
+    t, y, L = _contour_state(r, z, options.c0)
+    return t, y, np.array([L, 0.0, 0.0])
+
+
+
+def self_intersects(r, z) -> bool:
+    """Whether the polygon through (r, z) crosses itself or the axis (r < 0) away from its ends."""
+    r, z = np.asarray(r), np.asarray(z)
+    if np.any(r[2:-2] < 0):
+        return True
+    n = len(r)
+    step = max(1, n // 400)
+    rr, zz = r[::step], z[::step]
+    if rr[-1] != r[-1]:
+        rr, zz = np.append(rr, r[-1]), np.append(zz, z[-1])
+    P = np.stack([rr[:-1], zz[:-1]], 1)
+    Q = np.stack([rr[1:], zz[1:]], 1)
+    d = Q - P
+    k = len(P)
+    i, j = np.triu_indices(k, 2)
+    A, B, C, D = P[i], Q[i], P[j], Q[j]
+    cross = lambda u, w: u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+    d1, d2 = cross(d[i], C - A), cross(d[i], D - A)
+    d3, d4 = cross(d[j], A - C), cross(d[j], B - C)
+    hit = (d1 * d2 < 0) & (d3 * d4 < 0)
+    return bool(np.any(hit))
+
+
+def _tail(Y):
+    """Relative size of the last Chebyshev coefficients of psi and r (resolution check)."""
+    from numpy.polynomial import chebyshev as C
+    out = 0.0
+    for y in (Y[0], Y[2]):
+        c = C.chebfit(np.cos(np.pi * np.arange(len(y)) / (len(y) - 1)), y, len(y) - 1)
+        out = max(out, np.max(np.abs(c[-4:])) / max(np.max(np.abs(c)), 1e-300))
+    return out
+
+
+def solve_shape(v, branch="prolate", guess=None, options: ShapeOptions = ShapeOptions()) -> VesicleShape:
+    """The equilibrium shape of reduced volume ``v`` on ``branch`` (from ``guess`` if given).
+
+    Chebyshev collocation of the derived shape equation in t = s/L on ``options.nodes`` points,
+    solved by Newton's method; the number of points is doubled (up to ``options.max_nodes``) until
+    the last Chebyshev coefficients of psi and r are below ``options.tol``.
+
+    Parameters
+    ----------
+    v : float
+        Reduced volume in (0, 1).
+    branch : str
+        ``prolate``, ``oblate`` or ``stomatocyte`` (names the initial guess and the result).
+    guess : VesicleShape, optional
+        A nearby solution (continuation); default :func:`initial_guess`.
+    options : ShapeOptions
+
+    Returns
+    -------
+    VesicleShape
+
+    Raises
+    ------
+    ShapeError
+        v outside (0, 1], v = 1 (the sphere, whose multipliers sigma and p are not separately
+        determined: E = 8 pi kappa), no convergence, or a self-intersecting contour.
+    """
+    v = check_reduced_volume(v)
+    if v == 1.0:
+        raise ShapeError("v = 1 is the sphere (E = 8 pi kappa exactly); its multipliers sigma and p are only "
+                         "determined in the combination p = 2 sigma + c0 (c0 - 2): solve for v < 1")
+    if branch not in BRANCHES:
+        raise ShapeError(f"unknown branch {branch!r}; known: {', '.join(BRANCHES)}")
+    c0 = float(options.c0)
+    n = int(options.nodes) if guess is None else max(int(options.nodes), len(guess.t))
+    if guess is None and branch == "stomatocyte":
+        n = max(n, 129)               # the neck of the cup guess needs the points
+    if guess is None:
+        t0, y0, prm = initial_guess(v, branch, options)
+        prm = np.array([prm[0], 0.0, 0.0])
+    else:
+        t0, y0, prm = guess.t, guess.y[:4], np.array([guess.length, guess.sigma, guess.pressure])
+    while True:
+        t = _grid(n)[0]
+        Y = y0[:4] if len(t0) == n and np.allclose(t0, t) else _resample(t0, y0[:4], t)
+        with _blas_single_thread():
+            X, res, ok = _newton(np.concatenate([Y.ravel(), prm]), n, v, c0)
+        if not ok:
+            raise ShapeError(f"shape at v = {v:.6g} ({branch}): the boundary-value problem did not converge "
+                             f"(Newton residual {res:.1e} on {n} Chebyshev points)")
+        Y = X[:4 * n].reshape(4, n)
+        if _tail(Y) <= options.tol or 2 * n - 1 > options.max_nodes:
+            break
+        t0, y0, prm, n = t, Y, X[4 * n:], 2 * n - 1
+    if _tail(Y) > options.tol:
+        raise ShapeError(f"shape at v = {v:.6g} ({branch}): not resolved on {n} Chebyshev points (tail "
+                         f"{_tail(Y):.1e} > tol {options.tol:g}); raise max_nodes")
+    L, sigma, p = (float(x) for x in X[4 * n:])
+    if L <= 0:
+        raise ShapeError(f"shape at v = {v:.6g} ({branch}): Newton converged to a negative contour length")
+    t, D, w = _grid(n)
+    A = D.copy()
+    A[0] = 0.0
+    A[0, 0] = 1.0
+    z = np.linalg.solve(A, np.concatenate([[0.0], (L * np.sin(Y[0]))[1:]]))
+    energy = float(L * (w @ (Y[2] * Y[1] ** 2)) / 8)
+    shape = VesicleShape(v=v, branch=branch, c0=c0, t=t, y=np.vstack([Y, z[None]]), length=L, sigma=sigma,
+                         pressure=p, energy=energy, nodes=n)
+    if self_intersects(shape.r, z):
+        raise ShapeError(f"shape at v = {v:.6g} ({branch}): the contour self-intersects (the branch has "
+                         "reached self-contact)")
+    return shape
+
+
+def continue_branch(vs, branch, options: ShapeOptions = ShapeOptions(), start=None) -> BranchResult:
+    """Follow ``branch`` through the reduced volumes ``vs`` (in order), each from the previous solution.
+
+    A point that fails is retried from halfway steps (up to 3 halvings); if it still fails the
+    continuation stops and the result keeps every shape found, with the reason in ``stopped``.
+
+    Parameters
+    ----------
+    vs : sequence of float
+    branch : str
+    options : ShapeOptions
+    start : VesicleShape, optional
+        The first guess (default: :func:`initial_guess` at ``vs[0]``).
+
+    Returns
+    -------
+    BranchResult
+    """
+    vs = [check_reduced_volume(x) for x in vs]
+    shapes, prev = [], start
+    for v in vs:
+        try:
+            cur = solve_shape(v, branch, prev, options)
+        except ShapeError as e:
+            if prev is None:
+                return BranchResult(branch, tuple(shapes), str(e))
+            cur, err = None, e
+            v0 = prev.v
+            for k in (2, 4, 8):
+                try:
+                    g = prev
+                    for j in range(1, k + 1):
+                        g = solve_shape(v0 + (v - v0) * j / k, branch, g, options)
+                    cur = g
+                    break
+                except ShapeError as e2:
+                    err = e2
+            if cur is None:
+                return BranchResult(branch, tuple(shapes), str(err))
+        shapes.append(cur)
+        prev = cur
+    return BranchResult(branch, tuple(shapes))

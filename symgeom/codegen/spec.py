@@ -58,18 +58,50 @@ RUNTIME = "runtime"
 
 @lru_cache(maxsize=1)
 def runtime_source() -> str:
-    """The text of ``symgeom/codegen/runtime.py``, written as ``symgeom.generated.runtime``."""
+    """The text of ``symgeom/codegen/runtime.py``, written as ``symgeom.generated.runtime``.
+
+    Returns
+    -------
+    str
+    """
     return Path(__file__).with_name("runtime.py").read_text(encoding="utf-8")
 
 
 def runtime_digest() -> str:
-    """Hex SHA-256 of :func:`runtime_source` (part of every module's signature)."""
+    """Hex SHA-256 of :func:`runtime_source` (part of every module's signature).
+
+    Returns
+    -------
+    str
+        64 hex digits.
+    """
     return hashlib.sha256(runtime_source().encode()).hexdigest()
 
 
 def check_name(what: str, name: str) -> None:
     """Raise SpecError unless ``name`` may name ``what`` in a generated module (an identifier, no
-    keyword, no leading underscore, none of the names the generated code uses itself)."""
+    keyword, no leading underscore, none of the names the generated code uses itself).
+
+    Parameters
+    ----------
+    what : str
+        What is named (``input``, ``output``, ``function``), for the message.
+    name : str
+
+    Raises
+    ------
+    SpecError
+        ``name`` cannot be used.
+
+    Examples
+    --------
+    >>> check_name("input", "h_x") is None
+    True
+    >>> check_name("input", "_h")
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.SpecError: input '_h': names starting with '_' are reserved for the generated code
+    """
     if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
         raise SpecError(f"{what} {name!r} is not a valid Python identifier")
     if name.startswith("_"):
@@ -80,8 +112,18 @@ def check_name(what: str, name: str) -> None:
 
 @dataclass(frozen=True)
 class Input:
-    """One keyword-only argument: its Python ``name``, the SymPy ``symbol`` it stands for,
-    its ``role`` (``'jet'``, ``'field'`` or ``'parameter'``), ``units`` and a description."""
+    """One keyword-only argument of a generated function.
+
+    Parameters
+    ----------
+    name : str
+        Its Python name (:func:`check_name`).
+    symbol : sympy.Symbol
+        The symbol it stands for in the outputs (not a RootSymbol or InverseSymbol).
+    role : {"jet", "field", "parameter"}, optional
+    units : str, optional
+    description : str, optional
+    """
 
     name: str
     symbol: sp.Symbol
@@ -107,6 +149,16 @@ def jet_symbols(exprs) -> tuple:
     """The jet symbols of ``exprs``, also those inside the square of a RootSymbol (``sqrtg``) and
     the denominator of an InverseSymbol (``ginv``), by increasing order (then h_x before h_y).
 
+    Parameters
+    ----------
+    exprs : iterable of expressions
+
+    Returns
+    -------
+    tuple of symgeom.jets.JetSymbol
+
+    Examples
+    --------
     >>> from symgeom.geometry import charts
     >>> [j.name for j in jet_symbols([charts.monge().mean_curvature])]
     ['h_x', 'h_y', 'h_xx', 'h_xy', 'h_yy']
@@ -125,6 +177,18 @@ def jet_symbols(exprs) -> tuple:
 def jet_units(jet, length_dim: int = 1) -> str:
     """Units of a jet of a function with units length^length_dim: each derivative loses one length.
 
+    Parameters
+    ----------
+    jet : symgeom.jets.JetSymbol
+    length_dim : int, optional
+        The power of length in the function's units.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
     >>> from symgeom.jets import JetSymbol
     >>> x = sp.Symbol('x')
     >>> [jet_units(JetSymbol('h', (x,), (k,))) for k in range(4)]
@@ -155,6 +219,15 @@ def jet_inputs(exprs, units=1, description=None) -> tuple:
         None: ``'h'``, ``'d^2 h / dx dy'``...; a str is formatted with ``name``, ``function``
         and ``order``; a callable maps the jet to its description.
 
+    Returns
+    -------
+    tuple of Input
+
+    Raises
+    ------
+    SpecError
+        ``units`` or ``description`` of another type.
+
     Examples
     --------
     >>> from symgeom.geometry import charts
@@ -183,8 +256,17 @@ def jet_inputs(exprs, units=1, description=None) -> tuple:
 
 @dataclass(frozen=True)
 class Output:
-    """One named output: a SymPy expression in the declared inputs (and sqrtg/ginv), its units
-    and a description."""
+    """One named output of a generated function.
+
+    Parameters
+    ----------
+    name : str
+        Its name (:func:`check_name`).
+    expr : sympy.Expr
+        A scalar expression in the declared inputs (and sqrtg/ginv).
+    units : str, optional
+    description : str, optional
+    """
 
     name: str
     expr: sp.Expr
@@ -210,6 +292,15 @@ class Prepared:
     ``rules`` lists, per root, ``(sqrtg, g, ginv, q)`` (plain symbols; ``ginv = 1/(q g)`` or
     ``ginv``/``q`` None); :meth:`reduce_powers` applies them (also after CSE, whose
     pre-optimisations can recreate ``sqrtg**2`` or ``1/sqrtg``).
+
+    Parameters
+    ----------
+    derived : tuple of (str, sympy.Expr)
+    outputs : tuple of sympy.Expr
+    symbols : tuple of sympy.Symbol
+        The plain symbols of the inputs.
+    rules : tuple, optional
+        The root rules described above.
     """
 
     derived: tuple
@@ -219,7 +310,16 @@ class Prepared:
 
     def reduce_powers(self, e):
         """sqrtg**n -> g**(n//2) sqrtg**(n%2) (n >= 2 or n < 0); g**a ginv**b -> ginv**(b-a) or
-        g**(a-b) when ginv = 1/g; g**-k -> (q ginv)**k when ginv = 1/(q g)."""
+        g**(a-b) when ginv = 1/g; g**-k -> (q ginv)**k when ginv = 1/(q g).
+
+        Parameters
+        ----------
+        e : sympy.Expr
+
+        Returns
+        -------
+        sympy.Expr
+        """
         for ws, gs, us, q in self.rules:
             e = e.replace(lambda p, ws=ws: p.is_Pow and p.base == ws and p.exp.is_Integer
                           and (p.exp > 1 or p.exp < 0),

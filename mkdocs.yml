@@ -17,6 +17,7 @@ validation:
 
 theme:
   name: material
+  font: false             # system fonts: the site loads nothing from outside
   features:
     - navigation.sections
     - navigation.top

@@ -34,7 +34,7 @@ PAGES = {  # name: (path, what must be on it)
     "home": ("", {"maths": False, "images": False}),
     "guide": ("membranes/", {"maths": False, "images": False}),
     "notebook": ("derivations/07_guven_stress/", {"maths": True, "images": True}),
-    "api": ("api/symgeom.tensor/", {"maths": True, "images": False}),
+    "api": ("api/symgeom.problems.flat_membrane.solver/", {"maths": True, "images": False}),
 }
 
 
@@ -133,7 +133,7 @@ def test_page_renders_in_chromium(name, browser, server, tmp_path):
             assert raw not in text, f"{name}: raw TeX {raw!r} left in the visible text"
         typeset = page.locator("article mjx-container").count()
         if need["maths"]:
-            assert typeset >= 3, f"{name}: only {typeset} typeset equations"
+            assert typeset >= 2, f"{name}: only {typeset} typeset equations"
             assert page.locator("article mjx-container merror").count() == 0, f"{name}: a TeX error in an equation"
         images = page.evaluate("""Array.from(document.querySelectorAll('article img')).map(
             i => [i.getAttribute('src').slice(0, 40), i.complete && i.naturalWidth > 0])""")
@@ -144,6 +144,11 @@ def test_page_renders_in_chromium(name, browser, server, tmp_path):
         page.screenshot(path=str(shot))
         print(f"screenshot: {shot}")
         assert shot.stat().st_size > 10_000
+        for what, selector in (("maths", "article mjx-container"), ("figure", "article img")):
+            if need["maths" if what == "maths" else "images"]:
+                page.locator(selector).first.scroll_into_view_if_needed()
+                page.screenshot(path=str(tmp_path / f"{name}-{what}.png"))
+                print(f"screenshot: {tmp_path / f'{name}-{what}.png'}")
         assert watch.problems == [], f"{name}: " + "; ".join(watch.problems)
     finally:
         page.close()

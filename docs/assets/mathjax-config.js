@@ -7,7 +7,9 @@ window.MathJax = {
     displayMath: [["\\[", "\\]"], ["$$", "$$"]],
     processEscapes: true,
     processEnvironments: true,
-    tags: "ams"
+    tags: "ams",
+    // as in Jupyter: \text{g_12} is plain text (the textmacros package would reject its _ and ^)
+    packages: {"[-]": ["textmacros"]}
   },
   options: {
     ignoreHtmlClass: ".*|",

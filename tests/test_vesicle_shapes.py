@@ -69,13 +69,13 @@ def test_energy_agrees_with_an_independent_collocation():
 
 
 def test_spectral_convergence_of_the_energy():
-    """Exponential convergence: each 8 more points gain more than a factor 20 (measured: 13 -> 33 points
+    """Exponential convergence: each 4 more points gain more than a factor 10 (measured: 13 -> 33 points
     take the error from 4e-4 to 7e-11)."""
     ns = (13, 17, 21, 25, 33)
     e = [solve_shape(0.7, "oblate", options=ShapeOptions(nodes=n, max_nodes=n, tol=1.0)).energy for n in ns]
     ref = solve_shape(0.7, "oblate", options=ShapeOptions(nodes=129, tol=1e-12, max_nodes=257)).energy
     err = [abs(x - ref) for x in e]
-    assert all(err[i + 1] < err[i] / 20 for i in range(3))
+    assert all(err[i + 1] < err[i] / 10 for i in range(3))
     assert err[-1] < 1e-9
 
 

@@ -21,6 +21,7 @@ SUBCOMMANDS = {
     "audit": ("symgeom.audit.cli", "the equation ledger: check every equation of the review"),
     "scene": ("symgeom.scenes.cli", "describe a physical problem, plan the model, run it"),
     "problems": ("symgeom.cli_problems", "the registered physical problems: problems list [--json]"),
+    "flicker": ("symgeom.cli_flicker", "flicker spectroscopy: kappa and gamma from a membrane movie (flicker fit MOVIE.npz)"),
     "docs": ("symgeom.doctools.cli", "the documentation site, the review's figures and the doc checks (docs build, docs figures, docs check)"),
 }
 

@@ -36,7 +36,7 @@ __all__ = ["Term", "Scale", "STATUSES", "PlanContext", "ReadRecorder", "SceneObj
            "QUESTIONS"]
 
 STATUSES = ("kept", "dropped", "constraint")
-QUESTIONS = ("equilibrium", "stability", "dynamics")
+QUESTIONS = ("equilibrium", "stability", "dynamics", "fluctuations")
 """The questions a scene may ask (each object says which it answers)."""
 
 DROP = 0.1

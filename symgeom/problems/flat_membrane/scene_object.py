@@ -66,6 +66,9 @@ def membrane_thermal_term(c: PlanContext, L):
 def analyse_flat_membrane(c: PlanContext) -> str:
     """The scale analysis of a flat-membrane scene (ripple, nonlinear relaxation) and its model."""
     s, p = c.scene, c.p
+    if s.question == "fluctuations":             # thermal fluctuations: the thermal problem's analysis
+        from ..thermal.scene import analyse_membrane_fluctuations
+        return analyse_membrane_fluctuations(c)
     if s.question == "stability":
         model = "membrane.ripple"
     elif s.question == "dynamics":
@@ -133,7 +136,8 @@ FLAT_MEMBRANE = SceneObject(
     },
     analyse=analyse_flat_membrane,
     options={"stability": {"q": "qrange", "modes": "int"}, "dynamics": {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
-                                    "modes": "pairs", "shape": "profile:x,y"}, "equilibrium": {}},
+                                    "modes": "pairs", "shape": "profile:x,y"}, "equilibrium": {},
+             "fluctuations": {"n": "int", "frames": "int", "dt": "time", "seed": "int"}},
     boundary={"edges": ("periodic",)},
     boundary_defaults={"edges": "periodic"},
     base_states=("flat",),

@@ -20,6 +20,9 @@ _L, _M, _T = Dim.of(length=1), Dim.of(mass=1), Dim.of(time=1)
 def analyse_filament(c: PlanContext) -> str:
     """The scale analysis of a filament scene and its model (the rules: docs/scenes.md)."""
     s, p = c.scene, c.p
+    if s.question == "fluctuations":             # Brownian filaments: the thermal problem's analysis
+        from ..thermal.scene import analyse_filament_fluctuations
+        return analyse_filament_fluctuations(c)
     base = s.boundary.get("base", "clamped")
     w0 = p.get("omega0", 0.0)
     if s.question == "stability":
@@ -223,7 +226,7 @@ FILAMENT = SceneObject(
     options={"stability": {"n": "int", "points": "int"}, "dynamics": {"t_end": "time", "dt": "time", "steps": "int", "n": "int", "amplitude": "length",
                                "mode": "int", "twist": "bool", "periods": "int", "steps_per_period": "int",
                                "shape": "profile:s", "hydrodynamics": "choice:rft,sbt", "tolerance": "number"},
-             "equilibrium": {}},
+             "equilibrium": {}, "fluctuations": {"n": "int", "batch": "int", "dt": "time", "t_end": "time", "seed": "int"}},
     boundary={"base": ("clamped", "free", "hinged", "motor", "driven"), "tip": ("free", "clamped", "hinged")},
     boundary_defaults={"base": "clamped", "tip": "free"},
     base_states=("straight",),

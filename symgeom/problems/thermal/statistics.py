@@ -62,8 +62,8 @@ class BlockingEstimate:
 
 
 def _chi2_quantile(dof: int, p: float = 0.99) -> float:
-    from scipy.stats import chi2
-    return float(chi2.ppf(p, dof))
+    from scipy.special import chdtri          # (scipy.stats takes seconds to import)
+    return float(chdtri(dof, 1 - p))
 
 
 def blocking_error(x) -> BlockingEstimate:

@@ -1,0 +1,82 @@
+"""``symgeom flicker ACTION``: flicker spectroscopy of membrane movies.
+
+``symgeom flicker fit MOVIE.npz [--json] [--qmax-fraction F] [--no-tension]`` fits the bending
+modulus kappa and the tension gamma to a movie of a flat periodic membrane (the ``.npz`` holds
+``h`` (frames x ny x nx heights, m), ``dx`` (m), ``dt`` (s), ``T`` (K) and optionally ``eta``
+(Pa s), :mod:`symgeom.problems.thermal.flicker`), with uncertainties from the correlated frames,
+the q range used and why; with ``eta`` it also checks the relaxation rates.  An invalid movie
+(missing key, NaN, wrong shape, not periodic), one too short or too coarse to give an answer, or a
+fit that does not converge is reported on stderr and the command exits 1.
+
+Each action is one entry of :data:`ACTIONS` (name -> (add_arguments, run, help)), so another
+analysis (e.g. the contour flicker of quasi-spherical vesicles) adds its own entry.
+
+Examples
+--------
+>>> from symgeom.cli import main
+>>> main(["flicker", "fit", "no-such-movie.npz"])
+1
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+__all__ = ["add_arguments", "main", "ACTIONS"]
+
+
+def _fit_arguments(parser):
+    parser.add_argument("movie", metavar="MOVIE.npz", help="the movie: h (frames x ny x nx, m), dx (m), dt (s), T (K), "
+                        "optionally eta (Pa s)")
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    parser.add_argument("--qmax-fraction", type=float, default=0.5, metavar="F",
+                        help="largest q used, as a fraction of the Nyquist wavenumber pi/dx (default 0.5)")
+    parser.add_argument("--no-tension", action="store_true", help="fit kappa alone (gamma = 0)")
+
+
+def _format_fit(fit) -> str:
+    d = fit.to_dict()
+    lines = [f"kappa = {d['kappa']:.4g} +- {d['kappa_error']:.2g} J  ({d['kappa_kT']:.4g} +- {d['kappa_kT_error']:.2g} "
+             f"k_BT at T = {d['T']:g} K)",
+             f"gamma = {d['gamma']:.4g} +- {d['gamma_error']:.2g} N/m",
+             f"chi^2/dof = {d['chi2_dof']:.3g}; {d['groups_used']} |q| groups ({d['modes_used']} modes) from "
+             f"q = {d['q_min']:.4g} to {d['q_max']:.4g} 1/m; {d['frames']} frames"]
+    lines += [f"q range: {r}" for r in d["q_range_reasons"]]
+    dyn = d.get("dynamics")
+    if dyn is not None:
+        if dyn["checked"]:
+            lines.append(f"dynamics: measured/predicted omega_q = {dyn['rate_ratio_mean']:.4f} +- "
+                         f"{dyn['rate_ratio_error']:.2g} over {dyn['groups']} |q| groups")
+        else:
+            lines.append(f"dynamics: not checked ({dyn['reason']})")
+    return "\n".join(lines)
+
+
+def _run_fit(args) -> int:
+    from .errors import SymgeomError
+    from .problems.thermal.flicker import fit_flicker, load_movie
+    try:
+        movie = load_movie(args.movie)
+        fit = fit_flicker(movie, qmax_fraction=args.qmax_fraction, fit_tension=not args.no_tension)
+    except SymgeomError as e:
+        print(f"symgeom flicker fit: {e}", file=sys.stderr)
+        return 1
+    print(json.dumps(fit.to_dict(), indent=1) if args.json else _format_fit(fit))
+    return 0
+
+
+#: action -> (add_arguments(parser), run(args) -> exit status, one-line help)
+ACTIONS = {
+    "fit": (_fit_arguments, _run_fit, "fit kappa and gamma to a movie of a flat periodic membrane (MOVIE.npz)"),
+}
+
+
+def add_arguments(parser):
+    sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
+    for name, (arguments, _, help_) in ACTIONS.items():
+        arguments(sub.add_parser(name, help=help_, description=help_))
+
+
+def main(args) -> int:
+    return ACTIONS[args.action][1](args)

@@ -1,0 +1,193 @@
+"""Measurements of the fluctuating membrane and filament against the closed forms (issue 18).
+
+Each function simulates with a fixed seed, measures, and compares with a closed form computed
+independently of the simulator (:func:`~symgeom.problems.thermal.membrane.equipartition_spectrum`,
+:func:`~symgeom.problems.thermal.membrane.relaxation_rate`, the wormlike-chain formulas of
+:mod:`symgeom.problems.thermal.filament`), with statistical errors from the correlated frames
+(blocking).  The reproduce rows, the scene runners, the benchmark and the notebook call them.
+
+Examples
+--------
+>>> import numpy as np
+>>> shells = spectrum_shells(np.ones((20, 8, 8)), np.ones((8, 8)), np.hypot(*np.meshgrid(np.fft.fftfreq(8, 1 / 8),
+...                          np.fft.fftfreq(8, 1 / 8))), 1.0)
+>>> shells["ratio"].tolist()[:2]
+[1.0, 1.0]
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...mechanics.scales import K_B
+from .statistics import blocking_error, blocking_errors, decay_rate
+
+__all__ = ["ROW_MEMBRANE", "ROW_FILAMENT", "spectrum_shells", "membrane_spectrum_check", "membrane_relaxation_check",
+           "filament_persistence_check", "fit_persistence_length"]
+
+ROW_MEMBRANE = {"kappa": 20 * K_B * 298.0, "eta": 1e-3, "T": 298.0, "L": 10e-6, "gamma": 0.0}
+"""The membrane of the rows: kappa = 20 k_BT at 298 K, a 10 um box in water."""
+ROW_FILAMENT = {"L": 10e-6, "zeta_perp": 4 * np.pi * 1e-3 / np.log(1e3), "zeta_par": 2 * np.pi * 1e-3 / np.log(1e3),
+                "T": 298.0}
+"""The filament of the rows: 10 um long, RFT drag of L/a = 1000 in water (eq. sbhf)."""
+
+
+def spectrum_shells(modes, variance, q, q1):
+    """Normalised power |h_q|^2/<|h_q|^2> per |q| shell of width q1 and frame, with blocking errors.
+
+    Parameters
+    ----------
+    modes : array_like, shape (frames, ny, nx)
+        Fourier coefficients h_q.
+    variance : array_like, shape (ny, nx)
+        The equipartition <|h_q|^2> (0 where a mode is not counted, e.g. q = 0).
+    q : array_like, shape (ny, nx)
+    q1 : float
+        Shell width (the smallest wavenumber 2 pi/L).
+
+    Returns
+    -------
+    dict
+        ``q`` (shell centres), ``ratio`` (mean normalised power, 1 at equipartition), ``error``,
+        ``z`` ((ratio - 1)/error), ``converged``, ``modes`` (count per shell).
+    """
+    modes = np.asarray(modes)
+    frames = modes.shape[0]
+    ok = np.asarray(variance) > 0
+    shell = np.rint(np.asarray(q) / q1).astype(int)
+    power = np.abs(modes.reshape(frames, -1)) ** 2
+    norm = np.where(ok, variance, 1.0).ravel()
+    centres, series, counts = [], [], []
+    for k in np.unique(shell[ok]):
+        sel = (shell.ravel() == k) & ok.ravel()
+        centres.append(k * q1)
+        series.append((power[:, sel] / norm[sel]).mean(axis=1))
+        counts.append(int(sel.sum()))
+    mean, err, conv, _ = blocking_errors(np.stack(series, axis=1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = np.where(err > 0, (mean - 1) / err, np.inf)
+    return {"q": np.array(centres), "ratio": mean, "error": err, "z": z, "converged": conv, "modes": np.array(counts)}
+
+
+def membrane_spectrum_check(*, n=32, frames=200, frame_interval=None, seed=18, params=None):
+    """Equipartition of every |q| shell of a simulated membrane movie.
+
+    The frames are spaced by ``frame_interval`` (default 0.5/omega of the slowest mode: consecutive
+    frames correlated, which blocking accounts for).
+
+    Returns
+    -------
+    dict
+        The shells of :func:`spectrum_shells` and ``max_abs_z``, the largest deviation in units of
+        its statistical error.
+    """
+    from .membrane import FluctuatingMembrane, MembraneThermalParams
+    p = MembraneThermalParams(**{**ROW_MEMBRANE, **(params or {})}, n=n)
+    m = FluctuatingMembrane(p)
+    slow = float(m.rate[m.rate > 0].min())
+    dt = 0.5 / slow if frame_interval is None else frame_interval
+    movie = m.movie(frames, dt, seed=seed)
+    out = spectrum_shells(movie.modes(), m.variance, m.q, 2 * np.pi / p.L)
+    out["max_abs_z"] = float(np.max(np.abs(out["z"])))
+    out["frame_interval"] = dt
+    out["movie"] = movie
+    return out
+
+
+def membrane_relaxation_check(*, n=16, frames=4000, seed=18, params=None, window=(0.05, 3.0), interval=0.15):
+    """Decay rates of the modes resolved by the frame interval against omega_q = (kappa q^3 + gamma q)/(4 eta).
+
+    The frame interval is ``interval``/omega of the slowest mode; a mode (grouped by exact |q|) is fitted
+    when window[0] <= omega_q dt <= window[1] (its lag-one autocorrelation,
+    :func:`~symgeom.problems.thermal.statistics.decay_rate`).
+
+    Returns
+    -------
+    dict
+        ``q``, ``measured``, ``error``, ``theory`` per fitted group, ``ratio_mean`` (mean of the
+        ratios), ``ratio_error`` (its standard error) and ``movie``.
+    """
+    from .membrane import FluctuatingMembrane, MembraneThermalParams, relaxation_rate
+    p = MembraneThermalParams(**{**ROW_MEMBRANE, **(params or {})}, n=n)
+    m = FluctuatingMembrane(p)
+    slow = float(m.rate[m.rate > 0].min())
+    dt = interval / slow
+    movie = m.movie(frames, dt, seed=seed)
+    modes = movie.modes().reshape(frames, -1)
+    key = np.round((m.q / (2 * np.pi / p.L)) ** 2, 6).ravel()
+    ky, kx = np.meshgrid(np.fft.fftfreq(n, 1 / n), np.fft.fftfreq(n, 1 / n), indexing="ij")
+    half = ((ky > 0) | ((ky == 0) & (kx > 0))).ravel()
+    qs, measured, errors, theory = [], [], [], []
+    for k in np.unique(key[half]):
+        sel = half & (key == k)
+        q = float(m.q.ravel()[sel][0])
+        w = float(relaxation_rate(q, p.kappa, p.gamma, p.eta))
+        if not (window[0] <= w * dt <= window[1]):
+            continue
+        rate, err = decay_rate(modes[:, sel], dt)
+        qs.append(q)
+        measured.append(rate)
+        errors.append(err)
+        theory.append(w)
+    ratio = np.array(measured) / np.array(theory)
+    rerr = np.array(errors) / np.array(theory)
+    return {"q": np.array(qs), "measured": np.array(measured), "error": np.array(errors), "theory": np.array(theory),
+            "ratio_mean": float(ratio.mean()), "ratio_error": float(np.sqrt(np.sum(rerr**2)) / len(ratio)),
+            "frame_interval": dt, "movie": movie}
+
+
+def fit_persistence_length(correlation, b):
+    """l_p from the frame series of the tangent correlation at separations k b (frames, n).
+
+    A weighted least-squares fit of -ln <t_i . t_{i+k}> = k b/l_p through the origin over the
+    separations whose correlation exceeds 0.05 and whose blocking error converged, weights from
+    the blocking errors (delta ln C = delta C/C).
+
+    Returns
+    -------
+    tuple of float
+        ``(l_p, error, separations used)``.
+    """
+    corr = np.asarray(correlation)
+    mean, err, conv, _ = blocking_errors(corr[:, 1:])
+    k = np.arange(1, corr.shape[1])
+    use = (mean > 0.05) & conv & (err > 0)
+    if not use.any():
+        return float("nan"), float("nan"), 0
+    x, y, s = k[use] * b, -np.log(mean[use]), err[use] / mean[use]
+    w = 1 / s**2
+    inv = float(np.sum(w * x * y) / np.sum(w * x * x))          # 1/l_p
+    inv_err = float(1 / np.sqrt(np.sum(w * x * x)))
+    return 1 / inv, inv_err / inv**2, int(use.sum())
+
+
+def filament_persistence_check(*, L_over_lp=10.0, n=8, batch=24, steps=160, burn=60, dt_fast=0.5, seed=18,
+                               every=2, params=None):
+    """Fitted l_p of a Brownian filament (from a straight start, after ``burn`` steps) against A/(k_B T).
+
+    ``dt_fast`` is the step in units of the fastest relaxation time of the chain,
+    zeta_perp b^3/(12 k_BT (1 + K)) (:meth:`BrownianFilament.fastest_time`).
+
+    Returns
+    -------
+    dict
+        ``lp_ratio`` (fitted/(A/k_BT)) and its ``lp_ratio_error``, ``bond`` (<t_i . t_{i+1}>, its
+        error and the exact L(K)), ``end_to_end_sq`` (measured, error, exact discrete, continuum),
+        ``samples`` (the :class:`FilamentSamples`), ``filament``.
+    """
+    from .filament import (BrownianFilament, BrownianParams, discrete_end_to_end_sq, end_to_end_sq, langevin)
+    base = {**ROW_FILAMENT, **(params or {})}
+    lp = base["L"] / L_over_lp
+    p = BrownianParams(A=lp * K_B * base["T"], zeta_perp=base["zeta_perp"], zeta_par=base["zeta_par"], L=base["L"],
+                       T=base["T"], n=n)
+    f = BrownianFilament(p)
+    dt = dt_fast * f.fastest_time()
+    res = f.run(batch=batch, steps=steps, dt=dt, seed=seed, every=every, burn=burn)
+    corr = res.correlation.mean(axis=1)                           # (frames, n): averaged over the batch
+    fitted, ferr, used = fit_persistence_length(corr, f.b)
+    bond = blocking_error(corr[:, 1])
+    r2 = blocking_error(res.end_to_end_sq.mean(axis=1))
+    return {"lp_ratio": fitted / lp, "lp_ratio_error": ferr / lp, "separations": used,
+            "bond": (bond.mean, bond.error, float(langevin(f.coupling))),
+            "end_to_end_sq": (r2.mean, r2.error, discrete_end_to_end_sq(n, f.b, f.coupling), end_to_end_sq(p.L, lp)),
+            "samples": res, "filament": f, "dt": dt}

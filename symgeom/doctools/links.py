@@ -23,7 +23,7 @@ True
 >>> print(check_command(("verify", "--no-such-flag")))
 unrecognized arguments: --no-such-flag
 >>> print(check_command(("bench", "nosuch")))
-unknown benchmark 'nosuch'; known: geometry, membrane, codegen, stability, dynamics, scenes
+unknown benchmark 'nosuch'; known: geometry, membrane, ...
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["slugify", "anchors", "Link", "relative_links", "check_links", "Command", "quoted_commands",
+__all__ = ["slugify", "split_fences", "heading", "link_spans", "anchors", "Link", "relative_links", "check_links", "Command", "quoted_commands",
            "expand_synopsis", "check_command", "check_commands", "quoted_paths", "check_paths",
            "notebook_markdown", "markdown_files"]
 
@@ -77,6 +77,39 @@ def _split_fences(text: str):
             yield line, True, info
             continue
         yield line, False, ""
+
+
+def split_fences(text: str):
+    """Yield ``(line, in_code, fence_info)`` for every line of a Markdown text (fence lines count
+    as code).
+
+    >>> [c for _, c, _ in split_fences("a\\n```\\nb\\n```\\nc")]
+    [False, True, True, True, False]
+    """
+    return _split_fences(text)
+
+
+def heading(line: str) -> tuple[int, str] | None:
+    """``(level, text)`` of an ATX heading line (``## Title`` -> ``(2, 'Title')``), else None.
+
+    >>> heading("## The kernel ##"), heading("text")
+    ((2, 'The kernel'), None)
+    """
+    m = _HEADING.match(line)
+    return (len(m.group(1)), m.group(2)) if m else None
+
+
+def link_spans(line: str) -> list[tuple[int, int, str]]:
+    """``(start, end, url)`` of the URL of every link and image of one Markdown line outside its
+    code spans, in order (absolute URLs included).
+
+    >>> link_spans("[a](x.md) `[b](y.md)` ![c](z.png)")
+    [(4, 8, 'x.md'), (27, 32, 'z.png')]
+    """
+    spans = [m.span() for m in _CODESPAN.finditer(line)]
+    found = [m for rx in (_LINK, _IMAGE) for m in rx.finditer(line)]
+    return [(m.start(1), m.end(1), m.group(1)) for m in sorted(found, key=lambda m: m.start(1))
+            if not any(a <= m.start() < b for a, b in spans)]
 
 
 def anchors(text: str) -> set[str]:

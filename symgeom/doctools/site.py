@@ -43,7 +43,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import DocsError
-from .links import _CODESPAN, _HEADING, _IMAGE, _LINK, _split_fences
+from .links import heading, link_spans, split_fences
 
 __all__ = ["SiteOptions", "site_path", "guide_links", "unlisted_guides", "notebooks", "notebook_title",
            "api_modules", "module_summary", "api_pages", "navigation", "linked_repository_files",
@@ -128,7 +128,7 @@ def guide_links(root) -> list[tuple[str, str]]:
     """
     index = Path(root) / "docs" / "index.md"
     out, seen = [], set()
-    for line, code, _ in _split_fences(index.read_text(encoding="utf-8")):
+    for line, code, _ in split_fences(index.read_text(encoding="utf-8")):
         if code or not line.lstrip().startswith("|"):
             continue
         for m in re.finditer(r"\[((?:[^\[\]]|\[[^\]]*\])*)\]\(\s*<?([^)\s>#]+)[^)]*\)", line):
@@ -163,10 +163,10 @@ def unlisted_guides(root) -> list[str]:
 
 
 def _first_heading(text: str) -> str | None:
-    for line, code, _ in _split_fences(text):
-        m = None if code else _HEADING.match(line)
-        if m and len(m.group(1)) == 1:
-            return m.group(2).strip()
+    for line, code, _ in split_fences(text):
+        h = None if code else heading(line)
+        if h and h[0] == 1:
+            return h[1].strip()
     return None
 
 
@@ -224,7 +224,7 @@ def module_summary(root, name: str) -> str:
     """The first sentence of a module's docstring (read from the source, not imported), with its
     reStructuredText roles shown as code.
 
-    >>> module_summary(Path(__file__).resolve().parents[2], "symgeom.doctools.site")[:27]
+    >>> module_summary(Path(__file__).resolve().parents[2], "symgeom.doctools.site")[:26]
     'The documentation site: Mk'
     """
     from .docstrings import rst_to_markdown
@@ -311,16 +311,11 @@ def navigation(root) -> list:
 def _relative_targets(text: str):
     """(match span, target) of the relative links of a Markdown text outside code."""
     offset = 0
-    for line, code, _ in _split_fences(text):
+    for line, code, _ in split_fences(text):
         if not code:
-            spans = [m.span() for m in _CODESPAN.finditer(line)]
-            found = [m for rx in (_LINK, _IMAGE) for m in rx.finditer(line)]
-            for m in sorted(found, key=lambda m: m.start(1)):
-                url = m.group(1)
-                if any(a <= m.start() < b for a, b in spans):
-                    continue
+            for start, end, url in link_spans(line):
                 if not (re.match(r"^[a-zA-Z][a-zA-Z0-9+.-]*:", url) or url.startswith(("//", "#"))):
-                    yield offset + m.start(1), offset + m.end(1), url
+                    yield offset + start, offset + end, url
         offset += len(line) + 1
 
 

@@ -319,7 +319,7 @@ def test_scalar_frames_live_in_the_geometry_layer():
     from symgeom.mechanics import membrane
     assert membrane.JetRingFrame is ringframe.JetRingFrame and membrane.ExprFrame is ringframe.ExprFrame
     assert membrane.frame is ringframe.frame
-    assert type(ringframe.frame(charts.sphere())) is ringframe.ExprFrame
+    assert type(ringframe.frame(charts.sphere())) is ringframe.FieldFrame  # explicit charts: the chart field
     with pytest.raises(ChartError, match="polynomial mode"):
         ringframe.JetRingFrame(charts.sphere())
 

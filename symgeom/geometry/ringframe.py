@@ -33,7 +33,7 @@ from ..errors import ChartError
 from .surface import Surface
 from ..parsing import to_sympy
 
-__all__ = ["ExprFrame", "JetRingFrame", "frame"]
+__all__ = ["ExprFrame", "JetRingFrame", "FieldFrame", "frame"]
 
 
 class ExprFrame:
@@ -180,8 +180,12 @@ class JetRingFrame(ExprFrame):
         R = self.R
         self._gen = dict(zip(self.gens, R.gens))
         self._iw, self._iu = self.gens.index(self.w), self.gens.index(self.u)
-        self._G = R.from_expr(sp.expand(self.w.square))
-        self._detg = R.from_expr(sp.expand(self.u.of))
+        try:
+            self._G = R.from_expr(sp.expand(self.w.square.xreplace(trig) if trig else self.w.square))
+            self._detg = R.from_expr(sp.expand(self.u.of.xreplace(trig) if trig else self.u.of))
+        except Exception as e:  # a denominator or a function outside the ring
+            raise ChartError(f"chart {S.name!r}: det g = {str(self.u.of)[:80]} is not a polynomial in the jet ring "
+                             f"({type(e).__name__}); give sqrt_g=... (a closed form of sqrt(det g))") from None
         self._sin = {}  # index of s_x -> (index of c_x)
         for f, dmy in trig.items():
             if f.func == sp.sin:
@@ -359,12 +363,153 @@ class JetRingFrame(ExprFrame):
     def is_zero(self, p) -> bool:
         return self.residual(p) == 0
 
+    def readable(self, p, *, factor_terms: int = 400):
+        """A display form of ``p``: (N_0 + N_1 sqrt g) / g^m with ginv cleared, factors of det g
+        cancelled by exact division, each N_k factored when it has at most ``factor_terms`` terms
+        (else its content and monomial factor taken out), and sqrtg written as sqrt(det g)."""
+        p = self.simp(p)
+        if p == 0:
+            return sp.S.Zero
+        R, iw, iu = self.R, self._iw, self._iu
+        parts = {}
+        for monom, coeff in p.terms():
+            k, e = monom[iw], monom[iu]
+            m2 = list(monom)
+            m2[iw] = m2[iu] = 0
+            parts.setdefault(k, {}).setdefault(e, {})[tuple(m2)] = coeff
+        G = self._detg
+        Gx = sp.factor(self.expr(G))
+        Wx = sp.sqrt(sp.factor(self.expr(self._G)))
+        out = sp.S.Zero
+        for k, groups in sorted(parts.items()):
+            m = max(groups)
+            N = R.zero
+            for e, dct in groups.items():
+                N += R.from_dict(dct) * G ** (m - e)
+            while m > 0:
+                q, rem = N.div(G)
+                if rem != 0:
+                    break
+                N, m = q, m - 1
+            out += _factor_ring(self, N, factor_terms) / Gx ** m * Wx ** k
+        return out
+
+
+def _factor_ring(Fr, N, limit):
+    """A ring element as a factored expression (content and monomial only when it is large)."""
+    if len(N) <= limit:
+        coeff, factors = N.factor_list()
+        out = sp.sympify(Fr.expr(Fr.R(coeff))) if not isinstance(coeff, int) else sp.Integer(coeff)
+        for f, k in factors:
+            out *= Fr.expr(f) ** k
+        return out
+    cont, prim = N.primitive()
+    return sp.sympify(Fr.expr(Fr.R(cont))) * Fr.expr(prim)
+
+
+class FieldFrame(ExprFrame):
+    """Scalar geometry of an explicit chart in its differential field (:class:`~symgeom.geometry.chartfield.ChartField`).
+
+    Every quantity is a :class:`~symgeom.geometry.chartfield.FieldElement`: a canonical element
+    of the tower QQ(params, coords, cos a, ...)(sin a, sqrt p, sqrt g), so products,
+    derivatives and the zero test are exact ring operations with gcd-reduced coefficients (no
+    ``simplify``, no ``trigsimp``).  The geometry is computed from the position vector directly:
+    t_a = d_a r, g_ab, N = t_1 x t_2, sqrt(g) (the chart's :attr:`Surface.sqrt_g`), K_ab =
+    N . d_a t_b / sqrt(g), g^ab, K^a_b, Gamma^c_ab, H and K.
+
+    Parameters
+    ----------
+    S : Surface without unknown functions
+    exprs : iterable of expressions
+        Further expressions (field values, e.g. the jets of a tension gamma(xi)).
+    max_order : int
+        Highest derivative order of every unknown field kept as a generator.
+    params, symbols : tuples of Symbols
+        Further symbols (energy parameters) made generators.
+
+    Examples
+    --------
+    >>> from symgeom.geometry import charts
+    >>> Fr = FieldFrame(charts.torus())
+    >>> Fr.readable(Fr.KG)
+    cos(theta)/(r*(R + r*cos(theta)))
+    """
+
+    def __init__(self, S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+        from .chartfield import ChartField
+
+        if S.jets:
+            raise ChartError(f"chart {S.name!r}: the field frame is for explicit charts (no unknown functions)")
+        self.S = S
+        sg = S.sqrt_g
+        F = ChartField(list(S.position) + [sg] + [to_sympy(e) for e in exprs], S.coords, max_order=max_order,
+                       symbols=tuple(params) + tuple(symbols), name=S.name)
+        self.field = F
+        r = [F.lift(x) for x in S.position]
+        t = [[F.d(x, a) for x in r] for a in range(2)]
+        g = [[sum((t[a][i] * t[b][i] for i in range(3)), F.zero) for b in range(2)] for a in range(2)]
+        g[1][0] = g[0][1]
+        N = [t[0][1] * t[1][2] - t[0][2] * t[1][1], t[0][2] * t[1][0] - t[0][0] * t[1][2],
+             t[0][0] * t[1][1] - t[0][1] * t[1][0]]
+        G = g[0][0] * g[1][1] - g[0][1] * g[1][0]
+        if not G:
+            raise ChartError(f"chart {S.name!r}: degenerate parametrization, det g vanishes identically")
+        w = F.lift(sg)
+        if w * w != G:
+            raise ChartError(f"chart {S.name!r}: sqrt_g = {sg} does not square to det g")
+        iw = 1 / w
+        iG = 1 / G
+        self.sqrtg = w
+        self.g = g
+        self.gi = [[g[1][1] * iG, -g[0][1] * iG], [-g[1][0] * iG, g[0][0] * iG]]
+        dt = [[[F.d(x, a) for x in t[b]] for b in range(2)] for a in range(2)]
+        self.K = [[sum((N[i] * dt[a][b][i] for i in range(3)), F.zero) * iw for b in range(2)] for a in range(2)]
+        self.K[1][0] = self.K[0][1]
+        self.Kmix = [[self.gi[a][0] * self.K[0][b] + self.gi[a][1] * self.K[1][b] for b in range(2)] for a in range(2)]
+        dg = [[[F.d(g[b][c], a) for c in range(2)] for b in range(2)] for a in range(2)]
+        G1 = [[[(dg[a][d][b] + dg[b][d][a] - dg[d][a][b]) * sp.Rational(1, 2) for b in range(2)] for a in range(2)]
+              for d in range(2)]
+        self.Gam = [[[self.gi[c][0] * G1[0][a][b] + self.gi[c][1] * G1[1][a][b] for b in range(2)]
+                     for a in range(2)] for c in range(2)]
+        self.H = (self.Kmix[0][0] + self.Kmix[1][1]) * sp.Rational(1, 2)
+        self.KG = (self.K[0][0] * self.K[1][1] - self.K[0][1] * self.K[1][0]) * iG
+        self.inv_det = iG
+
+    def d(self, p, a):
+        return self.field.d(self.field.lift(p), a)
+
+    def simp(self, p):
+        return self.field.lift(p)
+
+    def lift(self, expr):
+        return self.field.lift(to_sympy(expr))
+
+    def expr(self, p):
+        """The machine form: a SymPy expression with sqrt(g) as the chart's ``sqrtg`` (when it is a root symbol)."""
+        return self.field.expr(self.field.lift(p))
+
+    def readable(self, p):
+        """The display form (factored over the chart's building blocks, roots written out)."""
+        return self.field.readable(self.field.lift(p))
+
+    def residual(self, p):
+        p = self.field.lift(p)
+        return sp.S.Zero if not p else self.field.expr(p)
+
+    def is_zero(self, p) -> bool:
+        return not self.field.lift(p)
+
 
 def frame(S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
-    """The fastest exact scalar frame of ``S``: the jet ring in polynomial mode, expressions otherwise.
+    """The fastest exact scalar frame of ``S``.
 
+    An explicit chart (no unknown functions) computes in its differential field
+    (:class:`FieldFrame`); a chart with unknown functions in polynomial mode in the jet ring
+    (:class:`JetRingFrame`); any other chart in SymPy expressions (:class:`ExprFrame`).
     ``params`` form the coefficient field QQ(params) of the ring (so 1/phi_0 is allowed).
     """
+    if not S.jets:
+        return FieldFrame(S, exprs, max_order, params, symbols)
     if S.polynomial_mode:
         return JetRingFrame(S, exprs, max_order, params, symbols)
     return ExprFrame(S)

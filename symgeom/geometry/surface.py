@@ -249,7 +249,10 @@ class Surface:
             return hint
         # take square factors of g out of the root (taken positive: the chart's domain is where
         # they are, e.g. a radius rho > 0 or sin(theta) > 0); the square-free rest becomes sqrtg
-        coeff, factors = sp.factor_list(G)
+        try:
+            coeff, factors = sp.factor_list(G)
+        except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, sp.polys.polyerrors.GeneratorsNeeded):
+            return self._sqrt_g_in_field()
         outside, inside = sp.S.One, to_sympy(coeff)
         for f, m in factors:
             outside *= f ** (m // 2)
@@ -261,6 +264,53 @@ class Surface:
                 and not s.has(sp.Abs):
             return outside * s
         return outside * RootSymbol("sqrtg", sp.expand(inside))
+
+    @cached_property
+    def chart_field(self):
+        """The differential field of an explicit chart (:class:`~symgeom.geometry.chartfield.ChartField`).
+
+        Raises ChartError on a chart with unknown functions or with a function outside the
+        supported elementary ones.
+        """
+        from .chartfield import ChartField
+        if self.jets:
+            raise ChartError(f"chart {self.name!r}: the chart field is for explicit charts (no unknown functions)")
+        extra = [] if self._sqrt_g_hint is None else [self._sqrt_g_hint]
+        return ChartField(list(self.position) + extra, self.coords, name=self.name)
+
+    def _sqrt_g_in_field(self):
+        """sqrt(g) of a chart whose det g is not a polynomial (e.g. rational in sin, cos): square
+        factors taken out in the chart's field, the rest a RootSymbol ``sqrtg``."""
+        if self.jets:
+            raise ChartError(f"chart {self.name!r}: det g = {str(self.det_metric)[:80]} has no polynomial "
+                             f"factorization; give sqrt_g=... (a closed form of sqrt(det g))")
+        F = self.chart_field
+        r = [F.lift(x) for x in self.position]
+        t = [[F.d(x, a) for x in r] for a in range(2)]
+        g = [[sum((t[a][i] * t[b][i] for i in range(3)), F.zero) for b in range(2)] for a in range(2)]
+        G = g[0][0] * g[1][1] - g[0][1] * g[1][0]
+        outside, inside = F._square_split(G)
+        if inside == 1:
+            return F.readable(outside)
+        return F.readable(outside) * RootSymbol("sqrtg", F.readable(inside))
+
+    def readable(self, expr):
+        """A compact display form of a quantity of this chart (``S.readable(S.gaussian_curvature)``).
+
+        On an explicit chart the quantity is put in the chart's field and each coefficient is
+        factored over the chart's building blocks (R + r cos theta, ...); sqrt(g) is written
+        out.  On a chart with unknown functions: roots reduced, ``cancel``, ``factor``, with
+        sqrtg written as sqrt(g).
+
+        Examples
+        --------
+        >>> from symgeom.geometry import charts
+        >>> T = charts.torus()
+        >>> T.readable(T.mean_curvature)
+        -(R + 2*r*cos(theta))/(2*r*(R + r*cos(theta)))
+        """
+        from .display import readable
+        return readable(expr, self)
 
     def _check_hint_sign(self, hint):
         """Refuse a negative root: n = t_1 x t_2 / sqrt(g) would silently point the other way.

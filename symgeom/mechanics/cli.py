@@ -1,10 +1,17 @@
-"""``symgeom derive membrane --energy NAME|EXPR --chart NAME [--latex]`` (and ``derive rod ...``).
+"""``symgeom derive membrane --energy NAME|EXPR (--chart NAME | --surface "X; Y; Z" --coords "u v") [--latex|--json]``.
 
 ``derive membrane`` prints Guven's stress F^a = M^ab t_b + lambda^a n and the force per area
-f = f^a t_a + f_n n of an energy density on a chart, simplified for display.  The energy is a
-built-in name (helfrich, soap, spontaneous, stretching, tether) or an expression in H, K (mean and
-Gaussian curvature), the placeholders g_11, g_12, g_22, K_11, K_12, K_22 and symbols declared
-with ``--param``/``--field``.
+f = f^a t_a + f_n n of an energy density on a chart, in a readable form (each quantity factored
+over the chart's building blocks, sqrt(g) written out; :mod:`symgeom.geometry.display`).  The
+energy is a built-in name (helfrich, soap, spontaneous, stretching, tether) or an expression in
+H, K (mean and Gaussian curvature), the placeholders g_11, g_12, g_22, K_11, K_12, K_22 and
+symbols declared with ``--param``/``--field``.
+
+The chart is a catalogue name (``--chart``) or your own surface (``--surface "X; Y; Z"`` with
+``--coords "u v"``, optionally ``--sqrt-g EXPR``, a closed form of sqrt(det g) that is checked
+exactly): the three components are read by the safe parser (polynomials, quotients, sin, cos,
+tan, sinh, cosh, exp, log, sqrt, ...); every other name is a positive parameter.  ``--json``
+prints {quantity: string} (each string parses back with SymPy) and the seconds taken.
 
 ``derive rod`` is provided by :mod:`symgeom.mechanics.rod_cli` when that module is installed
 (it must define ``add_arguments(parser)`` and ``main(args)``).
@@ -33,7 +40,13 @@ def add_arguments(p):
                        description=__doc__.splitlines()[0])
     m.add_argument("--energy", default="helfrich",
                    help="helfrich, soap, spontaneous, stretching, tether, or an expression in H, K, g_ab, K_ab")
-    m.add_argument("--chart", default="monge", help="chart name (symgeom verify --list shows them)")
+    m.add_argument("--chart", default=None, help="chart name (symgeom verify --list shows them; default monge)")
+    m.add_argument("--surface", default=None, metavar='"X; Y; Z"',
+                   help="your own chart: the three components of r, separated by ';'")
+    m.add_argument("--coords", default=None, metavar='"u v"', help="the two coordinates of --surface")
+    m.add_argument("--sqrt-g", dest="sqrt_g", default=None, metavar="EXPR",
+                   help="closed form of sqrt(det g) for --surface (checked exactly)")
+    m.add_argument("--json", action="store_true", help="print JSON {quantity: string, ..., seconds}")
     m.add_argument("--param", action="append", default=[], help="declare a parameter of an expression energy")
     m.add_argument("--field", action="append", default=[], help="declare a field of an expression energy")
     m.add_argument("--latex", action="store_true", help="print LaTeX")
@@ -63,51 +76,112 @@ def _energy(args):
                      formula=args.energy)
 
 
-def _show(expr, latex):
+def _surface(args):
+    """The chart of ``args``: a catalogue name or the user's own --surface/--coords/--sqrt-g."""
+    from ..errors import ChartError
+    from ..geometry import charts
+    from ..geometry.surface import Surface
+    from ..parsing import parse_expression, symbol_name
+    if args.surface is None:
+        for opt, val in (("--coords", args.coords), ("--sqrt-g", args.sqrt_g)):
+            if val is not None:
+                raise ChartError(f"{opt} applies to --surface, not to a catalogue chart")
+        return charts.get(args.chart or "monge")
+    if args.chart is not None:
+        raise ChartError("give either --chart NAME or --surface \"X; Y; Z\", not both")
+    comps = [c.strip() for c in args.surface.split(";")]
+    if len(comps) != 3 or not all(comps):
+        raise ChartError(f"--surface needs three components separated by ';' (X; Y; Z), got {args.surface!r}")
+    if args.coords is None:
+        raise ChartError('--surface needs --coords "u v" (the two coordinates)')
+    names = args.coords.replace(",", " ").split()
+    if len(names) != 2 or names[0] == names[1]:
+        raise ChartError(f"--coords needs two distinct names, got {args.coords!r}")
+    coords = [sp_symbol(symbol_name(n, "--coords"), real=True) for n in names]
+    table = {c.name: c for c in coords}
+    texts = comps + ([args.sqrt_g] if args.sqrt_g is not None else [])
+    for t in texts:  # every other name is a positive parameter
+        e = parse_expression(t, table, what="--surface", undeclared="symbol")
+        for x in e.free_symbols:
+            if x.name not in table:
+                table[x.name] = sp_symbol(x.name, positive=True)
+    params = [v for k, v in table.items() if v not in coords]
+    return Surface(comps, coords, name="surface", sqrt_g=args.sqrt_g, symbols=params)
+
+
+def sp_symbol(name, **assumptions):
     import sympy as sp
-    from ..algebra import clear_inverses, reduce_roots
-    from ..jets import RootSymbol
-    e = expr
-    try:
-        e = reduce_roots(clear_inverses(e))
-        e = e.xreplace({w: sp.sqrt(w.square) for w in e.free_symbols if isinstance(w, RootSymbol)})
-        e = sp.factor(sp.cancel(e))
-    except Exception:  # noqa: BLE001 - display only
-        pass
-    return sp.latex(e) if latex else sp.sstr(e)
+    return sp.Symbol(name, **assumptions)
+
+
+def _wrap(text: str, width: int = 100) -> str:
+    """A long formula over several lines (no line of a printed report is longer than ``width``)."""
+    import textwrap
+    if len(text) <= width:
+        return text
+    return "\n".join(textwrap.wrap(text, width, break_long_words=True, break_on_hyphens=False,
+                                    subsequent_indent="    "))
 
 
 def membrane(args) -> int:
+    import json
+    import time
+    import sympy as sp
     from ..errors import SymgeomError
-    from ..geometry import charts
     from .membrane import MembraneMechanics
+    t0 = time.perf_counter()
     try:
+        if args.json and args.latex:
+            raise SymgeomError("give --json or --latex, not both")
         E = _energy(args)
-        S = charts.get(args.chart)
+        S = _surface(args)
         M = MembraneMechanics(S, E)
-        M.force_frame
+        Fr = M.frame
+        comps = M.force_frame
+        quantities = {}
+        for a in range(2):
+            for b in range(2):
+                quantities[f"M^{a + 1}{b + 1}"] = Fr.readable(M.M_frame[a][b])
+        for a in range(2):
+            quantities[f"lambda^{a + 1}"] = Fr.readable(M.lam_frame[a])
+        quantities["f_n"] = Fr.readable(comps[2])
+        for a in range(2):
+            quantities[f"f^{a + 1}"] = Fr.readable(comps[a])
+        if args.cartesian:
+            from ..geometry.display import readable
+            for a in range(2):
+                for i, c in enumerate(M.stress[a]):
+                    quantities[f"F^{a + 1}[{i}]"] = readable(c, S)
+            for i, c in enumerate(M.force.vector):
+                quantities[f"f[{i}]"] = readable(c, S)
     except SymgeomError as e:
         print(f"symgeom derive membrane: {e}", file=sys.stderr)
         return 2
+    seconds = time.perf_counter() - t0
+    if args.json:
+        out = {k: sp.sstr(v) for k, v in quantities.items()}
+        out["energy"] = E.formula or sp.sstr(E.density)
+        out["chart"] = S.name
+        out["position"] = [sp.sstr(c) for c in S.position]
+        out["coordinates"] = [c.name for c in S.coords]
+        out["seconds"] = round(seconds, 3)
+        print(json.dumps(out, indent=1))
+        return 0
     L = args.latex
-    dens = E.formula or _show(E.density, L)
-    out = [f"# energy {E.name}: E = {dens}", f"# chart {S.name}: r = {list(S.position)}, "
-           f"coordinates {S.coords}; t_a = d_a r, n = t_1 x t_2 / |t_1 x t_2|",
+    show = (lambda e: sp.latex(e)) if L else sp.sstr
+    dens = E.formula or show(E.density)
+    out = [f"# energy {E.name}: E = {dens}",
+           _wrap(f"# chart {S.name}: r = {[sp.sstr(c) for c in S.position]}, coordinates {S.coords}; "
+                 f"t_a = d_a r, n = t_1 x t_2 / |t_1 x t_2|"),
            "# stress F^a = M^ab t_b + lambda^a n (M^ab = T^ab + E^ag K_g^b, lambda^a = -nabla_b E^ab)"]
-    for a in range(2):
-        for b in range(2):
-            out.append(f"M^{a + 1}{b + 1} = {_show(M.M[a, b], L)}")
-    for a in range(2):
-        out.append(f"lambda^{a + 1} = {_show(M.lam[a], L)}")
-    f = M.force
-    out.append("# force per area f = nabla_a F^a = f^a t_a + f_n n")
-    out.append(f"f_n = {_show(f.normal, L)}")
-    for a in range(2):
-        out.append(f"f^{a + 1} = {_show(f.tangential[a], L)}")
-    if args.cartesian:
-        for a in range(2):
-            out.append(f"F^{a + 1} = {[_show(c, L) for c in M.stress[a]]}")
-        out.append(f"f = {[_show(c, L) for c in f.vector]}")
+    section = {"f_n": "# force per area f = nabla_a F^a = f^a t_a + f_n n"}
+    for k, v in quantities.items():
+        if k in section:
+            out.append(section[k])
+        if k.startswith("F^1[0]"):
+            out.append("# Cartesian components")
+        out.append(_wrap(f"{k} = {show(v)}"))
+    out.append(f"# {seconds:.2f} s")
     print("\n".join(out))
     return 0
 

@@ -270,8 +270,43 @@ class Energy:
             if isinstance(out, sp.MatrixBase) else sp.cancel(sp.together(out.xreplace(back)))
 
     @cached_property
+    def _rational(self):
+        """(field, density) with the density in QQ(placeholders, fields, parameters), or None.
+
+        Derivatives and normal forms of a rational density are computed there (gcd-reduced
+        sparse rational functions): the same canonical numerator/denominator as ``cancel``,
+        without SymPy's expression-level ``cancel`` on every entry.
+        """
+        from sympy.polys.domains import QQ
+        from sympy.polys.fields import field
+        if self.conserved:
+            return None
+        syms = tuple(PLACEHOLDERS) + tuple(s for s in sorted(self.density.free_symbols, key=sp.default_sort_key)
+                                           if s not in PLACEHOLDERS)
+        try:
+            K = field(syms, QQ)[0]
+            return K, K.from_expr(self.density), syms
+        except Exception:  # noqa: BLE001 - a density that is not rational: SymPy's cancel below
+            return None
+
+    def _sym_diff_rational(self, M, a, b):
+        K, f, syms = self._rational
+        gen = K.gens[syms.index(M[a, b] if a == b else M[0, 1])]
+        d = f.diff(gen)
+        if a != b:
+            d = d * K(sp.Rational(1, 2))
+        return d
+
+    @staticmethod
+    def _as_expr(f):
+        return f.numer.as_expr() / f.denom.as_expr()
+
+    @cached_property
     def dE_dg(self) -> sp.ImmutableMatrix:
         """dE/dg_ab (symmetric convention; conserved fields at fixed sqrt(g) phi)."""
+        if self._rational is not None:
+            return sp.ImmutableMatrix(2, 2, lambda a, b: self._as_expr(self._sym_diff_rational(METRIC, a, b)))
+
         def f(d):
             return sp.ImmutableMatrix(2, 2, lambda a, b: sp.cancel(sym_diff(d, METRIC, a, b)))
         return sp.ImmutableMatrix(self._at_fixed_number(f))
@@ -279,11 +314,18 @@ class Energy:
     @cached_property
     def E_K(self) -> sp.ImmutableMatrix:
         """E^ab = dE/dK_ab (symmetric convention); Lambda^ab = -E^ab."""
+        if self._rational is not None:
+            return sp.ImmutableMatrix(2, 2, lambda a, b: self._as_expr(self._sym_diff_rational(CURVATURE, a, b)))
         return sp.ImmutableMatrix(2, 2, lambda a, b: sp.cancel(sym_diff(self.density, CURVATURE, a, b)))
 
     @cached_property
     def T(self) -> sp.ImmutableMatrix:
         """T^ab = g^ab E + 2 dE/dg_ab (eq. Tab)."""
+        if self._rational is not None:
+            K, f, syms = self._rational
+            gi = [[K.from_expr(INVERSE_METRIC[a, b]) for b in range(2)] for a in range(2)]
+            return sp.ImmutableMatrix(2, 2, lambda a, b: self._as_expr(
+                gi[a][b] * f + 2 * self._sym_diff_rational(METRIC, a, b)))
         return sp.ImmutableMatrix(2, 2, lambda a, b: sp.cancel(INVERSE_METRIC[a, b] * self.density
                                                               + 2 * self.dE_dg[a, b]))
 

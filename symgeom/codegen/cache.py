@@ -60,7 +60,12 @@ class KernelCacheError(SymgeomError, ValueError):
 
 
 def default_cache_dir() -> Path:
-    """``$SYMGEOM_CACHE`` if set, else the user cache (:func:`symgeom.codegen.user_generated_dir`)."""
+    """``$SYMGEOM_CACHE`` if set, else the user cache (:func:`symgeom.codegen.user_generated_dir`).
+
+    Returns
+    -------
+    pathlib.Path
+    """
     from . import user_generated_dir
     return user_generated_dir()
 
@@ -122,7 +127,17 @@ class Recipe:
         return self.module + ("[" + ",".join(f"{k}={v}" for k, v in self.options) + "]" if self.options else "")
 
     def option(self, name, default=None):
-        """The value of one option (``default`` when not given)."""
+        """The value of one option (``default`` when not given).
+
+        Parameters
+        ----------
+        name : str
+        default : object, optional
+
+        Returns
+        -------
+        object
+        """
         return dict(self.options).get(name, default)
 
     def build(self):
@@ -188,6 +203,13 @@ class KernelAdapter:
     ``inputs`` attribute names them, so a caller can tell that an argument would be dropped).
     Functions missing from the module are supplied by ``extras`` (name -> callable), e.g. a zero
     film force.
+
+    Parameters
+    ----------
+    module : module
+        A generated module.
+    extras : mapping, optional
+        name -> callable, for functions the module lacks.
     """
 
     def __init__(self, module, extras=None):
@@ -220,9 +242,24 @@ class KernelAdapter:
 
 @dataclass(frozen=True)
 class CachedModule:
-    """A loaded cached module: its recipe, spec name and signature, path, ``status`` (``hit``: the
-    file existed and nothing was rendered; ``miss``: rendered now), whether the spec was ``derived``
-    in this call, and the imported ``module``."""
+    """A loaded cached module.
+
+    Parameters
+    ----------
+    recipe : Recipe
+    name : str
+        The spec's name.
+    signature : str
+        The spec signature (part of the file name).
+    path : str
+        The module's file.
+    status : {"hit", "miss"}
+        ``hit``: the file existed and nothing was rendered; ``miss``: rendered now.
+    derived : bool
+        Whether the spec was derived in this call.
+    module : module
+        The imported module.
+    """
 
     recipe: Recipe
     name: str
@@ -233,13 +270,39 @@ class CachedModule:
     module: object = field(default=None, compare=False, repr=False)
 
     def inputs(self, function: str) -> tuple:
-        """Names of the keyword arguments of one generated function."""
+        """Names of the keyword arguments of one generated function.
+
+        Parameters
+        ----------
+        function : str
+
+        Returns
+        -------
+        tuple of str
+        """
         return tuple(p for p in inspect.signature(getattr(self.module, function)).parameters if p != "check_finite")
 
     def adapter(self, extras=None) -> KernelAdapter:
+        """The module wrapped in a :class:`KernelAdapter`.
+
+        Parameters
+        ----------
+        extras : mapping, optional
+            name -> callable, for functions the module lacks.
+
+        Returns
+        -------
+        KernelAdapter
+        """
         return KernelAdapter(self.module, extras)
 
     def to_dict(self) -> dict:
+        """JSON-able record: recipe key, module, signature, file name, status, derived.
+
+        Returns
+        -------
+        dict
+        """
         return {"recipe": self.recipe.key, "module": self.name, "signature": self.signature,
                 "file": os.path.basename(self.path), "status": self.status, "derived": self.derived}
 
@@ -284,6 +347,17 @@ class KernelCache:
         self.log = []
 
     def path_for(self, name: str, signature: str) -> Path:
+        """The file of module ``name`` with spec signature ``signature`` in this cache.
+
+        Parameters
+        ----------
+        name : str
+        signature : str
+
+        Returns
+        -------
+        pathlib.Path
+        """
         return self.directory / f"{name}_{signature}.py"
 
     def _record_path(self, recipe: Recipe) -> Path:
@@ -301,7 +375,16 @@ class KernelCache:
 
     def get(self, recipe: Recipe) -> CachedModule:
         """Load the module of ``recipe``: from the file if its signature is known and present (no
-        derivation, no rendering), else derive the spec and render it if its file is missing."""
+        derivation, no rendering), else derive the spec and render it if its file is missing.
+
+        Parameters
+        ----------
+        recipe : Recipe
+
+        Returns
+        -------
+        CachedModule
+        """
         if recipe in self._loaded:
             return self._loaded[recipe]
         from .render import WriteError, render_module, write_atomic
@@ -356,5 +439,11 @@ class KernelCache:
         return mod
 
     def info(self) -> list:
-        """JSON-able records of every module this cache served."""
+        """JSON-able records of every module this cache served.
+
+        Returns
+        -------
+        list of dict
+            :meth:`CachedModule.to_dict` of each.
+        """
         return [m.to_dict() for m in self.log]

@@ -194,6 +194,8 @@ ProgressCallback = Callable[[StepReport], None]
 class ImexStage:
     """One history entry of an IMEX multistep scheme, evaluated at an accepted state.
 
+    Each part is an array, a (named) tuple of them, or None (a part a solver does not evolve).
+
     Parameters
     ----------
     state : object
@@ -205,8 +207,6 @@ class ImexStage:
     frozen : object, optional
         The coefficients of the implicit operator at the state (extrapolated with the same weights
         as N).
-
-    Each is an array, a (named) tuple of them, or None (a part a solver does not evolve).
     """
 
     state: Any

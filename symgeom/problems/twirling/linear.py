@@ -303,7 +303,18 @@ def _coefficient_parts():
 
 
 def eigenproblem(Wr: float, base: str = "clamped") -> PolyOdeEvp:
-    """The derived eigenproblem at dimensionless rotation rate Wr = omega_0 zeta_r L^2/A."""
+    """The derived eigenproblem (eq. ExComplexEqn) at dimensionless rotation rate Wr = omega_0 zeta_r L^2/A.
+
+    Parameters
+    ----------
+    Wr : float
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+
+    Returns
+    -------
+    symgeom.numerics.evp.PolyOdeEvp
+    """
     l0, l1, r = _coefficient_parts()
     lhs = tuple(tuple(np.add(np.pad(a, (0, max(0, len(b) - len(a)))), Wr * np.pad(np.asarray(b), (0, max(0, len(a) - len(b))))))
                 for a, b in zip(l0, l1))
@@ -347,6 +358,21 @@ def spectrum(Wr: float, n: int = 48, base: str = "clamped", sigma_max: float = S
 
     sigma = shift + 1/mu with mu the eigenvalues of (A(Wr) - shift B)^-1 B (see
     :mod:`symgeom.numerics.evp`).
+
+    Parameters
+    ----------
+    Wr : float
+        Dimensionless rotation rate omega_0 zeta_r L^2/A.
+    n : int, optional
+        Chebyshev coefficients of the discretisation.
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    sigma_max : float, optional
+        Larger |sigma~| are discarded (:data:`SIGMA_MAX`).
+
+    Returns
+    -------
+    numpy.ndarray
     """
     A0, A1, B = _pencil(int(n), base)
     shift = SHIFTS[base]
@@ -361,13 +387,36 @@ def _nonneutral(ev):
 
 
 def least_stable_mode(Wr, n, base):
-    """The least-stable eigenvalue (smallest Im), the neutral pivot mode excluded."""
+    """The least-stable eigenvalue (smallest Im), the neutral pivot mode excluded.
+
+    Parameters
+    ----------
+    Wr : float
+    n : int
+    base : {"clamped", "hinged"}
+
+    Returns
+    -------
+    complex
+    """
     return _nonneutral(spectrum(Wr, n, base))[0]
 
 
 @dataclass(frozen=True)
 class Onset:
-    """Onset of whirling: omega_c zeta_r L^2/A, chi zeta_perp L^4/A (sign: Re sigma)."""
+    """Onset of whirling.
+
+    Parameters
+    ----------
+    omega_c : float
+        The critical rotation rate omega_c zeta_r L^2/A.
+    chi : float
+        The whirling rate chi zeta_perp L^4/A at onset (sign: Re sigma).
+    n : int
+        The discretisation (0: shooting).
+    base : str
+        The condition at the driven end.
+    """
 
     omega_c: float
     chi: float
@@ -391,7 +440,30 @@ def _coarse_onset(base: str, bracket, n0: int = 16, least_stable=None):
 
 
 def onset_by(least_stable, base: str = "clamped", bracket=(1.0, 30.0), xtol: float = 1e-14, n: int = 0) -> Onset:
-    """Onset for any ``least_stable(Wr) -> sigma`` (used for the collocation baseline)."""
+    """Onset for any ``least_stable(Wr) -> sigma`` (used for the collocation baseline).
+
+    Parameters
+    ----------
+    least_stable : callable
+        ``least_stable(Wr) -> complex``.
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    bracket : tuple of float, optional
+        Where the coarse search looks.
+    xtol : float, optional
+        Tolerance of the final root.
+    n : int, optional
+        Recorded in the result.
+
+    Returns
+    -------
+    Onset
+
+    Raises
+    ------
+    OnsetError
+        No instability in ``bracket``, or the onset could not be bracketed.
+    """
     W0, _ = _coarse_onset(base, bracket)
     g = lambda W: least_stable(W).imag
     d = 0.01
@@ -413,12 +485,43 @@ def onset(n: int = 48, base: str = "clamped", bracket=(1.0, 30.0), xtol: float =
     Two stages: at n0 = 16 coefficients the full spectrum on a grid of Wr in ``bracket`` locates
     the first sign change of Im sigma_min (refined by brentq to 1e-9); then at n coefficients
     brentq solves Im sigma_min(Wr) = 0 on a bracket of width 0.02 around it to ``xtol``.
+
+    Parameters
+    ----------
+    n : int, optional
+        Chebyshev coefficients of the discretisation.
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    bracket : tuple of float, optional
+    xtol : float, optional
+
+    Returns
+    -------
+    Onset
+
+    Examples
+    --------
+    >>> round(onset(n=32).omega_c, 6)         # omega_c zeta_r L^2/A, clamped base
+    8.865136
     """
     return onset_by(lambda W: least_stable_mode(W, n, base), base, bracket, xtol, n)
 
 
 def collocation_onset(n: int, base: str = "clamped", xtol: float = 1e-14) -> Onset:
-    """The same onset with plain Chebyshev collocation (baseline; ill conditioned as n grows)."""
+    """The same onset with plain Chebyshev collocation (baseline; ill conditioned as n grows).
+
+    Parameters
+    ----------
+    n : int
+        Collocation points.
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    xtol : float, optional
+
+    Returns
+    -------
+    Onset
+    """
     def ls(W):
         ev = eigenproblem(W, base).collocation_eigenvalues(n)
         ev = ev[(np.abs(ev) < SIGMA_MAX) & (np.abs(ev) > COLLOCATION_NEUTRAL_TOL)]
@@ -428,7 +531,26 @@ def collocation_onset(n: int, base: str = "clamped", xtol: float = 1e-14) -> Ons
 
 def shooting_onset(base: str = "clamped", guess=(9.0, 23.0), rtol: float = 1e-12) -> Onset:
     """Independent check: solve det(W, chi) = 0 (shooting determinant of the derived ODE, scipy
-    solve_ivp DOP853) for real (W, chi) with scipy.optimize.root from ``guess``."""
+    solve_ivp DOP853) for real (W, chi) with scipy.optimize.root from ``guess``.
+
+    Parameters
+    ----------
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    guess : tuple of float, optional
+        The starting (Wr, chi).
+    rtol : float, optional
+        Tolerance of the integration.
+
+    Returns
+    -------
+    Onset
+
+    Raises
+    ------
+    OnsetError
+        The root finder did not converge.
+    """
     from scipy.optimize import root
 
     def F(v):
@@ -441,7 +563,19 @@ def shooting_onset(base: str = "clamped", guess=(9.0, 23.0), rtol: float = 1e-12
 
 
 def eigenfunction(o: Onset, u=None):
-    """The critical eigenfunction f(u) at onset, normalised to f(1) = 1 (complex)."""
+    """The critical eigenfunction f(u) at onset, normalised to f(1) = 1 (complex).
+
+    Parameters
+    ----------
+    o : Onset
+    u : array_like, optional
+        Where it is evaluated (default 101 points of [0, 1]).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(u, f)``.
+    """
     A0, A1, B = _pencil(o.n, o.base)
     shift = SHIFTS[o.base]
     mu, V = sla.eig(sla.lu_solve(sla.lu_factor(A0 + o.omega_c * A1 - shift * B), B))
@@ -456,7 +590,22 @@ def eigenfunction(o: Onset, u=None):
 
 
 def marginal_curve(base: str = "clamped", n: int = 48, W_values=None):
-    """Im sigma_min (growth if < 0) and Re sigma_min against the rotation rate Wr."""
+    """Im sigma_min (growth if < 0) and Re sigma_min against the rotation rate Wr.
+
+    Parameters
+    ----------
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    n : int, optional
+        Chebyshev coefficients of the discretisation.
+    W_values : array_like, optional
+        The rotation rates (default 40 in [0.5, 20]).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(W_values, Im sigma_min, Re sigma_min)``.
+    """
     W_values = np.linspace(0.5, 20.0, 40) if W_values is None else np.asarray(W_values)
     ev = np.array([least_stable_mode(W, n, base) for W in W_values])
     return W_values, ev.imag, ev.real
@@ -471,6 +620,24 @@ def branches(base: str = "clamped", W_values=None, n: int = 48, count: int = 2) 
     :func:`marginal_curve`, which takes the least-stable eigenvalue at each Wr, a branch is one
     mode: it shows where another eigenvalue takes over.
 
+    Parameters
+    ----------
+    base : {"clamped", "hinged"}, optional
+        The condition at the driven end.
+    W_values : array_like, optional
+        Increasing rotation rates, finely spaced.
+    n : int, optional
+        Chebyshev coefficients of the discretisation.
+    count : int, optional
+        Branches followed.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape (len(W_values), count).
+
+    Examples
+    --------
     >>> b = branches("clamped", [15.0, 15.1, 15.2, 15.3], n=32)
     >>> bool(b[0, 0].imag < b[0, 1].imag and b[-1, 1].imag < b[-1, 0].imag)   # the modes swap
     True

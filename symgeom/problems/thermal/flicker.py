@@ -14,7 +14,9 @@ A movie holds ``h`` (frames x ny x nx heights, m, periodic in both directions), 
    (:mod:`symgeom.problems.thermal.statistics`), which accounts for the correlation of
    consecutive frames.
 3. **q range**: a group is used when its blocking error converged with at least
-   :data:`MIN_EFFECTIVE` independent samples (slow modes of a short movie are not: the reason is
+   :data:`MIN_EFFECTIVE` independent samples -- the smaller of the blocking estimate and
+   frames (1 - rho)/(1 + rho) from the lag-one autocorrelation rho, which still sees the correlation
+   of a movie too short for blocking (slow modes of a short movie are left out: the reason is
    reported) and q <= ``qmax_fraction`` x the Nyquist wavenumber pi/dx (default 1/2: in real movies
    pixel noise, optical blur and aliasing dominate near the pixel scale).
 4. **Fit**: weighted nonlinear least squares of <|h_q|^2> = k_BT/(L_x L_y (kappa q^4 + gamma q^2))
@@ -183,7 +185,7 @@ def validate_movie(data) -> dict:
         raise FlickerError(f"movie: 'h' has {int(bad.sum())} non-finite value(s) (NaN or inf), the first at frame "
                            f"{f}, row {y}, column {x}")
     values = {"h": h, "dx": _scalar(data, "dx"), "dt": _scalar(data, "dt"), "T": _scalar(data, "T"),
-              "eta": _scalar(data, "eta") if "eta" in keys else None}
+              "eta": _scalar(data, "eta") if "eta" in keys and data["eta"] is not None else None}
     if not np.any(h - h.mean(axis=(1, 2), keepdims=True)):
         raise FlickerError("movie: 'h' is flat in every frame: there is no fluctuation to analyse")
     _check_periodic(h)
@@ -244,6 +246,18 @@ def _static_spectrum(modes, members):
     power = np.abs(modes) ** 2                                      # (frames, ny*nx)
     series = np.stack([power[:, m].mean(axis=1) for m in members], axis=1)
     return series
+
+
+def _ar1_samples(series):
+    """frames (1 - rho)/(1 + rho), rho the lag-one autocorrelation of each column: the independent samples of
+    an autoregressive series (a guard for short movies, where blocking has too few levels to see the
+    correlation: frames much closer than the correlation time give rho -> 1 and no samples)."""
+    d = series - series.mean(axis=0)
+    den = np.sum(d * d, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.where(den > 0, np.sum(d[1:] * d[:-1], axis=0) / den, 1.0)
+    rho = np.clip(rho, 0.0, 1.0)
+    return series.shape[0] * (1 - rho) / (1 + rho)
 
 
 def _fit(q, S, rel, kT_area, fit_tension):
@@ -346,6 +360,7 @@ def fit_flicker(data, *, qmax_fraction: float = 0.5, fit_tension: bool = True) -
     members, q = _groups(ny, nx, dx)
     series = _static_spectrum(modes, members)
     S, err, converged, neff = blocking_errors(series)
+    neff = np.minimum(neff, _ar1_samples(series))
     q_nyquist = np.pi / dx
     q_cap = qmax_fraction * q_nyquist
     stat_ok = converged & (neff >= MIN_EFFECTIVE) & (S > 0)

@@ -452,8 +452,14 @@ def execute_notebooks(paths, options: SiteOptions) -> dict[Path, Path]:
                 old.unlink()
         if not (options.cache and target.exists()):
             todo.append(p)
+    import logging
+    import time
+    start = time.perf_counter()
     with ThreadPoolExecutor(max_workers=max(1, min(options.workers, len(todo) or 1))) as pool:
         errors = dict(zip(todo, pool.map(lambda p: _execute_one(p, targets[p], options), todo)))
+    logging.getLogger("mkdocs.plugins.symgeom").info(
+        "symgeom docs: %d notebook(s) executed in %.1f s (%d at a time), %d from the cache",
+        len(todo), time.perf_counter() - start, options.workers, len(paths) - len(todo))
     failed = {p: e for p, e in errors.items() if e is not None}
     if failed:
         raise DocsError("notebooks failed when executed for the site:\n" + "\n".join(

@@ -29,7 +29,7 @@ def test_local_operator_is_the_keller_rubinow_johnson_one():
 def test_line_integrals_against_mpmath():
     """The asymptotic line integrals: at small rho the exact integral minus the asymptotic form -> 0."""
     a, b, rho = 0.7, 1.3, 1e-5
-    for k, q in ((0, 1), (2, 3), (0, 3), (2, 5), (0, 5), (4, 5)):
+    for k, q in ((0, 1), (2, 3), (0, 3), (2, 5), (0, 5), (1, 3)):
         lc, c, power = derivation.line_integral(k, q)
         exact = mp.quad(lambda x: x**k * (x * x + rho * rho) ** (-q / 2), [-a, -10 * rho, 0, 10 * rho, b])
         approx = float(lc) * math.log(4 * a * b / rho**2) + float(c) * rho**power

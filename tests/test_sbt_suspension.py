@@ -38,9 +38,11 @@ def test_fmm_agrees_with_the_direct_sum():
     pos = [rng.normal(size=(3, 12)) * 0.1 + rng.normal(size=(3, 1)) * 3 for _ in range(30)]
     forces = [rng.normal(size=(3, 12)) for _ in range(30)]
     direct = induced_velocity(pos, forces, p)
-    fast = induced_velocity(pos, forces, p, fmm=True)
+    fast = induced_velocity(pos, forces, p, fmm=True, fmm_eps=1e-10)
     scale = max(np.abs(u).max() for u in direct)
     assert max(np.abs(a - b).max() for a, b in zip(direct, fast)) < 1e-8 * scale
+    default = induced_velocity(pos, forces, p, fmm=True)                     # eps = 1e-8
+    assert max(np.abs(a - b).max() for a, b in zip(direct, default)) < 1e-6 * scale
 
 
 def test_fmm_refused_cleanly_without_the_package(monkeypatch):

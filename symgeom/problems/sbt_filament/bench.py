@@ -10,7 +10,7 @@ multithreaded BLAS makes small dense solves erratic):
    and by RFT with SBT's local drag, with their wall times;
 3. one SBDF2 step at n = 32, SBT against RFT, same dt (the ratio; target <= 3);
 4. cost per step of M free filaments (n = 16) with the direct pair sum and, when installed,
-   fmm3dpy, up to M = 1000 (M = 100 with ``--quick``; the direct sum up to M = 300).
+   fmm3dpy (requested precision 1e-8), up to M = 1000 (M = 100 with ``--quick``).
 """
 
 from __future__ import annotations
@@ -83,8 +83,6 @@ for M in ((1, 10, 30, 100) if quick else (1, 10, 30, 100, 300, 1000)):
     base = straight_state(p.rft_params()) - np.array([[0.0], [0.0], [0.5]])
     r0s = [base + 1.5 * np.array([[k % side], [(k // side) % side], [k // side ** 2]]) for k in range(M)]
     for fmm in ((False, True) if have_fmm() else (False,)):
-        if M > 300 and not fmm:
-            continue
         sus = SBTSuspension(p, M, gravity=(1.0, 0.0, 0.0), fmm=fmm)
         t = time.perf_counter(); sus.solve(r0s, 2e-3, 1e-3, order=1); sec = (time.perf_counter() - t) / 2
         out.append({"part": "many", "M": M, "method": "fmm3dpy" if fmm else "direct", "seconds_per_step": sec})
@@ -119,7 +117,7 @@ def run(quick: bool = False) -> dict:
     lines += ["", f"**One step** at n = 32, same dt (SBDF2, amplitude 0.1 L): SBT {1e3 * st['sbt_seconds']:.2f} ms, "
               f"RFT {1e3 * st['rft_seconds']:.2f} ms: ratio {st['ratio']:.2f} (target <= 3).", "",
               "**Cost per step vs M** filaments of n = 16 (2 steps of SBDF1, each with two passes for the "
-              "interactions; the direct sum only up to M = 300):", "",
+              "interactions; fmm3dpy at precision 1e-8):", "",
               "| M | method | s per step |", "|---|---|---|"]
     for r in rows:
         if r["part"] == "many":

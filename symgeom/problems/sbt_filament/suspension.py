@@ -66,7 +66,7 @@ def _direct(points, strengths, owner, mu):
     return out / (8 * np.pi * mu)
 
 
-def _fmm(points, strengths, owner, mu, n, eps=1e-10):
+def _fmm(points, strengths, owner, mu, n, eps):
     import fmm3dpy
     total = fmm3dpy.stfmm3d(eps=eps, sources=np.ascontiguousarray(points), stoklet=np.ascontiguousarray(strengths),
                             ifppreg=1).pot
@@ -83,7 +83,7 @@ def _fmm(points, strengths, owner, mu, n, eps=1e-10):
     return total - own.reshape(3, -1) / (8 * np.pi * mu)
 
 
-def induced_velocity(positions, forces, params: SBTParams, fmm: bool = False) -> list:
+def induced_velocity(positions, forces, params: SBTParams, fmm: bool = False, fmm_eps: float = 1e-8) -> list:
     """The velocity each filament feels from the others' force densities.
 
     Parameters
@@ -92,6 +92,8 @@ def induced_velocity(positions, forces, params: SBTParams, fmm: bool = False) ->
     params : SBTParams
     fmm : bool
         Use ``fmm3dpy`` (SymgeomError when it is not installed).
+    fmm_eps : float
+        The FMM's requested precision (default 1e-8, far below SBT's own O((a/L)^2) error).
 
     Returns
     -------
@@ -106,7 +108,7 @@ def induced_velocity(positions, forces, params: SBTParams, fmm: bool = False) ->
     if fmm:
         if not have_fmm():
             raise SymgeomError("fmm=True needs the optional package fmm3dpy (pip install symgeom[fmm])")
-        u = _fmm(points, strengths, owner, params.mu, n)
+        u = _fmm(points, strengths, owner, params.mu, n, fmm_eps)
     else:
         u = _direct(points, strengths, owner, params.mu)
     return [u[:, k * n:(k + 1) * n] for k in range(M)]
@@ -125,16 +127,19 @@ class SBTSuspension:
     gravity, flow : as for SBTFilament.
     fmm : bool
         Evaluate the interactions by ``fmm3dpy``.
+    fmm_eps : float
+        Its requested precision.
     """
 
     def __init__(self, params: SBTParams, count: int, *, ends=(End("free"), End("free")), gravity=None,
-                 flow: Callable | None = None, fmm: bool = False):
+                 flow: Callable | None = None, fmm: bool = False, fmm_eps: float = 1e-8):
         if int(count) != count or count < 1:
             raise SymgeomError(f"SBTSuspension needs a positive number of filaments, got {count!r}")
         if fmm and not have_fmm():
             raise SymgeomError("fmm=True needs the optional package fmm3dpy (pip install symgeom[fmm])")
         self.params = params
         self.fmm = bool(fmm)
+        self.fmm_eps = float(fmm_eps)
         self._background = [np.zeros((3, params.n)) for _ in range(int(count))]
         self.filaments = [SBTFilament(params, base=ends[0], tip=ends[1], gravity=gravity, flow=flow, twist=False,
                                       background=self._background_of(k)) for k in range(int(count))]
@@ -154,7 +159,8 @@ class SBTSuspension:
             stages = [rod.explicit_stage(rep, zero, t) for rod, rep in zip(self.filaments, reps)]
             if len(reps) == 1:
                 break
-            self._background[:] = induced_velocity(positions, [st.force for st in stages], self.params, self.fmm)
+            self._background[:] = induced_velocity(positions, [st.force for st in stages], self.params, self.fmm,
+                                                   self.fmm_eps)
         return stages
 
     def solve(self, r0s, t_end: float, dt: float, *, order: int = 2, save_every: int = 1,

@@ -155,3 +155,31 @@ def test_twirling_with_the_twist_coupled_implicitly_is_the_rft_run_without_the_n
     # the explicit tensions differ (dense solve vs RFT's ODE), so the runs agree to the time error,
     # which shrinks faster than dt^2 between them: the same limit
     assert gaps[1] < 3e-5 and gaps[1] < gaps[0] / 4, gaps
+
+
+def _buckling_growth(n, dt, nonlocal_part=True, rate=400.0, T=0.006):
+    """A free fiber on the compressional axis of a uniaxial extension u = -rate (-x/2, -y/2, z - 1/2)
+    (elasto-viscous number zeta_perp rate L^4/A ~ 1000, well above the first buckling thresholds):
+    the growth rate of a small transverse perturbation."""
+    p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=n, nonlocal_part=nonlocal_part)
+    G = -rate * np.diag([-0.5, -0.5, 1.0])
+    rod = SBTFilament(p, base=End("free"), tip=End("free"), flow=LinearFlow(G, -G @ np.array([0.0, 0.0, 0.5])),
+                      twist=False)
+    s = rod.s
+    r0 = graph_state(p.rft_params(), 1e-5 * (np.cos(2 * np.pi * s) + 0.3 * np.cos(3 * np.pi * s)))
+    res = rod.solve(r0, None, T, dt, save_every=max(1, int(round(2e-4 / dt))))
+    amp = np.array([np.max(np.abs(r[0])) for r in res.r])
+    k = len(res.t) // 2
+    return float(np.polyfit(res.t[k:], np.log(amp[k:]), 1)[0]), float(res.length_drift.max())
+
+
+def test_a_fiber_buckles_in_a_compressional_flow_converged_in_n_and_dt():
+    g = {dt: _buckling_growth(16, dt) for dt in (2e-4, 1e-4, 5e-5)}
+    assert all(drift < 1e-9 for _, drift in g.values())
+    rates = [g[dt][0] for dt in (2e-4, 1e-4, 5e-5)]
+    assert rates[0] > 0
+    assert abs(rates[2] - rates[1]) < abs(rates[1] - rates[0]) / 3        # converging in dt
+    assert abs(rates[2] / rates[1] - 1) < 1e-2
+    assert abs(_buckling_growth(24, 1e-4)[0] / rates[1] - 1) < 1e-4      # converged in n
+    # the nonlocal interaction slows the buckling against the local theory
+    assert _buckling_growth(16, 1e-4, nonlocal_part=False)[0] > 1.02 * rates[1]

@@ -87,3 +87,15 @@ def test_reproduce_rows_compute_the_kernel_value(l, s):
     assert out["status"] == "new"
     expected = (l + 2) * (l - 1) * l * (l + 1) * (l * (l + 1) + s) / ((2 * l + 1) * (2 * l * l + 2 * l - 1))
     assert abs(out["computed"] - expected) < 1e-12 * expected
+
+
+def test_radial_collocation_reproduces_the_closed_form():
+    """Independent numerics: the derived radial equations collocated inside and outside; exact (to
+    round-off) once N exceeds the degree l + 2 of Lamb's polynomial solutions."""
+    from symgeom.codegen import load
+    from symgeom.problems.vesicle.stokes_numeric import relaxation_rate
+    K = load("vesicle")
+    for l, n in ((2, 8), (5, 12), (10, 16)):
+        exact = float(K.relaxation_rate(l=float(l), sigma_bar=10.0, eta_ratio=3.0).omega)
+        assert abs(relaxation_rate(l, 10.0, 3.0, n) - exact) < 1e-11 * exact
+    assert abs(relaxation_rate(10, 10.0, 3.0, 6) - float(K.relaxation_rate(l=10.0, sigma_bar=10.0, eta_ratio=3.0).omega)) > 1e-3

@@ -19,8 +19,15 @@ def _rows():
     return ROWS
 
 
+def _bench(quick):
+    from .bench import run
+    return run(quick)
+
+
 PROBLEM = Problem(id="vesicle", title="closed vesicles: sphere modes, relaxation spectrum, axisymmetric shapes",
                   reference="beyond the review (Sec. IV E cites vesicles); Milner & Safran, PRA 36, 4371 (1987); "
                             "Seifert, Berndl & Lipowsky, PRA 44, 1182 (1991)",
                   order=110, rows=_rows,
-                  kernels=(Kernel("vesicle", _kernel_spec, shipped=True),))
+                  kernels=(Kernel("vesicle", _kernel_spec, shipped=True),),
+                  benchmarks=(Benchmark("vesicle", _bench, "shape branches (200 values of v) against wall time and "
+                                        "energy error, solve_bvp baseline; omega_l against N"),))

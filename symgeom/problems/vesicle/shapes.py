@@ -395,7 +395,7 @@ def self_intersects(r, z) -> bool:
     if np.any(r[2:-2] < 0):
         return True
     n = len(r)
-    step = max(1, n // 400)
+    step = max(1, n // 600)
     rr, zz = r[::step], z[::step]
     if rr[-1] != r[-1]:
         rr, zz = np.append(rr, r[-1]), np.append(zz, z[-1])
@@ -458,7 +458,7 @@ def solve_shape(v, branch="prolate", guess=None, options: ShapeOptions = ShapeOp
     c0 = float(options.c0)
     n = int(options.nodes) if guess is None else max(int(options.nodes), len(guess.t))
     if guess is None and branch == "stomatocyte":
-        n = max(n, 129)               # the neck of the cup guess needs the points
+        n = max(n, 257)               # the neck of the cup guess needs the points (on 129 Newton finds the upper branch)
     if guess is None:
         t0, y0, prm = initial_guess(v, branch, options)
         prm = np.array([prm[0], 0.0, 0.0])
@@ -490,7 +490,9 @@ def solve_shape(v, branch="prolate", guess=None, options: ShapeOptions = ShapeOp
     energy = float(L * (w @ (Y[2] * Y[1] ** 2)) / 8)
     shape = VesicleShape(v=v, branch=branch, c0=c0, t=t, y=np.vstack([Y, z[None]]), length=L, sigma=sigma,
                          pressure=p, energy=energy, nodes=n)
-    if self_intersects(shape.r, z):
+    fine = np.linspace(0.0, 1.0, 601)             # the contour itself, not the chords between the points
+    rz = _resample(t, np.vstack([Y[2], z]), fine)
+    if self_intersects(rz[0], rz[1]):
         raise ShapeError(f"shape at v = {v:.6g} ({branch}): the contour self-intersects (the branch has "
                          "reached self-contact)")
     return shape

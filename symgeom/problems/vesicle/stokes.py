@@ -175,7 +175,7 @@ class SphereStokes:
         P = sum(a * v[2] * eta / self.R * x**(n_ - 1) for a, (n_, v) in zip(amps, sols))
         return f, g, P, amps
 
-    def _tractions(self, f, g, P, eta):
+    def tractions(self, f, g, P, eta):
         """(t_r / Y, t_theta / Y') at r = R of the flow (f Y, g Y', Pi Y)."""
         r = self.r
         tr = -P + 2 * eta * sp.diff(f, r)
@@ -195,8 +195,8 @@ class SphereStokes:
         vr = -omega * self.R                       # f(R) = R du/dt for u = e^{-omega t} Y (eps = 1)
         at = lambda e: sp.powsimp(sp.expand(e.subs(self.r, self.R)), force=True)
         eqs = [at(fi) - vr, at(fo) - vr, at(gi) - ratio * vr, at(go) - ratio * vr]
-        tri, tti = self._tractions(fi, gi, Pi_, self.eta_in)
-        tro, tto = self._tractions(fo, go, Po, self.eta_out)
+        tri, tti = self.tractions(fi, gi, Pi_, self.eta_in)
+        tro, tto = self.tractions(fo, go, Po, self.eta_out)
         n_s, t_s = self.tension_force_parts
         eqs.append(-self.kappa * k_l / self.R**3 + n_s * s1 + tro - tri)
         eqs.append(t_s * s1 + tto - tti)

@@ -226,7 +226,9 @@ def _check_filament(plan):
 
 
 def run_filament_fluctuations(plan, ctx) -> ModelOutput:
-    """Simulate Brownian filaments from straight, measure the tangent correlation, <R^2> and the bending modes."""
+    """Simulate Brownian filaments from an exact equilibrium draw of the discrete chain (the run tests that the
+    dynamics keep it: a straight start would need the chain's slow equilibration first), measure the tangent
+    correlation, <R^2> and the bending modes."""
     from .filament import (BrownianFilament, BrownianParams, continuum_mode_variance, discrete_end_to_end_sq,
                            discrete_mode_variance, end_to_end_sq, langevin, tangent_correlation)
     from .measure import fit_persistence_length
@@ -239,10 +241,9 @@ def run_filament_fluctuations(plan, ctx) -> ModelOutput:
     p = BrownianParams(A=A, zeta_perp=zp, zeta_par=zl, L=L, T=T, n=n)
     f = BrownianFilament(p)
     dt = number_option(plan, "dt", DEFAULT_STEP * f.fastest_time())
-    relax = max(f.relaxation_time(), 30 * f.segment_time())
-    t_end = number_option(plan, "t_end", 20 * relax)
+    t_end = number_option(plan, "t_end", DEFAULT_STEPS * dt)
     steps = max(int(round(t_end / dt)), 10)
-    burn = max(steps // 5, 1)
+    burn = 0                                                 # the run starts from an exact equilibrium draw
     every = max(1, steps // 400)
     with ctx.bar(1, "Brownian filaments") as bar:
         res = f.run(batch=batch, steps=steps, dt=dt, seed=seed, every=every, burn=burn)
@@ -280,6 +281,8 @@ def run_filament_fluctuations(plan, ctx) -> ModelOutput:
 
 DEFAULT_STEP = 0.05
 """Default time step of a filament scene, in units of the chain's fastest relaxation time."""
+DEFAULT_STEPS = 1000
+"""Default number of steps of a filament scene (question.t_end overrides)."""
 
 
 def _correlation_figure(arrays, lp):

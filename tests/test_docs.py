@@ -364,3 +364,18 @@ def test_docs_build_without_the_docs_extra(monkeypatch, tmp_path, capsys):
     assert "docs extra (missing: mkdocs)" in capsys.readouterr().err
     assert main(["docs", "build", "--root", str(tmp_path)]) == 2
     assert "no mkdocs.yml" in capsys.readouterr().err
+
+
+def test_docstring_problems_are_found_without_building(tmp_path):
+    pytest.importorskip("griffe")
+    pkg = tmp_path / "fakepkg_docs"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text('"""Package."""\n', encoding="utf-8")
+    (pkg / "mod.py").write_text(
+        'def f(a):\n    """Sum.\n\n    Parameters\n    ----------\n    a : int\n    b : int\n        Gone.\n    """\n\n'
+        'def g():\n    """See :func:`symgeom.nosuch` and :func:`f`."""\n', encoding="utf-8")
+    problems = docstrings.docstring_problems(tmp_path, "fakepkg_docs")
+    assert any("mod.py" in p and "Parameter 'b' does not appear" in p for p in problems), problems
+    assert any("reference to symgeom.nosuch, which does not exist" in p for p in problems), problems
+    assert len(problems) == 2
+    assert docstrings.docstring_problems(ROOT, "symgeom.doctools") == []

@@ -10,8 +10,9 @@
   CONTRIBUTING.md, CHANGELOG.md, derivations/README.md and the Markdown cells of the notebooks
   derivations/NN_*.py resolves, every quoted ``symgeom ...`` command parses with the real parser
   and names only identities, charts, scenes, ... that exist, every quoted repository path exists,
-  and every docs/*.md page is in the map of docs/index.md, from which the site's navigation is
-  built (exit 1 listing the problems).
+  every docs/*.md page is in the map of docs/index.md, from which the site's navigation is built,
+  and every docstring reads as the strict site build needs (griffe's numpy parser accepts it and
+  its references to symgeom objects exist; needs the docs extra) (exit 1 listing the problems).
 
 Paths are relative to the current directory (run from the repository root).
 """
@@ -119,10 +120,14 @@ def main(args) -> int:
             print("figures: " + ", ".join(str(p) for p in paths))
             return 0
         if what == "check":
-            from . import links, site
+            from . import docstrings, links, site
             files = links.markdown_files(args.root)
             problems = (links.check_links(files) + links.check_commands(files)
                         + links.check_paths(files, args.root) + site.unlisted_guides(args.root))
+            try:
+                problems += docstrings.docstring_problems(args.root)
+            except DocsError as e:
+                print(f"symgeom docs check: docstrings not checked ({e})", file=sys.stderr)
             for pr in problems:
                 print(pr)
             print(f"symgeom docs check: {len(files)} files, {len(problems)} problem(s)")

@@ -42,7 +42,7 @@ from __future__ import annotations
 import re
 from typing import Callable
 
-__all__ = ["rst_to_markdown"]          # and RstDocstrings, made when griffe asks for it
+__all__ = ["rst_to_markdown", "docstring_problems"]    # and RstDocstrings, made when griffe asks for it
 
 _ROLE = re.compile(r":(?:py:)?(func|class|mod|meth|attr|data|obj|exc|const):`([^`]+)`")
 _MATH_ROLE = re.compile(r":math:`([^`]+)`")
@@ -173,7 +173,7 @@ def rst_to_markdown(text: str, resolve: Callable[[str], str | None] | None = Non
     return "\n".join(_fence_doctests(out))
 
 
-def _resolver(obj) -> Callable[[str], str | None]:
+def _resolver(obj, broken: list | None = None) -> Callable[[str], str | None]:
     """Resolve a cross-reference target as Sphinx does: as written, then relative to the object's
     class, module and package.  A symgeom object the reference renders (public, through public
     parents; an imported name by its definition) is linked; one that exists but is not rendered
@@ -212,9 +212,20 @@ def _resolver(obj) -> Callable[[str], str | None]:
             member = find(f"{scope}.{target}" if scope else target)
             if member is not None:
                 return member.path if rendered(member) else None
-        return target if target.startswith("symgeom.") else None
+        if target.startswith("symgeom."):
+            if broken is not None:
+                broken.append(f"{_where(obj)}: reference to {target}, which does not exist")
+            return target
+        return None
 
     return resolve
+
+
+def _where(obj) -> str:
+    try:
+        return f"{obj.relative_filepath}:{obj.lineno or 1}"
+    except Exception:                             # noqa: BLE001 - griffe raises its own for builtins
+        return obj.path
 
 
 def _constructor_signature(cls, griffe) -> None:
@@ -235,7 +246,18 @@ def _extension_class():
     import griffe
 
     class RstDocstrings(griffe.Extension):
-        """Rewrite each docstring's reStructuredText constructs as Markdown (:func:`rst_to_markdown`)."""
+        """Rewrite each docstring's reStructuredText constructs as Markdown (:func:`rst_to_markdown`).
+
+        Parameters
+        ----------
+        broken : list, optional
+            Where references to symgeom objects that do not exist are recorded (the site build
+            reports them through mkdocs-autorefs; :func:`docstring_problems` without building).
+        """
+
+        def __init__(self, broken: list | None = None):
+            super().__init__()
+            self.broken = broken
 
         def on_package(self, *, pkg, **kwargs):                  # the whole tree exists now
             seen = set()
@@ -246,12 +268,70 @@ def _extension_class():
                     continue
                 seen.add(id(obj))
                 if obj.docstring is not None:
-                    obj.docstring.value = rst_to_markdown(obj.docstring.value, _resolver(obj))
+                    obj.docstring.value = rst_to_markdown(obj.docstring.value, _resolver(obj, self.broken))
                 if obj.is_class:
                     _constructor_signature(obj, griffe)
                 stack.extend(m for m in obj.members.values() if not getattr(m, "is_alias", False))
 
     return RstDocstrings
+
+
+def docstring_problems(root, package: str = "symgeom") -> list[str]:
+    """What the strict site build would reject in the docstrings, found without building it: the
+    warnings of griffe's numpy parser on every docstring of a public object (a parameter the
+    signature does not have, a section it cannot read) and references to symgeom objects that do
+    not exist.  ``symgeom docs check`` runs it (needs griffe, from the docs extra).
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The directory that holds the package.
+    package : str, optional
+
+    Returns
+    -------
+    list of str
+        ``file:line: message``, sorted; [] when the build would accept every docstring.
+
+    Raises
+    ------
+    symgeom.doctools.DocsError
+        griffe is not installed.
+    """
+    import logging
+
+    from . import DocsError
+    try:
+        import griffe
+    except ImportError:
+        raise DocsError("checking the docstrings needs griffe: pip install -e '.[docs]'") from None
+    found: list[str] = []
+
+    class _Collect(logging.Handler):
+        def emit(self, record):
+            if record.levelno >= logging.WARNING:
+                found.append(record.getMessage())
+
+    log = logging.getLogger("griffe")
+    handler = _Collect()
+    log.addHandler(handler)
+    try:
+        ext = __getattr__("RstDocstrings")(broken=found)
+        pkg = griffe.load(package, search_paths=[str(root)], extensions=griffe.load_extensions(ext),
+                          docstring_parser="numpy", try_relative_path=False)
+        stack, seen = [pkg], set()
+        while stack:
+            obj = stack.pop()
+            if id(obj) in seen or getattr(obj, "is_alias", False):
+                continue
+            seen.add(id(obj))
+            if obj.docstring is not None:
+                obj.docstring.parse("numpy")
+            stack.extend(m for name, m in obj.members.items()
+                         if not getattr(m, "is_alias", False) and (not name.startswith("_") or name == "__init__"))
+    finally:
+        log.removeHandler(handler)
+    return sorted(set(found))
 
 
 def __getattr__(name):

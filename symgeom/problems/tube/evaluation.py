@@ -126,6 +126,17 @@ def dynamical_factor(qa):
     The generated module holds the derived scaled factors N_I, N_K, Den and the three branches
     described above, with the series coefficients of this module.
 
+    Parameters
+    ----------
+    qa : float or array_like
+        Dimensionless wavenumber q a > 0.
+
+    Returns
+    -------
+    numpy.ndarray or float
+
+    Examples
+    --------
     >>> abs(float(dynamical_factor(1e-8) / 1.25e-17) - 1) < 1e-12
     True
     """
@@ -137,6 +148,19 @@ def elastic_factor(qa, pbar):
     :class:`symgeom.problems.tube.linear.TubeLinearization`, its pbar coefficient factored: no
     cancellation near qa = 1).
 
+    Parameters
+    ----------
+    qa : float or array_like
+        Dimensionless wavenumber q a.
+    pbar : float or array_like
+        Dimensionless tension gamma a^2/kappa.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Examples
+    --------
     >>> float(elastic_factor(0.5, 3.0))
     -1.1875
     """
@@ -149,6 +173,21 @@ def growth_rate(qa, pbar, lsd_over_a):
     The generated branched function of ``generated/tube.py``: the derived growth rate with E(q) and the
     dynamical factor Lambda/a (:func:`dynamical_factor`); ValueError unless lsd_over_a > 0.
 
+    Parameters
+    ----------
+    qa : float or array_like
+        Dimensionless wavenumber q a > 0.
+    pbar : float or array_like
+        Dimensionless tension gamma a^2/kappa.
+    lsd_over_a : float
+        Saffman-Delbrueck length over radius, mu/(eta a) (``numpy.inf``: no solvent).
+
+    Returns
+    -------
+    numpy.ndarray or float
+
+    Examples
+    --------
     >>> float(growth_rate(0.5, 3.0, np.inf))
     0.59375
     """

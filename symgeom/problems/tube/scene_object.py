@@ -97,12 +97,50 @@ def analyse_tube(c: PlanContext) -> str:
 def laplace_tension(p, a, kappa, c0=0):
     """The tension of the straight tube's base balance, gamma = p a + kappa/(2 a^2) - kappa c0^2/2 (eq. gispk
     with its dimensions restored, and the spontaneous curvature c0; the derived ``tension_base`` of
-    :mod:`symgeom.problems.tube.spontaneous`, checked in the tests).  Works on numbers and on SymPy symbols."""
+    :mod:`symgeom.problems.tube.spontaneous`, checked in the tests).  Works on numbers and on SymPy symbols.
+
+    Parameters
+    ----------
+    p : float or sympy expression
+        Pressure inside minus outside.
+    a : float or sympy expression
+        Tube radius.
+    kappa : float or sympy expression
+        Bending modulus.
+    c0 : float or sympy expression, optional
+        Spontaneous curvature.
+
+    Returns
+    -------
+    float or sympy expression
+
+    Examples
+    --------
+    >>> laplace_tension(0.0, 1.0, 2.0)
+    1.0
+    """
     return p * a + kappa / (2 * a**2) - kappa * c0**2 / 2
 
 
 def laplace_pressure(gamma, a, kappa, c0=0):
-    """The inverse of :func:`laplace_tension`: p = (gamma - kappa/(2 a^2) + kappa c0^2/2)/a."""
+    """The inverse of :func:`laplace_tension`: p = (gamma - kappa/(2 a^2) + kappa c0^2/2)/a.
+
+    Parameters
+    ----------
+    gamma, a, kappa : float or sympy expression
+        Tension, radius, bending modulus.
+    c0 : float or sympy expression, optional
+        Spontaneous curvature.
+
+    Returns
+    -------
+    float or sympy expression
+
+    Examples
+    --------
+    >>> laplace_pressure(laplace_tension(0.3, 1.5, 2.0, 0.1), 1.5, 2.0, 0.1)
+    0.3
+    """
     return (gamma - kappa / (2 * a**2) + kappa * c0**2 / 2) / a
 
 

@@ -183,3 +183,28 @@ def test_a_fiber_buckles_in_a_compressional_flow_converged_in_n_and_dt():
     assert abs(_buckling_growth(24, 1e-4)[0] / rates[1] - 1) < 1e-4      # converged in n
     # the nonlocal interaction slows the buckling against the local theory
     assert _buckling_growth(16, 1e-4, nonlocal_part=False)[0] > 1.02 * rates[1]
+
+
+@pytest.mark.parametrize("ends", [("hinged", "free"), ("free", "free"), ("driven", "free")])
+def test_the_other_ends_follow_the_rft_filament_without_the_nonlocal_part(ends):
+    """Hinged, free and a driven (prescribed, moving) clamped base as in the RFT solver."""
+    p = SBTParams(A=1.0, mu=1.0, radius=0.01, n=16, nonlocal_part=False)
+    kinds = tuple("clamped" if e == "driven" else e for e in ends)
+    s = SBTFilament(p, base=End("free"), tip=End("free")).s
+    h, _ = linear_beam_mode(kinds, s, 1.0) if kinds != ("free", "free") else linear_beam_mode(kinds, s, 1.0, 1)
+    r0 = graph_state(p.rft_params(), (0.0 if ends[0] == "driven" else 0.05) * h)
+    if ends[0] == "driven":
+        w, amp = 40.0, 0.02
+        base = End("clamped", position=(0.0, 0.0, 0.0), direction=(0.0, 0.0, 1.0),
+                   motion=lambda t: (amp * math.sin(w * t), 0.0, 0.0), velocity=lambda t: (amp * w * math.cos(w * t), 0.0, 0.0))
+    else:
+        base = End(ends[0])
+    gaps = []
+    for dt in (1e-3, 5e-4):
+        a = SBTFilament(p, base=base, tip=End(ends[1])).solve(r0, None, 0.03, dt)
+        b = Filament(p.rft_params(), base=base, tip=End(ends[1]), twist=False).solve(r0, None, 0.03, dt)
+        gaps.append(float(np.max(np.abs(a.r[1:] - b.r[1:]))))
+        if ends[0] == "driven":
+            assert abs(a.r[-1, 0, 0] - amp * math.sin(w * 0.03)) < 1e-12          # the base follows the motion
+    # the two explicit tensions differ: the runs converge to each other at second order in dt
+    assert gaps[1] < 2e-5 and gaps[1] < gaps[0] / 3, gaps

@@ -66,9 +66,35 @@ def _run_fit(args) -> int:
     return 0
 
 
+def _vesicle_arguments(parser):
+    parser.add_argument("contours", metavar="CONTOURS.npz", help="equatorial contours: r (frames x angles, m), "
+                        "dt (s), T (K)")
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    parser.add_argument("--qmax", type=int, default=12, metavar="Q", help="highest contour mode used (default 12)")
+
+
+def _run_vesicle(args) -> int:
+    from .errors import SymgeomError
+    from .problems.vesicle.flicker import fit_contours, load_contours
+    try:
+        fit = fit_contours(load_contours(args.contours), q_max=args.qmax)
+    except SymgeomError as e:
+        print(f"symgeom flicker vesicle: {e}", file=sys.stderr)
+        return 1
+    d = fit.to_dict()
+    print(json.dumps(d, indent=1) if args.json else
+          f"kappa = {d['kappa']:.4g} +- {d['kappa_error']:.2g} J ({d['kappa_kT']:.4g} +- {d['kappa_kT_error']:.2g} k_BT)\n"
+          f"sigma_bar = {d['sigma_bar']:.4g} +- {d['sigma_bar_error']:.2g}; R = {d['radius']:.4g} m; modes q = "
+          f"{d['q_used'][0]}..{d['q_used'][-1]}; chi^2/dof = {d['chi2_dof']:.3g}; {d['frames']} frames"
+          + "".join(f"\n{r}" for r in d["reasons"]))
+    return 0
+
+
 #: action -> (add_arguments(parser), run(args) -> exit status, one-line help)
 ACTIONS = {
     "fit": (_fit_arguments, _run_fit, "fit kappa and gamma to a movie of a flat periodic membrane (MOVIE.npz)"),
+    "vesicle": (_vesicle_arguments, _run_vesicle, "fit kappa and sigma_bar to equatorial contours of a "
+                "quasi-spherical vesicle (CONTOURS.npz; symgeom.problems.vesicle.flicker)"),
 }
 
 

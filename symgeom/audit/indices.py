@@ -34,7 +34,7 @@ from dataclasses import dataclass
 from .latex import Formula, Node, Sym
 from .notation import FIELDS, index_kind
 
-__all__ = ["IndexReport", "hygiene", "script_slots", "factor_indices"]
+__all__ = ["IndexReport", "hygiene", "script_slots", "factor_indices", "occurrences"]
 
 
 @dataclass(frozen=True)
@@ -238,17 +238,20 @@ def _term_free(node: Node, section: str, problems: list, where: str):
     if node.kind in ("dot", "cross"):
         occ = []
         for c in node.children:
-            occ.extend(_occurrences(c, section, problems, where))
+            occ.extend(occurrences(c, section, problems, where))
     else:
-        occ = _occurrences(node, section, problems, where)
+        occ = occurrences(node, section, problems, where)
     return _contract(occ, problems, where)
 
 
-def _occurrences(node: Node, section, problems, where):
+def occurrences(node: Node, section, problems=(), where="term"):
+    """Index occurrences ``[(name, position, kind)]`` of one term (products, dot and cross chains; a sum
+    inside contributes its free indices); rule violations are appended to ``problems``."""
+    problems = problems if isinstance(problems, list) else []
     if node.kind in ("dot", "cross"):
         out = []
         for c in node.children:
-            out.extend(_occurrences(c, section, problems, where))
+            out.extend(occurrences(c, section, problems, where))
         return out
     if node.kind == "product":
         return _product_occurrences(list(node.children), section)

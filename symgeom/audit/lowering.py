@@ -38,8 +38,8 @@ import sympy as sp
 
 from ..ledger_forms import namespace
 from .forms import AuditError
-from .indices import _occurrences, script_slots
-from .latex import Formula, Node, Sym
+from .indices import occurrences, script_slots
+from .latex import Formula, Node
 from .notation import FIELDS, index_kind, scalar_name
 
 __all__ = ["LoweringError", "lower", "PLACEHOLDERS"]
@@ -150,7 +150,7 @@ class _Lowerer:
     def _dummies(self, node, env):
         if self.language != "chart":
             return []
-        occ = _occurrences(node, self.section, [], "term")
+        occ = occurrences(node, self.section, [], "term")
         names = [n for n, _, _ in occ if n not in env]
         seen = []
         for n in names:
@@ -203,8 +203,7 @@ class _Lowerer:
                 continue
             if isinstance(v, _Operator):
                 if k < len(items):
-                    arg, k = self._operand(items, k, env)
-                    v = self._apply_operator(v, arg, env)
+                    raise LoweringError("an operator expression applied to a computed value")
                 else:
                     if value != 1:
                         raise LoweringError("an operator without an operand")
@@ -271,7 +270,7 @@ class _Lowerer:
 
     def _matrix_function(self, name, node, env):
         """det or tr of a rank-2 component expression (its two free indices: rows, columns)."""
-        occ = _occurrences(node, self.section, [], "det")
+        occ = occurrences(node, self.section, [], "det")
         free = []
         for n, _, _ in occ:
             if n not in env and [m for m, _, _ in occ].count(n) == 1 and n not in free:
@@ -387,7 +386,7 @@ class _Lowerer:
             val = env[name]
         if base.kind == "nabla" and isinstance(arg, sp.Symbol) and arg.name in self.tensors:
             return self._covariant(self.tensors[arg.name], val)
-        if base.kind == "nabla" and _occurrences(arg_node, self.section, [], "nabla"):
+        if base.kind == "nabla" and occurrences(arg_node, self.section, [], "nabla"):
             raise LoweringError("the covariant derivative of a product with indices")
         return sp.Function(f"D{val}")(arg)
 
@@ -399,9 +398,6 @@ class _Lowerer:
         v = self._placeholder(key, (val,) + vals)
         self.tensors[v.name] = ("D" + name, "d" + pos, (val,) + vals)
         return v
-
-    def _apply_operator(self, op, arg_value, env):
-        raise LoweringError("an operator expression applied to a computed value")
 
     # ------------------------------------------------------------------ factors
     def factor(self, node, env):
@@ -538,7 +534,7 @@ class _Lowerer:
             if lead_d.kind == "delta":
                 return sp.Function("funcderiv")(inner if inner is not None else sp.S(1), var)
             if inner is None:
-                return _DerivOp(var)
+                raise LoweringError("a derivative operator d/dx without an operand")
             if isinstance(var, sp.Symbol):
                 return sp.Derivative(inner, var, evaluate=False)
             return inner / var
@@ -649,11 +645,6 @@ class _Lowerer:
         return v
 
 
-class _DerivOp:
-    def __init__(self, var):
-        self.var = var
-
-
 def _lead(node):
     items = _group_items(node)
     if not items:
@@ -693,8 +684,9 @@ def _apply_op_chain(lw, chain, operand_node, env):
 
 
 def _has_pm(formula: Formula) -> bool:
-    return any(n.kind in ("add", "signed") and n.value in ("pm", "mp") for m in formula.members for n in m.walk()) or \
-        any(n.kind == "add" and n.value in ("pm", "mp") for m in formula.members for n in m.walk())
+    return any(n.kind in ("add", "signed", "sup") and (n.value in ("pm", "mp") or (
+        n.kind == "sup" and n.children[0].kind == "add" and n.children[0].value in ("pm", "mp")))
+        for m in formula.members for n in m.walk())
 
 
 def lower(formula: Formula, language: str = "scalar", section: str = "", rename=None):
@@ -707,9 +699,7 @@ def lower(formula: Formula, language: str = "scalar", section: str = "", rename=
     LoweringError
         What the language has no name for.
     """
-    branches = (0, 1) if _has_pm(formula) or any(
-        n.kind == "sup" and n.children[0].kind == "add" and n.children[0].value in ("pm", "mp")
-        for m in formula.members for n in m.walk()) else (0,)
+    branches = (0, 1) if _has_pm(formula) else (0,)
     out = []
     if language == "chart":
         free, rep = _free_names(formula, section)
@@ -723,31 +713,9 @@ def lower(formula: Formula, language: str = "scalar", section: str = "", rename=
         for env in assignments:
             chain = []
             for m in formula.members:
-                v = _with_operator_groups(lw, m, env)
-                chain.append(v)
+                chain.append(lw.expr(m, env))
             out.append(chain)
     return out
-
-
-def _with_operator_groups(lw, member, env):
-    """Lower a member; a product whose first factor is a group of operators applies them to the rest."""
-    return _OperatorAware(lw).expr(member, env)
-
-
-class _OperatorAware:
-    """Wraps a lowerer so that ``(\\nabla_1\\nabla_2 - \\nabla_2\\nabla_1) W^1`` distributes the operator."""
-
-    def __init__(self, lw):
-        self.lw = lw
-        lw._apply_operator = self.apply_operator  # noqa: SLF001
-        self._pending = None
-
-    def expr(self, node, env):
-        self.env = env
-        return self.lw.expr(node, env)
-
-    def apply_operator(self, op, arg_value, env):
-        raise LoweringError("an operator expression applied to a computed value")
 
 
 def _patch_operand():
@@ -789,5 +757,3 @@ def canonical(expr):
                 reps[f] = sp.Function("dot")(b, a)
     return expr.xreplace(reps) if reps else expr
 
-
-_NAME_FIX = re.compile(r"^(.*)$")

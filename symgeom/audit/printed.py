@@ -316,6 +316,8 @@ def check_forms(curation, hand, pr: Printed):
                                   if curation.check == "registry" else "")
     if pr.chains is None:
         return None, "not-lowered", pr.lower_reason
+    if not any(len(c) > 1 for c in pr.chains):
+        return None, "not-lowered", "the printed formula is not a relation (its left side is in the words)"
     if curation.check == "dimensions":
         return consecutive(pr.chains), "printed", "the dimension check runs on the printed relation"
     pairs, differs = match_forms(hand, pr.chains)

@@ -139,31 +139,38 @@ def membrane_relaxation_check(*, n=16, frames=4000, seed=18, params=None, window
 def fit_persistence_length(correlation, b):
     """l_p from the frame series of the tangent correlation at separations k b (frames, n).
 
-    A weighted least-squares fit of -ln <t_i . t_{i+k}> = k b/l_p through the origin over the
-    separations whose correlation exceeds 0.05 and whose blocking error converged, weights from
-    the blocking errors (delta ln C = delta C/C).
+    Each frame's -ln C(k) is fitted with k b/l_p through the origin (least squares over the separations
+    whose mean correlation exceeds 0.1); the error of the mean 1/l_p over the frames comes from
+    blocking, so it accounts for the correlation of consecutive frames.
 
     Returns
     -------
     tuple of float
-        ``(l_p, error, separations used)``.
+        ``(l_p, error, separations used)``; nan when no separation qualifies.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> frames = np.tile(np.exp(-0.5 * np.arange(6)), (20, 1))      # C(k) = exp(-k b/l_p), b/l_p = 0.5
+    >>> lp, err, used = fit_persistence_length(frames, 1.0)
+    >>> round(lp, 12), used
+    (2.0, 5)
     """
-    corr = np.asarray(correlation)
-    mean, err, conv, _ = blocking_errors(corr[:, 1:])
+    corr = np.asarray(correlation, dtype=float)
     k = np.arange(1, corr.shape[1])
-    use = (mean > 0.05) & conv & (err > 0)
+    use = corr[:, 1:].mean(axis=0) > 0.1
     if not use.any():
         return float("nan"), float("nan"), 0
-    x, y, s = k[use] * b, -np.log(mean[use]), err[use] / mean[use]
-    w = 1 / s**2
-    inv = float(np.sum(w * x * y) / np.sum(w * x * x))          # 1/l_p
-    inv_err = float(1 / np.sqrt(np.sum(w * x * x)))
-    return 1 / inv, inv_err / inv**2, int(use.sum())
+    x = k[use] * b
+    y = -np.log(np.clip(corr[:, 1:][:, use], 1e-3, None))
+    inverse = (y @ x) / (x @ x)                                     # 1/l_p per frame
+    est = blocking_error(inverse)
+    return 1 / est.mean, est.error / est.mean**2, int(use.sum())
 
 
-def filament_persistence_check(*, L_over_lp=10.0, n=8, batch=24, steps=160, burn=60, dt_fast=0.5, seed=18,
+def filament_persistence_check(*, L_over_lp=10.0, n=8, batch=24, steps=120, burn=0, dt_fast=0.05, seed=18,
                                every=2, params=None):
-    """Fitted l_p of a Brownian filament (from a straight start, after ``burn`` steps) against A/(k_B T).
+    """Fitted l_p of Brownian filaments (from an exact equilibrium draw, after ``burn`` steps) against A/(k_B T).
 
     ``dt_fast`` is the step in units of the fastest relaxation time of the chain,
     zeta_perp b^3/(12 k_BT (1 + K)) (:meth:`BrownianFilament.fastest_time`).

@@ -5,7 +5,9 @@ movie, and consecutive frames are correlated.  The standard error of such a mean
 **blocking** (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)): the series is averaged over
 pairs repeatedly, and the naive error of the blocked series grows until the blocks are longer
 than the correlation time, where it levels off.  The level is chosen automatically by the test of
-M. Jonsson, Phys. Rev. E 98, 043304 (2018): the smallest level j whose statistic
+M. Jonsson, Phys. Rev. E 98, 043304 (2018) (and the error is never below that of an autoregressive
+series with the measured lag-one autocorrelation, which still sees the correlation of a series too
+short for many blocking levels): the smallest level j whose statistic
 M_j = sum_{k >= j} n_k ((n_k - 1) s_k^2/n_k^2 + g_k)^2 / s_k^4 (s_k^2 the variance, g_k the
 lag-one autocovariance of level k) is below the 99% quantile of chi^2 with (levels - j) degrees of
 freedom.  A series too short for the test to find such a level with at least
@@ -141,6 +143,12 @@ def _blocking(x):
     cols = np.arange(m)
     blocks = np.array(sizes)[level]
     error = np.sqrt(s2[level, cols] / np.maximum(blocks - 1, 1))
+    # a floor from the lag-one autocorrelation rho (the error of an autoregressive series,
+    # var (1 + rho)/((1 - rho) n)): a series short against its correlation time has too few levels for
+    # blocking to see the correlation, and its blocked error comes out too small
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.clip(np.where(s2[0] > 0, g[0] / s2[0], 0.0), 0.0, 0.999)
+    error = np.maximum(error, np.sqrt(var0 / n * (1 + rho) / (1 - rho)))
     constant = var0 == 0
     error = np.where(constant, 0.0, error)
     converged = (found & (blocks >= MIN_BLOCKS)) | constant

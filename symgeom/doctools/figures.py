@@ -12,7 +12,7 @@ rewritten only when its bytes change.
 Examples
 --------
 >>> sorted(figure_names())
-['buckling', 'circlehelix', 'pearling', 'twirling_eigenfunction']
+['buckling', 'circlehelix', 'pearling', 'twirling_eigenfunction', 'vesicle_energy', 'vesicle_shapes']
 """
 
 from __future__ import annotations

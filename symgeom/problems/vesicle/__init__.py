@@ -19,6 +19,11 @@ def _rows():
     return ROWS
 
 
+def _figures():
+    from .figures import FIGURES
+    return FIGURES
+
+
 def _bench(quick):
     from .bench import run
     return run(quick)
@@ -27,7 +32,7 @@ def _bench(quick):
 PROBLEM = Problem(id="vesicle", title="closed vesicles: sphere modes, relaxation spectrum, axisymmetric shapes",
                   reference="beyond the review (Sec. IV E cites vesicles); Milner & Safran, PRA 36, 4371 (1987); "
                             "Seifert, Berndl & Lipowsky, PRA 44, 1182 (1991)",
-                  order=110, rows=_rows,
+                  order=110, rows=_rows, figures=_figures,
                   kernels=(Kernel("vesicle", _kernel_spec, shipped=True),),
                   benchmarks=(Benchmark("vesicle", _bench, "shape branches (200 values of v) against wall time and "
                                         "energy error, solve_bvp baseline; omega_l against N"),))

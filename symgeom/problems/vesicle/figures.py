@@ -1,0 +1,93 @@
+"""Figures of the vesicle: E(v)/(8 pi kappa) of the three c0 = 0 branches with the transitions, and
+the shapes along them (symgeom's own continuation of the derived shape equation).
+
+Examples
+--------
+>>> d = branch_data(points=6)
+>>> sorted(d["branches"])
+['oblate', 'prolate', 'stomatocyte']
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from ...registry import Figure
+
+__all__ = ["branch_data", "draw_energy", "draw_shapes", "FIGURES"]
+
+_RANGES = {"prolate": (0.99, 0.55), "oblate": (0.99, 0.52), "stomatocyte": (0.62, 0.45)}
+
+
+@lru_cache(maxsize=2)
+def branch_data(points: int = 24) -> dict:
+    """The three branches (``points`` values of v each; the stomatocyte's a sixth as many, at tol 1e-6)
+    and the two energy crossings: ``{'branches': {name: BranchResult}, 'crossings': [Crossing]}``."""
+    from .shapes import ShapeOptions, continue_branch, solve_shape
+    from .transitions import TRANSITION_BRACKETS, energy_crossing
+    out = {}
+    for name, (hi, lo) in _RANGES.items():
+        if name == "stomatocyte":
+            so = ShapeOptions(tol=1e-6)
+            vs = np.linspace(0.6, lo, max(points // 6, 3))
+            first = solve_shape(vs[0], name, options=so)
+            res = continue_branch(vs[1:], name, so, start=first)
+            res = type(res)(name, (first,) + res.shapes, res.stopped)
+        else:
+            res = continue_branch(np.linspace(hi, lo, points), name)
+        out[name] = res
+    crossings = [energy_crossing(a, b, br, ShapeOptions(tol=1e-5), xtol=1e-6) for (a, b), br in TRANSITION_BRACKETS.items()]
+    return {"branches": out, "crossings": crossings}
+
+
+_COLORS = {"prolate": "C0", "oblate": "C1", "stomatocyte": "C2"}
+
+
+def draw_energy(figure_class):
+    """E/(8 pi kappa) against v for the prolate, oblate and stomatocyte branches at c0 = 0."""
+    d = branch_data()
+    fig = figure_class(figsize=(6.0, 4.2))
+    ax = fig.add_subplot(1, 1, 1)
+    for name, res in d["branches"].items():
+        ax.plot(res.v, res.energy, color=_COLORS[name], label=name)
+    for c in d["crossings"]:
+        ax.axvline(c.v, color="0.6", lw=0.8, ls="--")
+        ax.annotate(f"v = {c.v:.4f}", (c.v, c.energy), textcoords="offset points", xytext=(4, -14), fontsize=8)
+    ax.plot([1.0], [1.0], "ko", ms=4)
+    ax.annotate("sphere: E = 8 pi kappa", (1.0, 1.0), textcoords="offset points", xytext=(-120, 4), fontsize=8)
+    ax.set_xlabel("reduced volume v")
+    ax.set_ylabel("E / (8 pi kappa)")
+    ax.set_title("Vesicle shape branches, c0 = 0 (derived shape equation)")
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def draw_shapes(figure_class):
+    """Contours of the three branches at a few reduced volumes (axis of symmetry vertical)."""
+    d = branch_data()
+    fig = figure_class(figsize=(8.0, 6.0))
+    names = list(d["branches"])
+    for i, name in enumerate(names):
+        shapes = d["branches"][name].shapes
+        picks = [shapes[k] for k in np.linspace(0, len(shapes) - 1, 4).astype(int)]
+        for j, s in enumerate(picks):
+            ax = fig.add_subplot(len(names), 4, 4 * i + j + 1)
+            ax.plot(s.r, s.z, color=_COLORS[name])
+            ax.plot(-s.r, s.z, color=_COLORS[name])
+            ax.set_aspect("equal")
+            ext = 1.05 * max(float(np.max(np.abs(s.z))), float(np.max(s.r)))
+            ax.set_xlim(-ext, ext)
+            ax.set_ylim(-ext, ext)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"{name}, v = {s.v:.3f}", fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+FIGURES = (Figure("vesicle_energy", draw_energy, "bending energy E/(8 pi kappa) of the prolate, oblate and "
+                  "stomatocyte branches against v at c0 = 0, with the two transitions"),
+           Figure("vesicle_shapes", draw_shapes, "contours of the three branches at four reduced volumes each"))

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from symgeom.errors import SymgeomError
-from symgeom.problems.thermal.filament import (K_B, BrownianFilament, BrownianParams, FixmanMidpointIntegrator,
+from symgeom.problems.thermal.filament import (K_B, BrownianFilament, BrownianParams, BrownianStepIntegrator,
                                               continuum_mode_variance, discrete_end_to_end_sq, discrete_mode_variance,
                                               end_to_end_sq, langevin, matched_coupling, rft_brownian_forces,
                                               rft_resistance)
@@ -104,7 +104,7 @@ def _one_step_bond_change(drift, dt_over_segment, batch, seed=5, n=4, K=2.0):
     f = BrownianFilament(_unit_params(n, K))
     rng = np.random.default_rng(seed)
     X0, t = f.equilibrium_sample(batch, rng)
-    run = FixmanMidpointIntegrator(f, (X0, t), rng=rng, drift=drift, dt=dt_over_segment * f.segment_time() / f.unit_time)
+    run = BrownianStepIntegrator(f, (X0, t), rng=rng, drift=drift, dt=dt_over_segment * f.segment_time() / f.unit_time)
     _, t1 = run.step()
     change = (np.mean(np.sum(t1[:, 1:] * t1[:, :-1], -1), 1) - np.mean(np.sum(t[:, 1:] * t[:, :-1], -1), 1))
     return change.mean() / dt_over_segment, change.std() / np.sqrt(batch) / dt_over_segment, f
@@ -141,7 +141,7 @@ def test_reduced_units_and_seeds():
     assert np.array_equal(ra.correlation, again.correlation)
     assert np.allclose(np.linalg.norm(ra.final[1], axis=-1), 1, atol=1e-12)       # inextensible
     with pytest.raises(SymgeomError, match="drift"):
-        FixmanMidpointIntegrator(fa, fa.straight(1), rng=np.random.default_rng(0), drift="ito", dt=1.0)
+        BrownianStepIntegrator(fa, fa.straight(1), rng=np.random.default_rng(0), drift="ito", dt=1.0)
     with pytest.raises(SymgeomError, match="start"):
         fa.run(batch=1, steps=1, dt=1e-9, seed=0, start="hot")
     with pytest.raises(SymgeomError, match="coupling"):

@@ -15,12 +15,11 @@ dissipation of the polygon: each segment's midpoint velocity U_i = V_0 + b sum_{
 rotation against zeta_perp b^3/12 (1 - t t) (the RFT drag integrated along the segment).  The spin
 Omega_i . t_i moves nothing (there is no twist energy); it gets the same friction zeta_perp b^3/12,
 which makes Xi symmetric positive definite and leaves the motion of the configuration unchanged
-(Xi splits into the spin and the rest).  The value matters for the time step only: Fixman's
-midpoint below turns a spin force into a spurious rotation at the midpoint, and a spin friction much
-larger than the rotational one (e.g. the physical zeta_r b of a thin rod) multiplies the scheme's
-error constant by their ratio (measured: tests/test_thermal_filament.py).  The mobility is
-N = Xi^{-1}.  The
-mobility is a hook (``resistance``): a nonlocal (slender-body) resistance of the same polygon plugs in.
+(Xi splits into the spin and the rest).  The value matters for the time step only (Fixman's
+midpoint, below, turns a spin force into a spurious rotation at the midpoint, and a spin friction
+much larger than the rotational one, e.g. the physical zeta_r b of a thin rod, multiplies its error
+constant by their ratio: measured).  The mobility is N = Xi^{-1}; the resistance is a hook
+(``resistance``): a nonlocal (slender-body) resistance of the same polygon plugs in.
 
 **Fluctuation-dissipation.**  The overdamped Langevin equation in the frame of the rotations,
 
@@ -29,16 +28,26 @@ mobility is a hook (``resistance``): a nonlocal (slender-body) resistance of the
 with F = (0, -t_i x dU/dt_i) the generalised force (torques), has exp(-U/k_BT) times the uniform
 measure on each tangent's sphere as its stationary distribution -- the frame fields (rotations
 e_k x t_i and translations) are divergence free, so the generator
-k_BT e^{U/k_BT} E_a(e^{-U/k_BT} N^{ab} E_b) is symmetric.  The drift k_BT E_a(N^{ab}) of the
-configuration-dependent mobility is produced without derivatives by **Fixman's midpoint**
-(M. Fixman, Macromolecules 19, 1204 (1986)): with Xi(q) = C C^T (Cholesky) and W standard normal,
-the midpoint q' = exp(sqrt(k_BT dt/2) C^{-T} W) q and the noise sqrt(2 k_BT dt) N(q') C W, whose
-mean is k_BT dt E_a(N^{ab}) + O(dt^2).  The stiff bending force is taken **linearly implicit
-(trapezoidal)**: (Xi - (dt/2) J) Delta alpha = dt F + Xi (noise), J the Jacobian of F in the frame; for a
-linear force and constant mobility this samples the exact stationary distribution at any dt, so
-the time step is limited by the nonlinearity (the rotation per step), not by the bending
-stiffness.  ``fixman=False`` drops the midpoint (noise sqrt(2 k_BT dt) C^{-T} W at q: the drift is
-missing) -- the mutation the tests show to be biased.
+k_BT e^{U/k_BT} E_a(e^{-U/k_BT} N^{ab} E_b) is symmetric.  The pieces:
+
+* the noise N f from **Brownian forces** f = K^T (b z)^{1/2} W_1 + (zeta_perp b^3/12)^{1/2} W_2, segment
+  by segment, whose covariance is exactly Xi (:func:`rft_brownian_forces`; a resistance hook without
+  its own factor gets the Cholesky factor);
+* the **drift** k_BT E_a(N^{ab}) of the configuration-dependent mobility by a **random finite
+  difference** (``drift="rfd"``, the default; Delong et al., J. Chem. Phys. 140, 134110 (2014)):
+  (k_BT dt/delta) [N(q + delta W~/2) - N(q - delta W~/2)] W~, delta = :data:`RFD_SCALE`; or by
+  **Fixman's midpoint** (``drift="fixman"``; M. Fixman, Macromolecules 19, 1204 (1986)): the midpoint
+  q' = exp(sqrt(k_BT dt/2) N f) q and the noise sqrt(2 k_BT dt) N(q') f, whose mean is
+  k_BT dt E_a(N^{ab}) + O(dt^2) -- measured to have a ~10 times larger error constant at the same step;
+  ``drift="none"`` drops it -- the mutation the tests show to be biased at every dt;
+* the stiff bending force **linearly implicit (trapezoidal)**: (Xi - (dt/2) J) Delta alpha = dt F +
+  Xi (noise + drift), J the Jacobian of F in the frame; for a linear force and constant mobility this
+  samples the exact stationary distribution at any dt, so in the stiff case the step is limited by
+  the nonlinearity, not by the bending stiffness;
+* the spin part of a step's rotation vector is dropped before the rotation (it moves nothing at first
+  order and only distorts a large step);
+* everything in **reduced units** (length b, drag per length zeta_perp, energy k_BT, time
+  zeta_perp b^3/k_BT): in SI the translational and rotational blocks of Xi differ by b^2.
 
 Steps go through the shared time-stepping layer (:class:`~symgeom.numerics.timestepping.Integrator`),
 many independent filaments at once (a batch axis), from an explicit seed.
@@ -61,7 +70,7 @@ from ...errors import SymgeomError
 from ...mechanics.scales import K_B
 from ...numerics.timestepping import CheckpointOptions, Integrator, StepperOptions
 
-__all__ = ["BrownianParams", "BrownianFilament", "FilamentSamples", "FixmanMidpointIntegrator", "rft_resistance",
+__all__ = ["BrownianParams", "BrownianFilament", "FilamentSamples", "BrownianStepIntegrator", "rft_resistance",
            "rft_brownian_forces",
            "langevin", "matched_coupling", "tangent_correlation", "end_to_end_sq", "discrete_tangent_correlation",
            "discrete_end_to_end_sq", "discrete_mode_variance", "continuum_mode_variance", "K_B"]
@@ -260,8 +269,9 @@ def _rotate(t, theta):
 
 
 # ------------------------------------------------------------------ the integrator
-class FixmanMidpointIntegrator(Integrator):
-    """Fixman's midpoint with the trapezoidal bending step (module docstring) on the shared layer.
+class BrownianStepIntegrator(Integrator):
+    """One step of the Brownian filament (module docstring: Brownian forces, the drift, the trapezoidal
+    bending) on the shared time-stepping layer.
 
     The state is ``(X0, t)``: first vertices (batch, 3) and tangents (batch, n, 3).
     """
@@ -441,9 +451,9 @@ class BrownianFilament:
             ``numpy.random.default_rng(seed)``: the run is reproducible.
         burn : int
             Steps from the straight start before the first frame (equilibration).
-        fixman : bool
-            Use Fixman's midpoint (the drift of the configuration-dependent mobility); False only to
-            show the bias without it.
+        drift : {"rfd", "fixman", "none"}
+            How the drift k_BT d.N of the configuration-dependent mobility is made: random finite
+            differences (default), Fixman's midpoint, or not at all (only to show the bias without it).
         start : {"equilibrium", "straight"} or tuple
             Initial state: an exact equilibrium draw (:meth:`equilibrium_sample`, default), straight
             filaments along random directions, or ``(X0, t)``.
@@ -473,7 +483,7 @@ class BrownianFilament:
                 frames.append((snap.t, self.measure(snap.state[1])))
 
         state = (np.asarray(state[0], dtype=float) / self.b, np.asarray(state[1], dtype=float))
-        run = FixmanMidpointIntegrator(self, state, rng=rng, drift=drift, dt=dt / self.unit_time,
+        run = BrownianStepIntegrator(self, state, rng=rng, drift=drift, dt=dt / self.unit_time,
                                        options=StepperOptions(checkpoints=(CheckpointOptions(every=1, write=write),),
                                                               label="the Brownian filament"))
         final = run.run(burn + steps)

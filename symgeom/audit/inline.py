@@ -10,9 +10,9 @@ put in one class, with the reason in its note:
     inhomogeneous);
 ``estimate``
     ``\\approx``/``\\sim`` between expressions: checked for dimensions like an inequality;
-``value``
-    a symbol set to a number whose unit follows the formula in the text (``L=10``\\,um): a
-    parameter, not a relation (definition);
+``condition``
+    a quantity set to zero or to a number (an equilibrium, a boundary condition, an index value):
+    nothing to check dimensionally (definition);
 ``definition``
     ``=``/``\\equiv`` naming a quantity, a boundary condition or a coordinate choice (definition;
     its dimensions are checked when every symbol has one, and an inhomogeneous one is a
@@ -34,7 +34,7 @@ from .latex import LatexError, parse
 
 __all__ = ["classify", "CLASSES", "context_of"]
 
-CLASSES = ("inequality", "estimate", "value", "definition", "proportionality", "limit", "not-parsed")
+CLASSES = ("inequality", "estimate", "condition", "definition", "proportionality", "limit", "not-parsed")
 
 
 def context_of(section: str) -> str:
@@ -56,7 +56,7 @@ def _class(formula, chains) -> str:
         return "limit"
     if chains and any(all(not getattr(m, "free_symbols", {1}) for m in c[1:]) and
                       getattr(c[0], "free_symbols", None) for c in chains):
-        return "value"
+        return "condition"
     if rels & {"approx", "sim"}:
         return "estimate"
     return "definition"
@@ -86,7 +86,7 @@ def classify(e: dict, pr, base: dict, t0: float):
     except LatexError as err:  # pragma: no cover - pr.parsed says it parses
         return Row(**base, **common, status="definition", dimensions="", note=f"inline class not-parsed: {err}")
     cls = _class(formula, pr.chains)
-    o = _dimension_check(pr.chains, e["section"]) if pr.chains and cls not in ("value", "proportionality") else None
+    o = _dimension_check(pr.chains, e["section"]) if pr.chains and cls not in ("condition", "proportionality") else None
     dims = o.detail if o is not None else ""
     if cls in ("inequality", "estimate") and o is not None:
         status = "verified" if o.passed else "discrepancy"
@@ -102,7 +102,7 @@ def classify(e: dict, pr, base: dict, t0: float):
                    printed="printed", printed_note="the dimension check runs on the printed relation")
     why = {"inequality": "a condition whose symbols have no declared dimensions",
            "estimate": "an estimate whose symbols have no declared dimensions",
-           "value": "a parameter value; its unit follows the formula in the text",
+           "condition": "a condition or value (X = 0, a boundary condition, an index value)",
            "definition": "notation, a definition, a boundary condition or a coordinate choice",
            "limit": "a limit", "proportionality": "a proportionality (its sides need not have one dimension)"}[cls]
     return Row(**base, **common, status="definition", dimensions=dims, note=f"inline class {cls}: {why}",

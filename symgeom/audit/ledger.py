@@ -314,7 +314,8 @@ def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
         dims = out.detail
     note = c.note if status != "not-checkable" else (detail + (f"; {c.note}" if c.note else ""))
     if comparison == "differs" and status == "verified":
-        pnote = "transcription error (the check runs on the printed form, which passes): " + pnote
+        pnote = "the transcription differs from the printed relation (the check runs on the printed form, which " \
+                "passes): " + pnote
     return Row(**base, kind=c.kind, check=label, status=status, dimensions=dims, note=note,
                corrected=corrected_text if status == "discrepancy" else None, detail=detail,
                seconds=time.perf_counter() - t0, printed=comparison, printed_note=pnote)
@@ -366,7 +367,7 @@ def printed_summary(rows) -> dict:
         "hygiene": {"tensor_formulas": len(tensor), "ok": sum(1 for r in tensor if r.hygiene == "ok"),
                     "fails": {r.id: r.hygiene_note for r in tensor if r.hygiene == "fails"}},
         "comparison": dict(sorted(comparison.items())),
-        "transcription_errors": sorted(r.id for r in rows if r.printed == "differs" and r.status == "verified"),
+        "transcription_differs": sorted(r.id for r in rows if r.printed == "differs" and r.status == "verified"),
         "printed_discrepancies": sorted(r.id for r in rows if r.status == "discrepancy" and r.printed in
                                         ("differs", "hygiene")),
         "claims": {"entries": len(claims), **{s: sum(1 for r in claims if r.status == s) for s in STATUSES}},

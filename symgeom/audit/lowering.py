@@ -148,7 +148,7 @@ class _Lowerer:
         return (1, 2) if kind in ("surface", "material") else (1, 2, 3)
 
     def _dummies(self, node, env):
-        if self.language != "chart":
+        if self.language not in ("chart", "rod"):
             return []
         occ = occurrences(node, self.section, [], "term")
         names = [n for n, _, _ in occ if n not in env]
@@ -172,12 +172,12 @@ class _Lowerer:
         return self.factor(node, env)
 
     def _dot(self, a, b):
-        if self.language == "chart":
+        if self.language in ("chart", "rod"):
             return sp.Function("dot")(a, b)
         return a * b
 
     def _cross(self, a, b):
-        if self.language == "chart":
+        if self.language in ("chart", "rod"):
             return sp.Function("cross")(a, b)
         return a * b
 
@@ -358,6 +358,10 @@ class _Lowerer:
                 order = int(leaf.value)
         if self.language == "chart":
             return self._chart_derivative(base, slots, sub, arg, arg_node, env, order)
+        if self.language == "rod":
+            if [s.children[0].value.base for s in sub if s.children[0].kind == "sym"] == ["s"] and order == 1:
+                return sp.Function("D")(arg)
+            raise LoweringError("a derivative other than d/ds in a rod identity")
         # scalar: unevaluated derivatives (their dimension is what a dimension check needs)
         var = None
         for s in sub:
@@ -408,6 +412,8 @@ class _Lowerer:
         base, scripts = node.children[0], node.children[1:]
         if self.language == "chart":
             return self._chart_factor(base, scripts, node, env)
+        if self.language == "rod":
+            return self._rod_factor(base, scripts, node, env)
         return self._scalar_factor(base, scripts, node, env)
 
     def _script_label(self, scripts):
@@ -539,6 +545,60 @@ class _Lowerer:
                 return sp.Derivative(inner, var, evaluate=False)
             return inner / var
         return self._farg(num, env) / self._farg(den, env)
+
+    # ------------------------------------------------------------------ rod factors
+    _ROD_VECTORS = {("N", ("bold", "hat")): "N", ("T", ("bold", "hat")): "T", ("B", ("bold", "hat")): "B",
+                    ("Omega", ("bold",)): "Omega", ("r", ("bold",)): "r", ("M", ("bold",)): "M",
+                    ("F", ("bold",)): "F", ("z", ("bold", "hat")): "zhat", ("0", ("bold",)): "0"}
+
+    def _rod_factor(self, base, scripts, node, env):
+        """The placeholders of :mod:`symgeom.audit.rod_checks`: T, N, B, d1..d3, Omega, r, M, F (vectors),
+        Omega_1.. and the curve's scalars by name; a prime is D (d/ds), a director index a = 1, 2, 3."""
+        primes = sum(1 for s in scripts if s.kind == "prime")
+        if base.kind in ("paren", "bracket", "brace"):
+            v = self._group(base, env)
+        elif base.kind == "num":
+            v = sp.Rational(base.value) if "." not in base.value else sp.Float(base.value)
+        elif base.kind == "frac":
+            v = self._farg(base.children[0], env) / self._farg(base.children[1], env)
+        elif base.kind == "sqrt":
+            v = sp.sqrt(self._farg(base.children[0], env))
+        elif base.kind == "sym":
+            sym = base.value
+            slots, _ = script_slots(node, self.section)
+            digits = [str(n.value) for s in scripts if s.kind == "sub" for n in s.children[0].walk() if n.kind == "num"]
+            labels = [self._label_text(s.children[0]) for s in scripts if s.kind == "sub" and not any(
+                n.kind == "num" for n in s.children[0].walk()) and not any(
+                n.kind == "sym" and index_kind(n.value.base, self.section) for n in s.children[0].walk())]
+            vals = [env[n] for n, _, _ in slots if n in env] + [int(x) for x in digits]
+            if len(vals) != len(slots) + len(digits):
+                raise LoweringError("an index without a value")
+            deco = tuple(d for d in sym.deco if d != "roman")
+            if sym.base in ("i", "e") and "roman" in sym.deco:
+                raise LoweringError("complex notation in a rod identity")
+            if (sym.base, deco) in self._ROD_VECTORS and not vals:
+                name = self._ROD_VECTORS[(sym.base, deco)]
+                v = sp.S(0) if name == "0" else self.symbol(name)
+            elif sym.base == "d" and deco == ("bold", "hat") and len(vals) == 1:
+                v = self.symbol(f"d{vals[0]}")
+            elif deco:
+                raise LoweringError(f"no rod placeholder for {sym}")
+            else:
+                other = [x for x in labels if not x.isdigit()]
+                label = "_".join([*other, *map(str, vals)])
+                v = self.symbol(scalar_name(sym.base, (), label))
+            for s in scripts:
+                if s.kind == "sup":
+                    v = v ** self._power(s.children[0], env)
+        else:
+            raise LoweringError(f"{base.kind} is not a value in a rod identity")
+        for _ in range(primes):
+            v = sp.Function("D")(v)
+        if base.kind in ("paren", "bracket", "brace"):
+            for s in scripts:
+                if s.kind == "sup":
+                    v = v ** self._power(s.children[0], env)
+        return v
 
     # ------------------------------------------------------------------ chart factors
     def _chart_factor(self, base, scripts, node, env):
@@ -701,11 +761,12 @@ def lower(formula: Formula, language: str = "scalar", section: str = "", rename=
     """
     branches = (0, 1) if _has_pm(formula) else (0,)
     out = []
-    if language == "chart":
+    if language in ("chart", "rod"):
         free, rep = _free_names(formula, section)
         if not rep.ok:
             raise LoweringError("index hygiene fails: " + "; ".join(rep.problems))
-        assignments = [dict(zip(free, vals)) for vals in itertools.product((1, 2), repeat=len(free))]
+        rng = (1, 2) if language == "chart" else (1, 2, 3)
+        assignments = [dict(zip(free, vals)) for vals in itertools.product(rng, repeat=len(free))]
     else:
         assignments = [{}]
     for br in branches:

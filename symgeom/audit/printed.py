@@ -126,7 +126,9 @@ def _owner(eq, line):
 SCALAR_FNS = ("solve", "substitute", "consistent", "cylinder_balance", "pearling_threshold", "buckling_threshold",
               "tube_E", "tube_growth", "tube_dynamical_factor", "tube_continuity", "geodesic_circle",
               "twist_profile", "qint_sum_to_integral", "disc_integral", "euler_lagrange", "rotating_cylinder")
-LANGUAGES = ("scalar", "chart")
+#: check functions whose forms are in the rod placeholders (T, N, B, d1..d3, Omega, D = d/ds)
+ROD_FNS = ("frenet", "director_frame", "material_frame", "rod_shape")
+LANGUAGES = ("scalar", "chart", "rod")
 
 
 def language_of(curation) -> str | None:
@@ -140,6 +142,8 @@ def language_of(curation) -> str | None:
         fn = p.get("fn")
         if fn == "chart_identity":
             return "chart"
+        if fn in ROD_FNS:
+            return "rod"
         if fn in SCALAR_FNS:
             return "scalar"
         return None
@@ -301,8 +305,10 @@ def check_forms(curation, hand, pr: Printed):
     p = curation.param_dict
     if "claim" in p:
         return None, "claim", ""  # the forms of a claim in words: :func:`claim_forms`
-    if pr is None or not pr.parsed:
-        return None, "not-parsed", pr.reason if pr else ""
+    if pr is None:
+        return None, "reading", "a sentence: its forms are a reading of the words"
+    if not pr.parsed:
+        return None, "not-parsed", pr.reason
     if pr.hygiene is not None and pr.hygiene.tensor and not pr.hygiene.ok:
         return None, "hygiene", "; ".join(pr.hygiene.problems)
     if pr.part_of:

@@ -52,7 +52,8 @@ def _printed_lines(p) -> list:
         "- transcriptions against the printed relations: " + ", ".join(f"{k} {v}" for k, v in p["comparison"].items())
         + "; printed-form discrepancies (the transcription had silently corrected them): "
         + (", ".join(p["printed_discrepancies"]) or "none")
-        + "; transcription errors (the printed form passes): " + (", ".join(p["transcription_errors"]) or "none"),
+        + "; transcriptions that differ from a printed form that passes: "
+        + (", ".join(p["transcription_differs"]) or "none"),
         f"- **claims** (kind claim): {c['entries']} -- verified {c['verified']}, discrepancy {c['discrepancy']}, "
         f"not-checkable {c['not-checkable']}",
         f"- inline formulas no curation reviews: {p['inline_auto']['entries']}, classified from their printed form: "

@@ -35,6 +35,7 @@ CURATED = [
             note="with d_2 = cos psi N + sin psi B; the opposite orientation d_2 = cos psi N - sin psi B (also "
                  "d_2.N = cos psi) gives -psi' + tau", expect="\\psi'+\\tau"),
     curated("txt-082", "identity", "exact", [("kappa**2", "Omega_1**2 + Omega_2**2")], fn="material_frame", context=ROD,
+            reading="kappa = sqrt(Omega_1^2 + Omega_2^2) checked squared (kappa >= 0)",
             no_dims=True, note="checked squared, as txt-058 (kappa >= 0; the generic curve's kappa is a closed root)"),
     definition("txt-060", note="definition of psi", context=ROD, expect="\\cos\\psi"),
     curated("txt-063", "numerical claim", "exact", [("Omega", "kappa_0*d2")], fn="rod_shape",

@@ -27,13 +27,18 @@ def test_local_operator_is_the_keller_rubinow_johnson_one():
 
 
 def test_line_integrals_against_mpmath():
-    """The asymptotic line integrals: at small rho the exact integral minus the asymptotic form -> 0."""
+    """The asymptotic line integrals at small rho: a log term exact to o(1); a power rho^p (p < 0)
+    exact to relative O(rho^-p) (the ends' O(1) contribution, which the local operator multiplies
+    by a positive power of rho)."""
     a, b, rho = 0.7, 1.3, 1e-5
     for k, q in ((0, 1), (2, 3), (0, 3), (2, 5), (0, 5), (1, 3)):
         lc, c, power = derivation.line_integral(k, q)
-        exact = mp.quad(lambda x: x**k * (x * x + rho * rho) ** (-q / 2), [-a, -10 * rho, 0, 10 * rho, b])
-        approx = float(lc) * math.log(4 * a * b / rho**2) + float(c) * rho**power
-        assert abs(float(exact) - approx) <= 1e-6 * max(1.0, abs(approx)), (k, q)
+        exact = float(mp.quad(lambda x, k=k, q=q: x**k * (x * x + rho * rho) ** (-q / 2),
+                              [-a, -10 * rho, 0, 10 * rho, b]))
+        if power == 0:
+            assert abs(exact - (float(lc) * math.log(4 * a * b / rho**2) + float(c))) <= 1e-6, (k, q)
+        else:
+            assert abs(exact * rho ** (-power) - float(c)) <= 10 * rho, (k, q)
 
 
 def test_generated_kernel_matches_the_derivation_at_random_points():

@@ -65,8 +65,10 @@ def line_integral(k: int, q: int):
     """Leading behaviour as rho -> 0 of int_{-a}^{b} x^k (x^2 + rho^2)^(-q/2) dx (q odd).
 
     Returns ``(log_coefficient, constant, power)``: the integral is
-    log_coefficient * ln(4 a b/rho^2) + constant * rho^power + o(1) (``power`` = k + 1 - q <= 0;
-    log_coefficient is 0 unless power = 0).
+    log_coefficient * ln(4 a b/rho^2) + constant + o(1) when ``power`` = k + 1 - q is 0, and
+    constant * rho^power (1 + O(rho^-power)) when it is negative (log_coefficient 0; the O(1)
+    remainder comes from the ends and is of lower order wherever the local operator uses it, which
+    always multiplies it by a positive power of rho).
 
     Examples
     --------

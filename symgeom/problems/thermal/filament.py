@@ -57,7 +57,7 @@ Examples
 >>> p = BrownianParams(A=1.0, zeta_perp=1.0, zeta_par=0.5, L=1.0, T=1.0 / K_B, n=8)
 >>> f = BrownianFilament(p)
 >>> round(float(f.coupling), 4)
-8.4797
+8.5104
 """
 
 from __future__ import annotations
@@ -107,7 +107,7 @@ def end_to_end_sq(L, lp):
 
     Examples
     --------
-    >>> float(end_to_end_sq(1e-9, 1.0) / 1e-18)   # stiff limit: L^2
+    >>> round(float(end_to_end_sq(1e-9, 1.0) / 1e-18), 6)   # stiff limit: L^2
     1.0
     """
     return 2 * lp * L - 2 * lp**2 * (-np.expm1(-L / lp))

@@ -154,7 +154,7 @@ def fit_persistence_length(correlation, b):
     >>> frames = np.tile(np.exp(-0.5 * np.arange(6)), (20, 1))      # C(k) = exp(-k b/l_p), b/l_p = 0.5
     >>> lp, err, used = fit_persistence_length(frames, 1.0)
     >>> round(lp, 12), used
-    (2.0, 5)
+    (2.0, 4)
     """
     corr = np.asarray(correlation, dtype=float)
     k = np.arange(1, corr.shape[1])

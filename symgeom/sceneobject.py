@@ -15,7 +15,7 @@ physics is below :data:`DROP`, and flagged when within a factor :data:`FLAG` of 
 Examples
 --------
 >>> sorted(object_table())
-['filament', 'flat-membrane', 'tube']
+['filament', 'flat-membrane', 'tube', 'vesicle']
 >>> object_table()["tube"].boundary["ends"]
 ('infinite', 'periodic')
 >>> dropped_term("inertia", 1e-6, "Re").status

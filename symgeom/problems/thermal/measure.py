@@ -137,11 +137,19 @@ def membrane_relaxation_check(*, n=16, frames=4000, seed=18, params=None, window
 
 
 def fit_persistence_length(correlation, b):
-    """l_p from the frame series of the tangent correlation at separations k b (frames, n).
+    """l_p from the tangent correlations of independent filaments, C(k) at separations k b.
 
-    Each frame's -ln C(k) is fitted with k b/l_p through the origin (least squares over the separations
-    whose mean correlation exceeds 0.1); the error of the mean 1/l_p over the frames comes from
-    blocking, so it accounts for the correlation of consecutive frames.
+    Each filament's correlation is averaged over its frames; the filaments are independent, so the mean
+    over them and its standard error (std/sqrt(batch)) are honest whatever the time correlation of the
+    frames.  -ln C(k) = k b/l_p is fitted through the origin by weighted least squares
+    (sigma = error/C) over the separations with C > 0.1 and C > 4 errors (where C is resolved); the error of
+    l_p is the jackknife over the filaments (the separations of one filament share its bonds).
+
+    Parameters
+    ----------
+    correlation : array_like, shape (frames, batch, n)
+    b : float
+        Segment length.
 
     Returns
     -------
@@ -151,21 +159,35 @@ def fit_persistence_length(correlation, b):
     Examples
     --------
     >>> import numpy as np
-    >>> frames = np.tile(np.exp(-0.5 * np.arange(6)), (20, 1))      # C(k) = exp(-k b/l_p), b/l_p = 0.5
+    >>> rng = np.random.default_rng(0)
+    >>> frames = np.exp(-0.5 * np.arange(6)) * (1 + 0.01 * rng.standard_normal((20, 30, 6)))
     >>> lp, err, used = fit_persistence_length(frames, 1.0)
-    >>> round(lp, 12), used
-    (2.0, 4)
+    >>> bool(abs(lp - 2.0) < 4 * err), used
+    (True, 4)
     """
     corr = np.asarray(correlation, dtype=float)
-    k = np.arange(1, corr.shape[1])
-    use = corr[:, 1:].mean(axis=0) > 0.1
+    per_filament = corr.mean(axis=0)                                # (batch, n)
+    batch = per_filament.shape[0]
+    if batch < 3:
+        return float("nan"), float("nan"), 0
+    mean = per_filament.mean(axis=0)[1:]
+    err = per_filament.std(axis=0, ddof=1)[1:] / np.sqrt(batch)
+    k = np.arange(1, corr.shape[2])
+    use = (mean > 0.1) & (mean > 4 * err) & (err > 0)
     if not use.any():
         return float("nan"), float("nan"), 0
-    x = k[use] * b
-    y = -np.log(np.clip(corr[:, 1:][:, use], 1e-3, None))
-    inverse = (y @ x) / (x @ x)                                     # 1/l_p per frame
-    est = blocking_error(inverse)
-    return 1 / est.mean, est.error / est.mean**2, int(use.sum())
+    x, w = k[use] * b, (mean[use] / err[use]) ** 2
+
+    def inverse_lp(sample_mean):
+        y = -np.log(np.clip(sample_mean[use], 1e-12, None))
+        return float(np.sum(w * x * y) / np.sum(w * x * x))        # 1/l_p
+    inverse = inverse_lp(mean)
+    # jackknife over the independent filaments: the separations of one filament share its bonds, so the
+    # fit's own error (independent points) would be too small
+    total = per_filament.sum(axis=0)[1:]
+    leave_one_out = np.array([inverse_lp((total - per_filament[j, 1:]) / (batch - 1)) for j in range(batch)])
+    inverse_err = float(np.sqrt((batch - 1) / batch * np.sum((leave_one_out - leave_one_out.mean()) ** 2)))
+    return 1 / inverse, inverse_err / inverse**2, int(use.sum())
 
 
 def filament_persistence_check(*, L_over_lp=10.0, n=8, batch=24, steps=120, burn=0, dt_fast=0.05, seed=18,
@@ -190,11 +212,11 @@ def filament_persistence_check(*, L_over_lp=10.0, n=8, batch=24, steps=120, burn
     f = BrownianFilament(p)
     dt = dt_fast * f.fastest_time()
     res = f.run(batch=batch, steps=steps, dt=dt, seed=seed, every=every, burn=burn)
-    corr = res.correlation.mean(axis=1)                           # (frames, n): averaged over the batch
-    fitted, ferr, used = fit_persistence_length(corr, f.b)
-    bond = blocking_error(corr[:, 1])
+    fitted, ferr, used = fit_persistence_length(res.correlation, f.b)
+    per_filament = res.correlation[:, :, 1].mean(axis=0)           # independent filaments
+    bond = (float(per_filament.mean()), float(per_filament.std(ddof=1) / np.sqrt(len(per_filament))))
     r2 = blocking_error(res.end_to_end_sq.mean(axis=1))
     return {"lp_ratio": fitted / lp, "lp_ratio_error": ferr / lp, "separations": used,
-            "bond": (bond.mean, bond.error, float(langevin(f.coupling))),
+            "bond": (bond[0], bond[1], float(langevin(f.coupling))),
             "end_to_end_sq": (r2.mean, r2.error, discrete_end_to_end_sq(n, f.b, f.coupling), end_to_end_sq(p.L, lp)),
             "samples": res, "filament": f, "dt": dt}

@@ -252,7 +252,7 @@ def run_filament_fluctuations(plan, ctx) -> ModelOutput:
     mean, err, _, _ = blocking_errors(corr)
     s = np.arange(n) * f.b
     lp = p.lp
-    fitted, ferr, used = fit_persistence_length(corr, f.b)
+    fitted, ferr, used = fit_persistence_length(res.correlation, f.b)
     r2 = res.end_to_end_sq.mean(axis=1)
     r2e = blocking_error(r2)
     modes = res.modes.mean(axis=1)                          # (frames, n - 1), both directions summed

@@ -166,9 +166,10 @@ class SBTFilament(ChebyshevRod):
             r3 = r2 = np.zeros((3, 3, n))
         return f0, F[:, 1] - f0, F[:, 2] - f0, r3, r2
 
-    def _end_velocity(self, end, t, position):
-        v = np.zeros(3) if end.velocity is None else np.asarray(end.velocity(t), dtype=float)
-        return v
+    @staticmethod
+    def _end_velocity(end, t):
+        """The prescribed velocity of a clamped or hinged end (zero unless it moves)."""
+        return np.zeros(3) if end.velocity is None else np.asarray(end.velocity(t), dtype=float)
 
     def explicit_stage(self, rep, twist, t: float = 0.0, dt: float | None = None) -> SBTStage:
         """Velocity, tension and the frozen implicit operators at a state (values or representation)."""
@@ -205,7 +206,7 @@ class SBTFilament(ChebyshevRod):
             else:
                 ti = T[:, i]
                 rows[i] = ti @ Gs[:, i, :]
-                rhs[i] = ti @ (self._end_velocity(end, t, X[:, i]) - v0[:, i])
+                rhs[i] = ti @ (self._end_velocity(end, t) - v0[:, i])
         tension = np.linalg.solve(rows, rhs)
         v = v0 + (G @ tension).reshape(3, n)
         force = f0 + bL * tension + bLs * (D1 @ tension)

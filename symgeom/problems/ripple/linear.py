@@ -34,7 +34,26 @@ __all__ = ["RippleDerivation", "flow"]
 
 def flow(side: int, *, review: bool = False):
     """(u_x, u_z, p) above (side=+1) or below (side=-1) the membrane; ``review=True`` gives the
-    printed forms (u_x without the i and a constant p)."""
+    printed forms (u_x without the i and a constant p).
+
+    Parameters
+    ----------
+    side : {1, -1}
+        Above or below the membrane.
+    review : bool, optional
+        The forms as printed in the review (which the audit shows fail the Stokes equations).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ``(u_x, u_z, p)`` in x, z, q, eta and hdot.
+
+    Examples
+    --------
+    >>> ux, uz, p = flow(1)
+    >>> uz.subs(sp.Symbol("z", real=True), 0)
+    hdot*exp(I*q*x)
+    """
     x, z = sp.symbols("x z", real=True)
     q, eta = sp.symbols("q eta", positive=True)
     hdot = sp.Symbol("hdot")
@@ -46,7 +65,16 @@ def flow(side: int, *, review: bool = False):
 
 
 class RippleDerivation:
-    """Every attribute is derived (cached properties)."""
+    """The ripple of Sec. IV D: the Stokes flow above and below a membrane h = hhat e^{iqx}, the
+    normal-stress jump and the relaxation rate.  Every attribute is derived (cached properties);
+    nothing is typed from the review.
+
+    Examples
+    --------
+    >>> R = RippleDerivation()
+    >>> R.stokes_residuals(1)
+    [0, 0, 0]
+    """
 
     def __init__(self):
         self.x, self.z = sp.symbols("x z", real=True)
@@ -56,7 +84,19 @@ class RippleDerivation:
 
     # ---------------------------------------------------------------- solvent
     def stokes_residuals(self, side: int, *, review: bool = False) -> list:
-        """[x momentum, z momentum, continuity] of eqs. stokes1-2 for the flow on ``side``."""
+        """[x momentum, z momentum, continuity] of eqs. stokes1-2 for the flow on ``side``.
+
+        Parameters
+        ----------
+        side : {1, -1}
+        review : bool, optional
+            Check the printed forms instead (:func:`flow`).
+
+        Returns
+        -------
+        list of sympy.Expr
+            Zero for a solution.
+        """
         ux, uz, p = flow(side, review=review)
         x, z, eta = self.x, self.z, self.eta
         lap = lambda f: sp.diff(f, x, 2) + sp.diff(f, z, 2)
@@ -64,7 +104,17 @@ class RippleDerivation:
                 sp.simplify(sp.diff(ux, x) + sp.diff(uz, z))]
 
     def boundary_residuals(self, side: int) -> list:
-        """No slip at z = 0: u_x = 0, u_z = hdot e^{iqx}; and the flow decays away from the membrane."""
+        """No slip at z = 0: u_x = 0, u_z = hdot e^{iqx}; and the flow decays away from the membrane.
+
+        Parameters
+        ----------
+        side : {1, -1}
+
+        Returns
+        -------
+        list of sympy.Expr
+            The two boundary residuals and the limit of the decay factor far away (all zero).
+        """
         ux, uz, _ = flow(side)
         bc = [sp.simplify(ux.subs(self.z, 0)), sp.simplify(uz.subs(self.z, 0) - self.hdot * sp.exp(sp.I * self.q * self.x))]
         decay = sp.limit(sp.Abs(sp.exp(-side * self.q * self.z)), self.z, side * sp.oo)

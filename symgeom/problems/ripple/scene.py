@@ -43,6 +43,16 @@ def run_ripple(plan, ctx) -> ModelOutput:
     :class:`symgeom.problems.ripple.linear.RippleDerivation` (lambdified, SI throughout; gamma = 0 when the plan
     drops the tension); with the spontaneous curvature kept, the one derived from the energy
     (kappa/2)(2H - c0)^2 + gamma by :mod:`symgeom.problems.ripple.derivation`.  Returns rates and relaxation times per q, and the crossover q_c = sqrt(gamma/kappa).
+
+    Parameters
+    ----------
+    plan : symgeom.scenes.plan.Plan
+        The plan of a ripple scene.
+    ctx : symgeom.scenemodel.RunContext
+
+    Returns
+    -------
+    symgeom.scenemodel.ModelOutput
     """
     import sympy as sp
 

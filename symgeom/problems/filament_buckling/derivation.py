@@ -37,7 +37,14 @@ def _dot(a, b):
 
 
 class BucklingDerivation:
-    """Linearization of eq. reqn about the straight rod under the compressive end load P."""
+    """Linearization of eq. reqn about the straight rod under the compressive end load P.
+
+    Examples
+    --------
+    >>> D = derivation()
+    >>> D.tension_zeroth_order == -D.derivative(D.Lambda0)       # the O(1) z balance: Lambda_0' = 0
+    True
+    """
 
     def __init__(self):
         self.s, self.t, self.u = sp.symbols("s t u", real=True)
@@ -51,7 +58,20 @@ class BucklingDerivation:
         self.perturbation = Perturbation(("x", "Z"), self.eps)
 
     def derivative(self, expr, coord=None, n=1):
-        """Total derivative along ``coord`` (default s)."""
+        """Total derivative along ``coord`` (default s).
+
+        Parameters
+        ----------
+        expr : sympy expression or Matrix
+        coord : sympy.Symbol, optional
+            s (default) or t.
+        n : int, optional
+            The order.
+
+        Returns
+        -------
+        sympy expression or Matrix
+        """
         return total_diff(expr, coord if coord is not None else self.s, n)
 
     @cached_property
@@ -60,12 +80,27 @@ class BucklingDerivation:
         return sp.Matrix([self.x, 0, self.s + self.eps * self.Z])
 
     def elastic_force(self, tension) -> sp.Matrix:
-        """f = -A r'''' + (Lambda r')' (eq. reqn, right-hand side; no twist)."""
+        """f = -A r'''' + (Lambda r')' (eq. reqn, right-hand side; no twist).
+
+        Parameters
+        ----------
+        tension : sympy expression
+            Lambda (a jet of the tension, or -P + eps Lambda_1).
+
+        Returns
+        -------
+        sympy.Matrix
+        """
         r = self.position
         return -self.A * self.derivative(r, n=4) + self.derivative(tension * self.derivative(r))
 
     def drag(self) -> sp.Matrix:
-        """zeta_perp (d_t r)_perp + zeta_par (d_t r)_par with d3 = r' (eq. reqn, left-hand side)."""
+        """zeta_perp (d_t r)_perp + zeta_par (d_t r)_par with d3 = r' (eq. reqn, left-hand side).
+
+        Returns
+        -------
+        sympy.Matrix
+        """
         r = self.position
         d3, v = self.derivative(r), self.derivative(r, self.t)
         v_par = _dot(d3, v)
@@ -102,5 +137,10 @@ class BucklingDerivation:
 
 @lru_cache(maxsize=1)
 def derivation() -> BucklingDerivation:
-    """The (cached) derivation; immutable once built."""
+    """The (cached) derivation; immutable once built.
+
+    Returns
+    -------
+    BucklingDerivation
+    """
     return BucklingDerivation()

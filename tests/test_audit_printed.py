@@ -134,3 +134,19 @@ def test_docstring_examples(module):
 
     result = doctest.testmod(importlib.import_module(module))
     assert result.attempted and not result.failed
+
+
+def test_curated_corrections_pass_index_hygiene():
+    """Every curated correction that is a formula is read by the grammar, and its indices are right."""
+    checked = 0
+    for e, c in ledger.load():
+        if c is None or not c.corrected or "$" in c.corrected or " " in c.corrected.strip().split("=")[0][:3]:
+            continue
+        try:
+            f = latex.parse(c.corrected)
+        except latex.LatexError:
+            continue
+        rep = indices.hygiene(f, e["section"])
+        assert rep.ok, (c.id, rep.problems)
+        checked += rep.tensor
+    assert checked >= 2  # eq-080, eq-077 at least

@@ -307,7 +307,8 @@ def run_entry(e: dict, c: Curation | None, thorough: bool = False) -> Row:
             status = "discrepancy"
             detail = f"printed form fails: {out.detail} | corrected form " + (
                 f"passes: {hand.detail} (the transcription)" if hand.passed else f"ALSO FAILS: {hand.detail}")
-            corrected_text = "as transcribed: " + "; ".join(f"{sp.sstr(l)} = {sp.sstr(r)}" for l, r in forms[:2])
+            corrected_text = c.corrected or "as transcribed: " + "; ".join(
+                f"{sp.sstr(l)} = {sp.sstr(r)}" for l, r in forms[:2])
         else:
             status, detail = "discrepancy", f"printed form fails: {out.detail} (no corrected form curated)"
     if c.check == "dimensions" and out is not None:

@@ -45,7 +45,11 @@ CURATED = [
     chart_identity("eq-075", [("SUM_c[gu{a}{c}*g{c}{b}]", "delta{a}{b}")], "ab"),
     chart_identity("eq-076", [("Ku{a}{b}", "SUM_c[gu{a}{c}*K{c}{b}]")], "ab", kind="definition",
                    note="symgeom's shape operator is this definition"),
-    chart_identity("eq-077", [("D{a}(n)", "-(SUM_b[Kdu{a}{b}*t{b}])")], "a", expect="Weingarten"),
+    chart_identity("eq-077", [("D{a}(n)", "-(SUM_b[Kdu{a}{b}*t{b}])")], "a", expect="Weingarten",
+                   corrected=r"\partial_\alpha\nhat=-K_\alpha^{\ \beta}\bt_\beta",
+                   note="printed with \\that_beta (the macro of the unit tangent hat t) where the coordinate tangent "
+                        "\\bt_beta = d_beta r is meant: with unit tangents the Weingarten equation fails on a generic "
+                        "chart (the printed form's check); with t_beta it holds (the transcription had written t_beta)"),
     chart_identity("txt-152", [("H", "(Ku11 + Ku22)/2")], kind="definition",
                    note="symgeom's convention (docs/conventions.md)"),
     chart_identity("txt-153", [("KG", "Ku11*Ku22 - Ku12*Ku21")], kind="definition"),
@@ -78,7 +82,13 @@ CURATED = [
                               ("D{a}(dot(t{b}, t{c}))", "SUM_d[Gam{d}{a}{b}*g{d}{c}] + SUM_d[Gam{d}{a}{c}*g{d}{b}]")],
                    "abc", expect="Ggab"),
     chart_identity("eq-080", [("Gam{c}{a}{b}", "SUM_d[gu{c}{d}/2*(D{a}(g{d}{b}) + D{b}(g{d}{a}) - D{d}(g{a}{b}))]")],
-                   "abc", expect="Christoffel"),
+                   "abc", expect="Christoffel",
+                   corrected=r"\Gamma^\gamma_{\alpha\beta}=g^{\gamma\delta}\Gamma_{\delta\alpha\beta}=\frac{g^{\gamma\delta}}"
+                             r"{2}\left(\partial_\alpha g_{\delta\beta}+\partial_\beta g_{\delta\alpha} - \partial_\delta "
+                             r"g_{\alpha\beta}\right)",
+                   note="index typo: inside the bracket the contracted index must be delta (printed gamma), so the printed "
+                        "third member has the free index delta up and gamma summed (index hygiene); the transcription had "
+                        "silently written delta and was reported verified before"),
     chart_identity("eq-081",
                    [("D{a}(Wv)",
                      "SUM_b[D{a}(W{b})*t{b}] + SUM_b[SUM_c[W{b}*Gam{c}{a}{b}*t{c}]] + SUM_b[W{b}*K{a}{b}]*n")],

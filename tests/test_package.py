@@ -188,3 +188,17 @@ def test_generate_refuses_site_packages(tmp_path, monkeypatch, capsys):
     assert cg.installed_location(ROOT / "symgeom" / "x.py") == ROOT / "symgeom"
     assert cg.installed_location(ROOT / "generated") == ROOT / "generated"
     assert cg.installed_location(tmp_path / "elsewhere") is None
+
+
+def test_ci_runs_the_readmes_test_command_verbatim():
+    """.ci/run runs the README's test command exactly as the README prints it (the quickstart's second block)."""
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    quick = readme[readme.index("## Quickstart"):readme.index("## What is here")]
+    blocks = re.findall(r"```\n(.*?)\n```", quick, flags=re.S)
+    assert len(blocks) == 2 and "symgeom reproduce" in blocks[0] and "pytest" in blocks[1]
+    ci_lines = (root / ".ci" / "run").read_text(encoding="utf-8").splitlines()
+    assert blocks[1].strip() in [line.strip() for line in ci_lines]

@@ -7,8 +7,8 @@ refused and counted), the equations typeset by MathJax (no raw ``$$``, ``\\(`` o
 visible text), every image loaded; the site's search finds the Guven pages.  Screenshots go to the
 test's temporary directory (their paths are printed).
 
-The site is the one CI builds strictly before the tests (``SYMGEOM_SITE_DIR``, set by .ci/run);
-without it the test builds one (``symgeom docs build``, which executes the notebooks).  The test
+The test builds the site strictly (``symgeom docs build``, which executes the notebooks), as CI does
+by running the README's test command; ``SYMGEOM_SITE_DIR`` names a site built beforehand instead.  The test
 skips, saying why, when playwright, the browser or the docs extra is missing.
 """
 

@@ -43,6 +43,7 @@ import math
 import numpy as np
 import sympy as sp
 
+from symgeom.notebook import show
 from symgeom.problems.sbt_filament import derivation
 from symgeom.problems.sbt_filament.mobility import SBTParams, grid, self_mobility
 from symgeom.problems.sbt_filament.quadrature import finite_part_matrix
@@ -61,9 +62,10 @@ from symgeom.problems.sbt_filament.spheroid import exact_resistance, sbt_resista
 for k, q in ((0, 1), (2, 3), (0, 3), (2, 5), (0, 5)):
     print(f"int x^{k}/|R|^{q} dx  ->  (log coefficient, constant, power of rho) =", derivation.line_integral(k, q))
 op = derivation.local_operator()
-print("doublet strength gamma =", op.doublet_coefficient)
-print("8 pi mu u = [", op.perpendicular, "] (I - tt) f + [", op.parallel, "] tt f")
-print("rotational drag per length:", op.rotational_drag)
+show(op.doublet_coefficient, "doublet strength gamma")
+show(op.perpendicular, "8 pi mu u: coefficient of (I - tt) f")
+show(op.parallel, "8 pi mu u: coefficient of tt f")
+show(op.rotational_drag, "rotational drag per length")
 assert op.doublet_coefficient == sp.Rational(-1, 2)
 c = derivation.LOG_TERM
 assert sp.expand(op.perpendicular - (c + 1)) == 0 and sp.expand(op.parallel - (2 * c - 2)) == 0
@@ -79,7 +81,8 @@ print("log term of the spheroidal profile:", derivation.spheroidal_log_term())
 mu, ell = sp.symbols("mu ell", positive=True)          # ell = ln(L/a)
 zperp = 8 * sp.pi * mu / op.perpendicular.subs(c, 2 * ell)
 zpar = 8 * sp.pi * mu / op.parallel.subs(c, 2 * ell)
-print("zeta_perp =", sp.simplify(zperp), "  zeta_par =", sp.simplify(zpar))
+show(sp.simplify(zperp), "zeta_perp")
+show(sp.simplify(zpar), "zeta_par")
 assert sp.limit(zperp * ell / (4 * sp.pi * mu), ell, sp.oo) == 1
 assert sp.limit(zpar * ell / (2 * sp.pi * mu), ell, sp.oo) == 1
 assert sp.limit(zpar / zperp, ell, sp.oo) == sp.Rational(1, 2)

@@ -73,7 +73,8 @@ else:
 # --------------------------------------------------------------------------- shared notebook helpers
 def test_notebooks_use_the_shared_helpers():
     """No notebook carries its own copy of the display boilerplate (IPython detection, show, pyplot)."""
-    assert len(NOTEBOOKS) == 11
+    listed = set(re.findall(r"\]\((\d\d_[a-z0-9_]+\.py)\)", (ROOT / "derivations" / "README.md").read_text(encoding="utf-8")))
+    assert len(NOTEBOOKS) >= 14 and {nb.name for nb in NOTEBOOKS} == listed, "derivations/README.md lists every notebook"
     for nb in NOTEBOOKS:
         text = nb.read_text(encoding="utf-8")
         assert "from symgeom.notebook import" in text, nb.name

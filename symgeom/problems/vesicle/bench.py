@@ -25,12 +25,14 @@ nv = 20 if quick else 100
 out = {"branches": [], "baseline": [], "omega": []}
 for br, lo in (("prolate", 0.55), ("oblate", 0.52)):
     vs = np.linspace(0.99, lo, nv)
-    t = time.perf_counter(); res = S.continue_branch(vs, br); dt = time.perf_counter() - t
+    t, c = time.perf_counter(), time.process_time()
+    res = S.continue_branch(vs, br)
+    dt, dc = time.perf_counter() - t, time.process_time() - c
     errs = []
     for s in res.shapes[::max(1, nv // 10)]:
         ref = S.solve_shape(s.v, br, s, S.ShapeOptions(tol=1e-13, nodes=2 * s.nodes - 1, max_nodes=1025))
         errs.append(abs(ref.energy - s.energy))
-    out["branches"].append({"branch": br, "points": len(res.shapes), "requested": nv, "seconds": dt,
+    out["branches"].append({"branch": br, "points": len(res.shapes), "requested": nv, "seconds": dt, "cpu_seconds": dc,
                             "max_energy_error": max(errs), "max_nodes": max(x.nodes for x in res.shapes),
                             "stopped": res.stopped})
     if br == "prolate":
@@ -55,11 +57,12 @@ for br, lo in (("prolate", 0.55), ("oblate", 0.52)):
                                     "chebyshev_seconds": dtc, "chebyshev_error": abs(again.energy - ref.energy)})
 vs = np.linspace(0.6, 0.5 if quick else 0.45, 4 if quick else 12)
 so = S.ShapeOptions(tol=1e-8)                    # the neck: 257 points at 1e-8 (513 at 1e-10)
-t = time.perf_counter()
+t, c = time.perf_counter(), time.process_time()
 first = S.solve_shape(vs[0], "stomatocyte", options=so)
 res = S.continue_branch(vs[1:], "stomatocyte", so, start=first)
-dt = time.perf_counter() - t
+dt, dc = time.perf_counter() - t, time.process_time() - c
 out["branches"].append({"branch": "stomatocyte", "points": 1 + len(res.shapes), "requested": len(vs), "seconds": dt,
+                        "cpu_seconds": dc,
                         "max_energy_error": None, "max_nodes": max(x.nodes for x in res.shapes), "stopped": res.stopped})
 from symgeom.problems.vesicle import stokes_numeric as SN
 from symgeom.codegen import load
@@ -89,18 +92,20 @@ def run(quick: bool = False) -> dict:
     lines = ["## Vesicle shapes and relaxation (`symgeom bench vesicle`)", "",
              "Continuation along v (Chebyshev collocation of the derived shape equation, Newton, tol 1e-10); energy "
              "error against the same shapes on twice the points at tol 1e-13; single-threaded BLAS.", "",
-             "| branch | shapes (requested) | wall time (s) | ms per shape | max |E error| | points | stopped |",
-             "|---|---|---|---|---|---|---|"]
+             "| branch | shapes (requested) | wall time (s) | CPU time (s) | CPU ms per shape | max |E error| | points | stopped |",
+             "|---|---|---|---|---|---|---|---|"]
     total = 0
     for b in out["branches"]:
         rows.append({"kind": "branch", **b})
         total += b["points"] if b["branch"] != "stomatocyte" else 0
         err = "-" if b["max_energy_error"] is None else "%.1e" % b["max_energy_error"]
-        lines.append("| %s | %d (%d) | %.2f | %.0f | %s | %d | %s |" % (
-            b["branch"], b["points"], b["requested"], b["seconds"], 1e3 * b["seconds"] / max(b["points"], 1), err,
+        lines.append("| %s | %d (%d) | %.2f | %.2f | %.0f | %s | %d | %s |" % (
+            b["branch"], b["points"], b["requested"], b["seconds"], b["cpu_seconds"],
+            1e3 * b["cpu_seconds"] / max(b["points"], 1), err,
             b["max_nodes"], (b["stopped"][:60] + "...") if b["stopped"] else "-"))
     pro_obl = sum(b["seconds"] for b in out["branches"] if b["branch"] != "stomatocyte")
-    lines += ["", "Prolate + oblate: %d shapes in %.2f s." % (total, pro_obl), "",
+    pro_cpu = sum(b["cpu_seconds"] for b in out["branches"] if b["branch"] != "stomatocyte")
+    lines += ["", "Prolate + oblate: %d shapes in %.2f s wall, %.2f s CPU." % (total, pro_obl, pro_cpu), "",
               "Baseline: scipy solve_bvp (tol 1e-8) on the same equations, started from the converged shape:", "",
               "| v | solve_bvp ms | nodes | solve_bvp |E error| | Chebyshev ms | Chebyshev |E error| | speed ratio |",
               "|---|---|---|---|---|---|---|"]

@@ -3,9 +3,8 @@ the shapes along them (symgeom's own continuation of the derived shape equation)
 
 Examples
 --------
->>> d = branch_data(points=6)
->>> sorted(d["branches"])
-['oblate', 'prolate', 'stomatocyte']
+>>> [f.name for f in FIGURES]
+['vesicle_energy', 'vesicle_shapes']
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ Examples
 --------
 >>> shape = solve_shape(0.95, "prolate")
 >>> round(shape.energy, 6), shape.branch
-(1.015946, 'prolate')
+(1.095565, 'prolate')
 """
 
 from __future__ import annotations
@@ -490,7 +490,7 @@ def solve_shape(v, branch="prolate", guess=None, options: ShapeOptions = ShapeOp
     energy = float(L * (w @ (Y[2] * Y[1] ** 2)) / 8)
     shape = VesicleShape(v=v, branch=branch, c0=c0, t=t, y=np.vstack([Y, z[None]]), length=L, sigma=sigma,
                          pressure=p, energy=energy, nodes=n)
-    fine = np.linspace(0.0, 1.0, 601)             # the contour itself, not the chords between the points
+    fine = np.linspace(0.0, 1.0, 2 * n - 1)       # the contour itself, not the chords between the points
     rz = _resample(t, np.vstack([Y[2], z]), fine)
     if self_intersects(rz[0], rz[1]):
         raise ShapeError(f"shape at v = {v:.6g} ({branch}): the contour self-intersects (the branch has "

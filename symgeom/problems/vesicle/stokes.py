@@ -23,8 +23,8 @@ symmetry the rate does not depend on m), derived rather than quoted:
 Examples
 --------
 >>> S = SphereStokes()
->>> sorted(S.exponents["inside"], key=str), sorted(S.exponents["outside"], key=str)
-([l - 1, l + 1], [-l - 2, -l])
+>>> sorted(str(n - S.l) for n in S.exponents["inside"]), sorted(str(n + S.l) for n in S.exponents["outside"])
+(['-1', '1'], ['-2', '0'])
 """
 
 from __future__ import annotations

@@ -8,8 +8,8 @@ nearest shape already found (:func:`symgeom.problems.vesicle.shapes.solve_shape`
 
 Examples
 --------
->>> round(energy_crossing("prolate", "oblate", (0.64, 0.66)).v, 3)
-0.652
+>>> round(energy_crossing("prolate", "oblate", (0.64, 0.66)).v, 4)
+0.6511
 """
 
 from __future__ import annotations

@@ -41,7 +41,7 @@ import numpy as np
 import sympy as sp
 
 from symgeom.mechanics import scales
-from symgeom.notebook import show
+from symgeom.notebook import pyplot, show
 
 # %% [markdown]
 # ## Equipartition of a height mode
@@ -96,18 +96,14 @@ assert abs(fit.kappa - params.kappa) < 4 * fit.kappa_error
 assert abs(fit.dynamics["rate_ratio_mean"] - 1) < 4 * fit.dynamics["rate_ratio_error"]
 
 # %%
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+plt = pyplot()                 # None without the plot extra
+if plt is not None:
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.errorbar(fit.q, fit.spectrum, yerr=fit.spectrum_error, fmt=".", ms=3, label="simulated movie")
     ax.loglog(fit.q, fit.theory(), "-", label="fitted k_BT/(L^2 (kappa q^4 + gamma q^2))")
     ax.set_xlabel("q (1/m)")
     ax.set_ylabel("<|h_q|^2> (m^2)")
     ax.legend(fontsize=7)
-except ImportError:            # the plot extra is optional
-    pass
 
 # %% [markdown]
 # ## The Brownian filament: the discrete wormlike chain

@@ -405,6 +405,9 @@ def tokenize(latex: str) -> list:
         if t == "NUM" and in_sub and in_sub[-1] and v.isdigit() and len(v) > 1:
             split.extend(("NUM", c) for c in v)
             continue
+        if t == "DIFF" and in_sub and in_sub[-1]:  # p_{2\mathrm{d}}: an upright d in a subscript is a label
+            split.append(("LABEL", "d"))
+            continue
         split.append((t, v))
     out = split
     # blanks only mean something inside a script's braces (index placeholders)

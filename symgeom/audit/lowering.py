@@ -172,11 +172,15 @@ class _Lowerer:
         return self.factor(node, env)
 
     def _dot(self, a, b):
+        if isinstance(a, _Operator) or isinstance(b, _Operator):
+            raise LoweringError("a vector operator (the gradient) in a dot or cross product")
         if self.language in ("chart", "rod"):
             return sp.Function("dot")(a, b)
         return a * b
 
     def _cross(self, a, b):
+        if isinstance(a, _Operator) or isinstance(b, _Operator):
+            raise LoweringError("a vector operator (the gradient) in a dot or cross product")
         if self.language in ("chart", "rod"):
             return sp.Function("cross")(a, b)
         return a * b
@@ -335,7 +339,7 @@ class _Lowerer:
                 raise LoweringError(f"\\{base.value} is not read as a function here")
             return fn(arg)
         if base.kind == "delta":  # a variation: same kind of quantity
-            if self.language == "chart":
+            if self.language in ("chart", "rod"):
                 raise LoweringError("a variation in a chart identity")
             if isinstance(arg, sp.Symbol) and ("delta_" + arg.name) in self.ns:
                 return self.ns["delta_" + arg.name]

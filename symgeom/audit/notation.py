@@ -119,11 +119,13 @@ SECTION_NAMES = {"IV E": {"lam": "lambda_g", "Lambda": "Lambda_dyn"}}
 
 #: dimensions of the notation's own names (densities, unit vectors), per dimension context
 NOTATION_DIMS = {
-    "rod": {"E_cal": "energy/length", "n_hat": "dimensionless", "z_hat": "dimensionless",
+    "rod": {"E_cal": "energy/length", "n_hat": "dimensionless", "z_hat": "dimensionless", "omega_1": "1/time",
+            "omega_2": "1/time", "omega_3": "1/time", "r_perp": "length", "d_hat_3": "dimensionless",
             "N_hat": "dimensionless", "T_hat": "dimensionless", "B_hat": "dimensionless"},
     "membrane": {"E_cal": "force/length", "E_cal_s": "force/length", "n_hat": "dimensionless",
                  "z_hat": "dimensionless", "r_hat": "dimensionless", "sigma_nn": "pressure", "sigma_zz": "pressure"},
-    "scales": {"E_cal": "force/length", "n_hat": "dimensionless", "z_hat": "dimensionless"},
+    "scales": {"E_cal": "force/length", "n_hat": "dimensionless", "z_hat": "dimensionless",
+               "delta_n_hat": "dimensionless"},
 }
 
 

@@ -321,14 +321,20 @@ def check_forms(curation, hand, pr: Printed):
         return None, "no-forms", ("another layer's identity (symgeom verify), run on its own subject"
                                   if curation.check == "registry" else "")
     if pr.chains is None:
-        return None, "not-lowered", pr.lower_reason
+        reason = pr.lower_reason
+        if reason.startswith("the check takes no forms"):
+            reason = (f"no printed-form language for the check {p.get('fn')} (its forms use the check's own "
+                      "placeholders; the transcription is checked)")
+        return None, "not-lowered", reason
     if not any(len(c) > 1 for c in pr.chains):
         return None, "not-lowered", "the printed formula is not a relation (its left side is in the words)"
     if curation.check == "dimensions":
         return consecutive(pr.chains), "printed", "the dimension check runs on the printed relation"
     pairs, differs = match_forms(hand, pr.chains)
     if any(x is None for x in pairs):
-        return None, "not-lowered", "a hand relation has no printed counterpart"
+        # the transcription is structured otherwise (components where the print has one relation): the
+        # check runs on the printed relations themselves
+        return consecutive(pr.chains), "differs", "the transcription is not the printed relation's components"
     if not differs:
         return tuple(pairs), "matched", ""
     shown = "; ".join(f"transcribed {sp.sstr(hand[k][0])} = {sp.sstr(hand[k][1])}"[:120] + " vs printed "

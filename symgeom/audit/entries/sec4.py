@@ -161,6 +161,9 @@ CURATED = [
     registered_identity("eq-113", "f-bend", kind="derived", expect="fmembrane"),
     registered_identity("txt-193", "direct-variation", kind="derived"),
     definition("eq-114", note="an infinitesimal reparametrisation", context=MEMBRANE),
+    definition("txt-196", note="the 2D pressure p_2d = -dE_s/dA at fixed number phi A; here A is the area (not the "
+                               "bending modulus A of Sec. III), so no dimension check with the ledger's A",
+               context=MEMBRANE),
     metric_identity("txt-197", [("p_2d_from_area", "-(Es - phi*dEs_dphi)")], kind="derived",
                     note="p_2d = -dE_s/dA at fixed number phi A, for E_s = k/2 (phi/phi_0 - 1)^2"),
     metric_identity("txt-199", [("delta_phi", "-SUM_a[SUM_b[gu{a}{b}*dg{a}{b}]]*phi/2")], kind="derived"),

@@ -42,7 +42,7 @@ def _transition(pair):
         from .shapes import ShapeOptions
         from .transitions import TRANSITION_BRACKETS, energy_crossing
         a, b = pair.split("_")
-        c = energy_crossing(a, b, TRANSITION_BRACKETS[(a, b)], ShapeOptions(tol=1e-5), xtol=1e-6)
+        c = energy_crossing(a, b, TRANSITION_BRACKETS[(a, b)], ShapeOptions(tol=1e-5), xtol=1e-5)
         return Computed(c.v, f"equal bending energy E/(8 pi kappa) = {c.energy:.6f} of the {a} and {b} branches "
                              f"(derived shape equation, Chebyshev collocation, {c.evaluations} energy differences)")
     return compute

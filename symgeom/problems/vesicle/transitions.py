@@ -21,7 +21,7 @@ from .shapes import ShapeError, ShapeOptions, check_reduced_volume, solve_shape
 __all__ = ["Crossing", "energy_crossing", "TRANSITION_BRACKETS"]
 
 #: brackets of the two c0 = 0 transitions (the branches are solved from their initial guesses inside)
-TRANSITION_BRACKETS = {("prolate", "oblate"): (0.64, 0.66), ("oblate", "stomatocyte"): (0.585, 0.60)}
+TRANSITION_BRACKETS = {("prolate", "oblate"): (0.64, 0.66), ("oblate", "stomatocyte"): (0.585, 0.595)}
 
 
 @dataclass(frozen=True)
@@ -68,10 +68,6 @@ def energy_crossing(branch_a: str, branch_b: str, bracket, options: ShapeOptions
         s = solve_shape(v, branch, near, options)
         found[branch].append(s)
         return s
-
-    mid = 0.5 * (lo + hi)
-    shape(branch_a, mid)
-    shape(branch_b, mid)
 
     def delta(v):
         return shape(branch_a, v).energy - shape(branch_b, v).energy

@@ -24,7 +24,25 @@ from __future__ import annotations
 
 import sys
 
-__all__ = ["in_notebook", "show", "pyplot"]
+__all__ = ["in_notebook", "show", "pyplot", "readable"]
+
+
+def readable(expr, surface=None):
+    """The readable display form of a derived quantity (:func:`symgeom.geometry.display.readable`).
+
+    Each numerator and denominator factored over the chart's building blocks, sqrt(g) written
+    out; no ``simplify``.
+
+    Examples
+    --------
+    >>> from symgeom.geometry import charts
+    >>> from symgeom.notebook import readable
+    >>> T = charts.torus()
+    >>> readable(T.gaussian_curvature, T)
+    cos(theta)/(r*(R + r*cos(theta)))
+    """
+    from .geometry import display
+    return display.readable(expr, surface)
 
 
 def in_notebook() -> bool:

@@ -568,8 +568,8 @@ class ChartField:
             ik = _elt_key(inside)
             if ("sqrt", ik) in self._alg_index:
                 w = self.generator(("sqrt", ik))
-            else:
-                w = self._adjoin(("sqrt", ik), inside, display)
+            else:  # the display object stands for sqrt(square); after a split it is sqrt(inside)
+                w = self._adjoin(("sqrt", ik), inside, display if outside == 1 else None)
             out = outside * w
         self._sqrt_cache[ck] = out
         return out
@@ -769,7 +769,7 @@ def _factored(p, back, F=None):
     if p.is_ground:
         return p.as_expr()
     coeff, factors = p.factor_list()
-    out = sp.sympify(coeff)
+    out = sp.S.One  # the number multiplies last: 2*(R + r) would be distributed by SymPy
     mult = {}
     for f, m in factors:
         mult[f] = mult.get(f, 0) + m
@@ -787,20 +787,41 @@ def _factored(p, back, F=None):
             continue
         fe = f.as_expr()
         fe = fe.xreplace(back) if back else fe
+        even = []
         for i_c, sin_expr, sign in pairs:
             degs = [mon[i_c] for mon in f.monoms()]
-            if max(degs) >= 2 and all(d % 2 == 0 for d in degs):
-                cexpr = back.get(F.base_symbols[i_c]) if back else None
-                if cexpr is None:
-                    continue
-                alt = sp.expand(fe.subs(cexpr ** 2, 1 + sign * sin_expr ** 2))
-                if sp.count_ops(alt) < sp.count_ops(fe):
-                    fe = sp.factor(alt)
+            cexpr = back.get(F.base_symbols[i_c]) if back else None
+            if cexpr is not None and max(degs) >= 2 and all(d % 2 == 0 for d in degs):
+                even.append((cexpr, sin_expr, sign))
+        if even and len(f) <= 200:
+            fe = _shortest_trig_form(fe, even[:3])
+        fe = sp.factor_terms(fe)
         if sp.count_ops(-fe) < sp.count_ops(fe):
             fe = -fe
-            out *= (-1) ** m
+            coeff = coeff * (-1) ** m
         out *= fe ** m
-    return out
+    return sp.sympify(coeff) * out
+
+
+def _shortest_trig_form(fe, even):
+    """The shortest of the forms of ``fe`` with cos^2 -> 1 - sin^2 (cosh^2 -> 1 + sinh^2) applied to a
+    subset of its angles, each collected in the squares of the functions it keeps."""
+    best, best_ops = fe, sp.count_ops(fe)
+    for choice in itertools.product((False, True), repeat=len(even)):
+        cand = fe
+        keep = []
+        for (cexpr, sexpr, sign), swap in zip(even, choice):
+            if swap:
+                cand = cand.subs(cexpr ** 2, 1 + sign * sexpr ** 2)
+                keep.append(sexpr ** 2)
+            else:
+                keep.append(cexpr ** 2)
+        cand = sp.expand(cand)
+        for form in (cand, sp.collect(cand, keep, func=sp.factor_terms)):
+            ops = sp.count_ops(form)
+            if ops < best_ops:
+                best, best_ops = form, ops
+    return best
 
 
 def _elt_key(x: FieldElement):

@@ -307,7 +307,7 @@ class Surface:
         >>> from symgeom.geometry import charts
         >>> T = charts.torus()
         >>> T.readable(T.mean_curvature)
-        -(R + 2*r*cos(theta))/(2*r*(R + r*cos(theta)))
+        (R + 2*r*cos(theta))/(2*r*(R + r*cos(theta)))
         """
         from .display import readable
         return readable(expr, self)

@@ -1,4 +1,7 @@
-"""``symgeom verify [--json] [--chart NAME] [--identity NAME]``.
+"""``symgeom verify [--json] [--chart NAME] [--identity NAME] [--all] [--workers N]``.
+
+The checks run in parallel worker processes (``--workers``, default: every CPU available, at
+most 4); the table lists them in catalogue order.
 
 Exit status: 0 when every check is ``proved`` (exact), ``passed`` (numerical, within its
 tolerance) or ``skipped`` (marked slow, without ``--all``); 1 when any check is not proved
@@ -19,6 +22,8 @@ def add_arguments(p):
     p.add_argument("--identity", action="append", help="only this identity (repeatable)")
     p.add_argument("--list", action="store_true", help="list identities and charts without running")
     p.add_argument("--all", action="store_true", help="also run the checks marked slow (minutes)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="worker processes (default: the CPUs available, at most 4; 1 runs in this process)")
 
 
 def main(args) -> int:
@@ -39,7 +44,12 @@ def main(args) -> int:
             print(f"symgeom verify: unknown identity {i!r}; known: {', '.join(sorted(known_ids))}", file=sys.stderr)
             return 2
     t0 = time.perf_counter()
-    results = run(identities=args.identity, charts=args.chart, include_slow=getattr(args, "all", False))
+    workers = getattr(args, "workers", None)
+    if workers is not None and workers < 1:
+        print(f"symgeom verify: --workers must be at least 1, got {workers}", file=sys.stderr)
+        return 2
+    results = run(identities=args.identity, charts=args.chart, include_slow=getattr(args, "all", False),
+                  workers=workers)
     total = time.perf_counter() - t0
     bad = [r for r in results if r.status not in ("proved", "passed", "skipped")]
     if args.json:

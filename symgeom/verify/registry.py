@@ -42,6 +42,7 @@ MODULES = (
     "symgeom.verify.membrane_identities",
     "symgeom.verify.rod_identities",
     "symgeom.verify.dimension_identities",
+    "symgeom.verify.surface_gallery",
 )
 
 
@@ -136,14 +137,35 @@ def run_one(ident: Identity, chart: str) -> Result:
                 signal.signal(signal.SIGALRM, old)
 
 
+_JOBS: list = []
+
+
+def _run_job(k: int) -> tuple:
+    ident, chart = _JOBS[k]
+    return k, run_one(ident, chart)
+
+
+def default_workers() -> int:
+    """Worker processes for :func:`run`: the CPUs this process may use (at most 4)."""
+    import os
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        n = os.cpu_count() or 1
+    return max(1, min(4, n))
+
+
 def run(*, identities: Sequence[str] | None = None, charts: Sequence[str] | None = None,
-        modules: Sequence[str] = MODULES, include_slow: bool = False) -> list[Result]:
+        modules: Sequence[str] = MODULES, include_slow: bool = False, workers: int | None = None) -> list[Result]:
     """Run the catalogue (optionally filtered by identity and chart names).
 
     Checks marked slow on a chart are reported as ``skipped`` unless ``include_slow`` or the
-    identity was asked for by name.
+    identity was asked for by name.  With ``workers > 1`` (default: :func:`default_workers`) the
+    checks run in that many forked worker processes (each check keeps its own time budget); the
+    results come back in catalogue order either way.
     """
-    results = []
+    results: list = []
+    jobs = []
     for ident in collect(modules):
         if identities and ident.name not in identities:
             continue
@@ -154,5 +176,25 @@ def run(*, identities: Sequence[str] | None = None, charts: Sequence[str] | None
                 results.append(Result(ident.name, ch, "skipped", "slow: run with --all", 0.0,
                                       "marked slow on this chart"))
                 continue
-            results.append(run_one(ident, ch))
+            results.append(None)
+            jobs.append((len(results) - 1, ident, ch))
+    workers = default_workers() if workers is None else max(1, int(workers))
+    if workers > 1 and len(jobs) > 1:
+        import multiprocessing as mp
+        try:
+            ctx = mp.get_context("fork")
+        except ValueError:  # pragma: no cover - no fork on this platform
+            ctx = None
+        if ctx is not None:
+            global _JOBS
+            _JOBS = [(ident, ch) for _slot, ident, ch in jobs]
+            try:
+                with ctx.Pool(min(workers, len(jobs))) as pool:
+                    for k, res in pool.imap_unordered(_run_job, range(len(jobs)), chunksize=1):
+                        results[jobs[k][0]] = res
+            finally:
+                _JOBS = []
+            return results
+    for slot, ident, ch in jobs:
+        results[slot] = run_one(ident, ch)
     return results

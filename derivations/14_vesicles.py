@@ -38,6 +38,7 @@ import numpy as np
 import sympy as sp
 
 from symgeom.algebra import prove_zero
+from symgeom.notebook import pyplot
 from symgeom.problems.vesicle.sphere_modes import sphere_modes
 
 M = sphere_modes()
@@ -131,19 +132,15 @@ po.v, os_.v
 # (tests/test_vesicle_shapes.py).  The branches and their contours:
 
 # %%
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    from matplotlib.figure import Figure
-    fig = Figure(figsize=(7, 3))
-    for k, s_ in enumerate(po.shapes + os_.shapes[1:]):
-        ax = fig.add_subplot(1, 3, k + 1)
+plt = pyplot()                 # None without the plot extra
+fig = None
+if plt is not None:
+    fig, axes = plt.subplots(1, 3, figsize=(7, 3))
+    for k, (ax, s_) in enumerate(zip(axes, po.shapes + os_.shapes[1:])):
         ax.plot(s_.r, s_.z, "C%d" % k)
         ax.plot(-s_.r, s_.z, "C%d" % k)
         ax.set_aspect("equal")
         ax.set_title(f"{s_.branch}, v = {s_.v:.4f}", fontsize=8)
-except ImportError:
-    fig = None
 fig
 
 # %% [markdown]

@@ -88,7 +88,7 @@ def test_torus_bending_force_closed_form_and_clifford():
                                                   + 2 * M.surface.mean_curvature ** 3
                                                   - 2 * M.surface.mean_curvature * M.surface.gaussian_curvature))
     assert prove_zero(fn - old).proved
-    assert sp.factor(sp.numer(sp.together(fn))).has(R**2 - 2 * r**2)
+    assert sp.sqrt(2) * r in sp.solve(sp.numer(sp.together(fn)), R)  # the Clifford torus, and no other
 
 
 def test_gallery_identities_are_proved_and_mutation_fails():

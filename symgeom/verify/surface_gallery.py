@@ -96,9 +96,11 @@ def delaunay(name):
     if name == "revolution":
         z = S.coords[1]
         rho = S.jets[0]
-        # rho / sqrt(1 + rho'^2) = rho^2 / sqrt(g) (sqrt g = rho sqrt(1 + rho'^2) on this chart)
-        Ff = Fr.lift(rho**2 * S.inv_sqrt_g + H0 * rho**2)
-        out.append(Fr.residual(Fr.d(Ff, 1) - 2 * Fr.lift(rho * rho.shift(z)) * (Fr.lift(H0) - Fr.H)))
+        # rho / sqrt(1 + rho'^2) = rho^2 / sqrt(g) (sqrt g = rho sqrt(1 + rho'^2) on this chart); the
+        # identity is linear in H_0 and d/dz (H_0 rho^2) = 2 H_0 rho rho', so what is to prove is
+        # d/dz [rho / sqrt(1 + rho'^2)] = -2 rho rho' H
+        first = Fr.lift(rho**2 * S.inv_sqrt_g)
+        out.append(Fr.residual(Fr.d(first, 1) + 2 * Fr.lift(rho * rho.shift(z)) * Fr.H))
     else:  # the closed-form members: constant H, and the pressure that balances the film
         out.append(Fr.residual(Fr.d(Fr.H, 0)))
         out.append(Fr.residual(Fr.d(Fr.H, 1)))

@@ -363,7 +363,7 @@ class JetRingFrame(ExprFrame):
     def is_zero(self, p) -> bool:
         return self.residual(p) == 0
 
-    def readable(self, p, *, factor_terms: int = 400):
+    def readable(self, p, *, factor_terms: int = 100):
         """A display form of ``p``: (N_0 + N_1 sqrt g) / g^m with ginv cleared, factors of det g
         cancelled by exact division, each N_k factored when it has at most ``factor_terms`` terms
         (else its content and monomial factor taken out), and sqrtg written as sqrt(det g)."""

@@ -14,7 +14,7 @@ Examples
 >>> from symgeom.geometry.display import readable
 >>> M = charts.monge()
 >>> readable(M.gaussian_curvature, M)
-(-h_xy**2 + h_xx*h_yy)/(h_x**2 + h_y**2 + 1)**2
+(h_xx*h_yy - h_xy**2)/(h_x**2 + h_y**2 + 1)**2
 """
 
 from __future__ import annotations

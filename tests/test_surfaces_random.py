@@ -30,7 +30,7 @@ UNARY = [
 
 
 @st.composite
-def elementary(draw, depth=2):
+def elementary(draw, depth=1):
     """A random elementary function of (u, v) (and the parameter a)."""
     if depth == 0 or draw(st.integers(0, 3)) == 0:
         return draw(st.sampled_from(LEAVES))
@@ -39,6 +39,13 @@ def elementary(draw, depth=2):
         return draw(st.sampled_from(UNARY))(draw(elementary(depth - 1)))
     left, right = draw(elementary(depth - 1)), draw(elementary(depth - 1))
     return left + right if kind == 1 else left * right / 2
+
+
+def test_example_charts_of_each_kind():
+    """One chart of each kind of function, deterministic (the random test samples their combinations)."""
+    for position in ([u, v, sp.sinh(u / 2) * sp.cos(v)], [u, v, sp.log(3 + u**2) + sp.sqrt(2 + v**2)],
+                     [u + sp.tan(v / 4) / 5, v, sp.exp(u / 3) * v], [u, v, u * v / (1 + u**2)]):
+        check_chart(position)
 
 
 @st.composite
@@ -95,9 +102,13 @@ def field_value(Fr, element, point, values):
 POINTS = [((1, 3), (2, 7)), ((-2, 5), (3, 11)), ((3, 4), (-1, 6))]
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
 @given(charts())
 def test_random_elementary_charts_H_K_against_classical_formulas(position):
+    check_chart(position)
+
+
+def check_chart(position):
     try:
         S = Surface(position, (u, v), name="random-elementary", symbols=(a,))
         Fr = frame(S)

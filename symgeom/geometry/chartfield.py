@@ -131,6 +131,10 @@ class FieldElement:
 
     __hash__ = None
 
+    def _sympy_(self):
+        """SymPy conversion (``sympify``, ``Matrix([...])``): the machine form :meth:`ChartField.expr`."""
+        return self.F.expr(self)
+
     def __repr__(self):
         return f"FieldElement({self.F.expr(self)})"
 

@@ -33,7 +33,7 @@ from ..errors import ChartError
 from .surface import Surface
 from ..parsing import to_sympy
 
-__all__ = ["ExprFrame", "JetRingFrame", "FieldFrame", "frame"]
+__all__ = ["ExprFrame", "JetRingFrame", "FieldFrame", "frame", "expression_frame"]
 
 
 class ExprFrame:
@@ -510,6 +510,17 @@ def frame(S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
     """
     if not S.jets:
         return FieldFrame(S, exprs, max_order, params, symbols)
+    if S.polynomial_mode:
+        return JetRingFrame(S, exprs, max_order, params, symbols)
+    return ExprFrame(S)
+
+
+def expression_frame(S: Surface, exprs=(), max_order: int = 5, params=(), symbols=()):
+    """The jet ring in polynomial mode, else SymPy expressions (:class:`ExprFrame`).
+
+    For callers whose results on explicit charts must be SymPy expressions at every step
+    (``simp``, ``d``), e.g. the viscous mechanics; :func:`frame` is faster on explicit charts.
+    """
     if S.polynomial_mode:
         return JetRingFrame(S, exprs, max_order, params, symbols)
     return ExprFrame(S)

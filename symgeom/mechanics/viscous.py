@@ -36,7 +36,8 @@ import sympy as sp
 from ..errors import IndexPositionError
 from ..jets import unknown
 from ..tensor import Tensor
-from .membrane import MembraneForce, as_surface, frame
+from ..geometry.ringframe import expression_frame as frame
+from .membrane import MembraneForce, as_surface
 from ..parsing import to_sympy
 
 __all__ = ["ViscousMechanics", "viscous_stress", "viscous_force", "viscous_normal_force", "review_fvisint"]

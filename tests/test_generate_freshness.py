@@ -12,8 +12,9 @@ from symgeom.cli import main
 from symgeom.codegen import generated_dir
 from symgeom.codegen.spec import FunctionSpec, Input, ModuleSpec, Output
 
-MODULES = ("filament_rft.py", "membrane_axisymmetric.py", "membrane_monge.py", "tube.py")
 PACKAGE_FILES = ("__init__.py", "runtime.py")     # no SymPy output in them
+#: the shipped kernels (the registry's, one file each); the tests below edit some of them
+MODULES = tuple(sorted(p.name for p in generated_dir().glob("*.py") if p.name not in PACKAGE_FILES))
 
 
 @pytest.fixture

@@ -20,6 +20,7 @@ import math
 
 import sympy as sp
 
+from ..parsing import as_expression
 from ..verify.registry import Numeric
 
 __all__ = ["ratio_small", "ratio_order_one", "derivative_variable", "coefficient_is", "pressure_multiplier",
@@ -27,8 +28,7 @@ __all__ = ["ratio_small", "ratio_order_one", "derivative_variable", "coefficient
 
 
 def _ratio(forms, params):
-    given = [(sp.Symbol(k), sp.sympify(v, locals={n: sp.Symbol(n) for n in ("A", "C", "Y", "a", "k", "kappa",
-                                                                              "l_mol")}))
+    given = [(sp.Symbol(k), as_expression(v, undeclared="symbol", what=f"claim parameter {k}"))
              for k, v in params.get("given", ())]
     num, den = forms[0][1], forms[1][1]
     r = num / den

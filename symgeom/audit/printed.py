@@ -33,6 +33,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..parsing import to_sympy
 from .indices import IndexReport, hygiene
 from .latex import LatexError, parse
 from .lowering import LoweringError, canonical, lower
@@ -191,7 +192,7 @@ def _plain(e):
     if isinstance(e, sp.MatrixBase):
         return e.applyfunc(_plain)
     if not isinstance(e, sp.Basic):
-        return sp.sympify(e)
+        return to_sympy(e, "a hand form")
     return canonical(e.xreplace({s: sp.Symbol(s.name) for s in e.free_symbols}))
 
 
@@ -202,7 +203,7 @@ def _same(a, b) -> bool:
             return (sp.Matrix(a) - sp.Matrix(b)).applyfunc(sp.expand) == sp.zeros(*sp.Matrix(a).shape)
         except (TypeError, ValueError, sp.ShapeError):
             return False
-    a, b = sp.sympify(a), sp.sympify(b)
+    a, b = to_sympy(a, "a form"), to_sympy(b, "a form")
     if {s.name for s in a.free_symbols} != {s.name for s in b.free_symbols}:
         return False
     try:

@@ -39,6 +39,7 @@ import math
 import sympy as sp
 
 from ..errors import ChartError
+from ..parsing import to_sympy
 
 __all__ = ["ChartField", "FieldElement"]
 
@@ -170,7 +171,7 @@ class ChartField:
 
         self.coords = tuple(coords)
         self.name = name
-        exprs = [sp.sympify(e) if not isinstance(e, sp.Basic) else e for e in exprs]
+        exprs = [to_sympy(e) if not isinstance(e, sp.Basic) else e for e in exprs]
         self._denoms: dict = {}     # (kind, base) -> set of denominators of its multiples
         self._syms: set = set(symbols) | set(self.coords)
         self._kinds: dict = {}      # (kind, key) -> None (insertion ordered)
@@ -284,7 +285,7 @@ class ChartField:
     def const(self, value):
         if isinstance(value, FieldElement):
             return value
-        value = sp.nsimplify(value) if isinstance(value, float) else sp.sympify(value)
+        value = sp.nsimplify(value) if isinstance(value, float) else to_sympy(value)
         if not value.is_Rational:
             return self.lift(value)
         if value == 0:
@@ -463,7 +464,7 @@ class ChartField:
         """A SymPy expression as an element; raises ChartError naming an unsupported construct."""
         if isinstance(expr, FieldElement):
             return expr
-        expr = sp.sympify(expr)
+        expr = to_sympy(expr)
         hit = self._lift_cache.get(expr)
         if hit is None:
             hit = self._lift(expr)
@@ -804,7 +805,7 @@ def _factored(p, back, F=None):
             fe = -fe
             coeff = coeff * (-1) ** m
         out *= fe ** m
-    return sp.sympify(coeff) * out
+    return to_sympy(coeff) * out
 
 
 def _shortest_trig_form(fe, even):

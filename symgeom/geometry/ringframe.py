@@ -399,12 +399,12 @@ def _factor_ring(Fr, N, limit):
     """A ring element as a factored expression (content and monomial only when it is large)."""
     if len(N) <= limit:
         coeff, factors = N.factor_list()
-        out = sp.sympify(Fr.expr(Fr.R(coeff))) if not isinstance(coeff, int) else sp.Integer(coeff)
+        out = to_sympy(Fr.expr(Fr.R(coeff))) if not isinstance(coeff, int) else sp.Integer(coeff)
         for f, k in factors:
             out *= Fr.expr(f) ** k
         return out
     cont, prim = N.primitive()
-    return sp.sympify(Fr.expr(Fr.R(cont))) * Fr.expr(prim)
+    return to_sympy(Fr.expr(Fr.R(cont))) * Fr.expr(prim)
 
 
 class FieldFrame(ExprFrame):

@@ -700,14 +700,8 @@ def all_rows() -> tuple:
     RegistryError
         Two rows have the same id.
     """
-    out, seen = [], {}
-    for p in problems():
-        for r in p.row_list():
-            if r.id in seen:
-                raise RegistryError(f"duplicate reproduce row id {r.id!r} (problems {seen[r.id]} and {p.id})")
-            seen[r.id] = p.id
-            out.append(r)
-    return tuple(out)
+    return tuple(r for _, r in _unique_items(Problem.row_list, lambda r: r.id,
+                                             "duplicate reproduce row id {name!r} (problems {first} and {second})"))
 
 
 def all_figures() -> tuple:
@@ -722,14 +716,8 @@ def all_figures() -> tuple:
     RegistryError
         Two problems draw a figure of the same name.
     """
-    out, seen = [], {}
-    for p in problems():
-        for f in p.figure_list():
-            if f.name in seen:
-                raise RegistryError(f"figure {f.name!r} is drawn by two problems ({seen[f.name]} and {p.id})")
-            seen[f.name] = p.id
-            out.append((p, f))
-    return tuple(out)
+    return _unique_items(Problem.figure_list, lambda f: f.name,
+                         "figure {name!r} is drawn by two problems ({first} and {second})")
 
 
 def all_kernels(shipped: bool | None = None) -> tuple:
@@ -749,15 +737,9 @@ def all_kernels(shipped: bool | None = None) -> tuple:
     RegistryError
         Two problems own a kernel of the same name.
     """
-    out, seen = [], {}
-    for p in problems():
-        for k in p.kernel_list():
-            if k.name in seen:
-                raise RegistryError(f"kernel {k.name!r} is owned by two problems ({seen[k.name]} and {p.id})")
-            seen[k.name] = p.id
-            if shipped is None or k.shipped == shipped:
-                out.append((p, k))
-    return tuple(out)
+    pairs = _unique_items(Problem.kernel_list, lambda k: k.name,
+                          "kernel {name!r} is owned by two problems ({first} and {second})")
+    return tuple((p, k) for p, k in pairs if shipped is None or k.shipped == shipped)
 
 
 def all_benchmarks() -> tuple:
@@ -772,11 +754,19 @@ def all_benchmarks() -> tuple:
     RegistryError
         Two problems own a benchmark of the same name.
     """
+    return _unique_items(Problem.benchmark_list, lambda b: b.name,
+                         "benchmark {name!r} is owned by two problems ({first} and {second})")
+
+
+def _unique_items(items, name_of, clash: str) -> tuple:
+    """``(problem, item)`` over the registered problems, in registry order, with ``name_of(item)`` unique
+    (a clash raises :class:`RegistryError` with ``clash`` formatted by name, first and second owner)."""
     out, seen = [], {}
     for p in problems():
-        for b in p.benchmark_list():
-            if b.name in seen:
-                raise RegistryError(f"benchmark {b.name!r} is owned by two problems ({seen[b.name]} and {p.id})")
-            seen[b.name] = p.id
-            out.append((p, b))
+        for item in items(p):
+            name = name_of(item)
+            if name in seen:
+                raise RegistryError(clash.format(name=name, first=seen[name], second=p.id))
+            seen[name] = p.id
+            out.append((p, item))
     return tuple(out)

@@ -35,7 +35,6 @@
 
 # %%
 import numpy as np
-import sympy as sp
 
 from symgeom.algebra import prove_zero
 from symgeom.notebook import pyplot

@@ -5,7 +5,6 @@ import json
 import math
 
 import numpy as np
-import pytest
 
 from symgeom.cli import main
 

@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["chebyshev_grid", "integration_matrix", "clenshaw_curtis", "straight_state", "beam_mode",
            "linear_beam_mode", "beam_eigenvalue", "graph_state", "planar_from_angle", "END_KINDS",
-           "END_DERIVATIVE_ORDERS"]
+           "END_DERIVATIVE_ORDERS", "solve_inextensible"]
 
 
 def chebyshev_grid(n: int, L: float):
@@ -224,3 +224,65 @@ def planar_from_angle(params: FilamentParams, theta: Callable) -> np.ndarray:
     Q = integration_matrix(params.n, params.L)
     th = np.asarray(theta(s), dtype=float)
     return np.array([Q @ np.sin(th), np.zeros_like(s), Q @ np.cos(th)])
+
+
+def solve_inextensible(schur, schur_rhs, extra_matrix, rows, inner, derivative, particular, response, tangent,
+                       constrain: bool):
+    """Solve the Schur system of an implicit rod step, with |r'_new| = 1 by Newton on the interior points.
+
+    The shape coefficients are ``particular - response @ y`` (3 x m after reshaping); with
+    ``constrain`` the rows ``rows`` of the Schur system are the linearised constraint
+    t*.r'_new = (1 + |t*|^2)/2 at the interior points, re-linearised about the new tangent until
+    max |(|r'|^2 - 1)/2| <= 1e-14 (or stalls at rounding, <= 1e-12), at most 8 times.  ``schur``
+    and ``schur_rhs`` are overwritten in those rows.  Shared by the RFT and SBT filament solvers.
+
+    Parameters
+    ----------
+    schur, schur_rhs : ndarray
+        The Schur complement and its right side (the unknowns besides the shape).
+    extra_matrix : ndarray
+        The unknowns' own rows before the shape is eliminated.
+    rows : ndarray of int
+        The constraint rows in the Schur system; ``inner`` the interior points they belong to.
+    inner : ndarray of int
+    derivative : ndarray
+        The first-derivative matrix from coefficients to the grid (m_points x m).
+    particular, response : ndarray
+        The eliminated shape: particular solution and response to the other unknowns.
+    tangent : ndarray
+        The tangent t* (3 x points) the constraint is linearised about first.
+    constrain : bool
+        Whether the constraint rows are imposed (False: one plain solve).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        The shape coefficients (3 x m) and the other unknowns y.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> cu, y = solve_inextensible(np.eye(1), np.ones(1), np.eye(1), np.array([0]), np.array([0]),
+    ...                            np.eye(1), np.zeros(3), np.zeros((3, 1)), np.ones((3, 1)), False)
+    >>> cu.shape, float(y[0])
+    ((3, 1), 1.0)
+    """
+    R1 = derivative[inner]
+    m = particular.size // 3
+    previous = np.inf
+    for _ in range(8 if constrain else 1):
+        if constrain:   # constraint rows t*.r'_new = (1 + |t*|^2)/2 on the interior points
+            Cr = np.concatenate([tangent[i, inner, None] * R1 for i in range(3)], axis=1)
+            schur[rows] = extra_matrix[rows] - Cr @ response
+            schur_rhs[rows] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ particular
+        y = np.linalg.solve(schur, schur_rhs)
+        cu = (particular - response @ y).reshape(3, m)
+        if not constrain:
+            break
+        T = cu @ derivative.T
+        g = float(np.max(np.abs(0.5 * (np.sum(T[:, inner] ** 2, axis=0) - 1.0))))
+        tangent = T
+        if g <= 1e-14 or (g <= 1e-12 and g > 0.25 * previous):   # converged, or at rounding
+            break
+        previous = g
+    return cu, y

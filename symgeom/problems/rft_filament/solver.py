@@ -74,7 +74,7 @@ from .chebyshev_rod import ChebyshevRod, jet_vector
 from .flows import LinearFlow, flow_at, flow_gradient_at
 from .rodends import End
 from .rodgrid import (beam_eigenvalue, beam_mode, clenshaw_curtis, graph_state, linear_beam_mode, planar_from_angle,
-                      straight_state)
+                      solve_inextensible, straight_state)
 
 __all__ = ["FilamentParams", "End", "Filament", "FilamentResult", "LinearFlow", "straight_state", "beam_mode",
            "linear_beam_mode", "beam_eigenvalue", "graph_state", "planar_from_angle", "clenshaw_curtis",
@@ -531,25 +531,8 @@ class Filament(ChebyshevRod):
         shape_particular, shape_response = solved[:, 0], solved[:, 1:]
         schur = extra_matrix - extra_by_shape @ shape_response
         schur_rhs = extra_rhs - extra_by_shape @ shape_particular
-        rows = tension_at + inner
-        R1 = R[1][inner]
-        tangent = tangent_guess
-        previous = np.inf
-        for _ in range(8 if with_tension else 1):
-            if with_tension:   # constraint rows t*.r'_new = (1 + |t*|^2)/2 on the interior points
-                Cr = np.concatenate([tangent[i, inner, None] * R1 for i in range(3)], axis=1)
-                schur[rows] = extra_matrix[rows] - Cr @ shape_response
-                schur_rhs[rows] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ shape_particular
-            y = np.linalg.solve(schur, schur_rhs)
-            cu = (shape_particular - shape_response @ y).reshape(3, m)
-            if not with_tension:
-                break
-            T = cu @ R[1].T
-            g = float(np.max(np.abs(0.5 * (np.sum(T[:, inner] ** 2, axis=0) - 1.0))))
-            tangent = T
-            if g <= 1e-14 or (g <= 1e-12 and g > 0.25 * previous):   # converged, or at rounding
-                break
-            previous = g
+        cu, y = solve_inextensible(schur, schur_rhs, extra_matrix, tension_at + inner, inner, R[1], shape_particular,
+                                   shape_response, tangent_guess, with_tension)
         return (cu[:, :4].copy(), cu[:, 4:].copy(), y[tension_at:tension_at + n] if with_tension else None,
                 y[twist_at:twist_at + n] if with_twist else None)
 

@@ -54,6 +54,7 @@ from ...numerics.timestepping import (CheckpointOptions, ImexStage, StepperOptio
 from ..rft_filament.chebyshev_rod import ChebyshevRod, jet_vector
 from ..rft_filament.flows import flow_at
 from ..rft_filament.rodends import End
+from ..rft_filament.rodgrid import solve_inextensible
 from ..rft_filament.solver import FilamentResult
 from .mobility import SBTParams, self_mobility
 
@@ -317,25 +318,8 @@ class SBTFilament(ChebyshevRod):
         particular, response = solved[:, 0], solved[:, 1:]
         schur = extra_matrix - extra_by_shape @ response
         schur_rhs = extra_rhs - extra_by_shape @ particular
-        rows = tl + inner
-        R1 = R[1][inner]
-        tangent = frozen.tangent
-        previous = np.inf
-        for _ in range(8 if implicit_tension else 1):
-            if implicit_tension:
-                Cr = np.concatenate([tangent[c, inner, None] * R1 for c in range(3)], axis=1)
-                schur[rows] = extra_matrix[rows] - Cr @ response
-                schur_rhs[rows] = 0.5 * (1.0 + np.sum(tangent[:, inner] ** 2, axis=0)) - Cr @ particular
-            y = np.linalg.solve(schur, schur_rhs)
-            cu = (particular - response @ y).reshape(3, m)
-            if not implicit_tension:
-                break
-            Tn = cu @ R[1].T
-            g = float(np.max(np.abs(0.5 * (np.sum(Tn[:, inner] ** 2, axis=0) - 1.0))))
-            tangent = Tn
-            if g <= 1e-14 or (g <= 1e-12 and g > 0.25 * previous):
-                break
-            previous = g
+        cu, y = solve_inextensible(schur, schur_rhs, extra_matrix, tl + inner, inner, R[1], particular, response,
+                                   frozen.tangent, implicit_tension)
         return (cu[:, :4].copy(), cu[:, 4:].copy()), (y[:n].copy() if with_twist else None)
 
     # ------------------------------------------------------------------ time stepping
